@@ -2,7 +2,7 @@
 #
 #   make                      build everything for the host into build/host
 #   make CROSS=aarch64-linux-gnu-   build for the onboard computer into build/aarch64-linux-gnu
-#   make test | bench | setup | clean       V=1 shows the commands
+#   make test | bench | setup | clean       V=1 shows the commands, JOBS=N sets parallelism
 #
 # Folder fragments (`*.mk` anywhere under the source folders) add their own rules; they may use
 # the variables and macros defined here. Every object depends order-only on the setup stamp, so a
@@ -14,6 +14,9 @@
 .SECONDEXPANSION:
 .SECONDARY:
 SHELL := /bin/bash
+# Parallel by default (one job per core); `make JOBS=1` builds serially.
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+MAKEFLAGS += -j$(JOBS) --no-print-directory
 
 # ---- toolchain -------------------------------------------------------------------------------
 CROSS ?=
