@@ -1,0 +1,369 @@
+// lockstep_runner.cc: the deterministic lockstep loop of the host simulation.
+#include "sim_host/lockstep_runner.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "drivers/wiring.h"
+#include "firmware/behaviour/standing_posture.h"
+#include "gen/robot_model.h"
+#include "sim_host/terrain.h"
+
+#ifndef FW_SIM_DEFAULT_URDF
+#define FW_SIM_DEFAULT_URDF "firmware/robot/atlas_v5.urdf"
+#endif
+
+namespace fw::sim {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+double Yaw(const Mat3& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+}  // namespace
+
+std::string DefaultUrdfPath() {
+  const std::string built = FW_SIM_DEFAULT_URDF;
+  if (FileExists(built)) return built;
+  return "firmware/robot/atlas_v5.urdf";
+}
+
+LockstepRunner::LockstepRunner() = default;
+LockstepRunner::~LockstepRunner() = default;
+
+bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
+  options_ = options;
+  const std::string urdf = options.urdf.empty() ? DefaultUrdfPath() : options.urdf;
+  if (!RobotDescription::Load(urdf, &robot_, error)) return false;
+  for (const MassScale& m : options.mass_scales) {
+    if (!robot_.ScaleLinkMass(m.link, m.factor)) {
+      *error = "--mass-scale: no link '" + m.link + "' in " + urdf;
+      return false;
+    }
+  }
+
+  // Joint order: the firmware's (generated model); the plant must have exactly those joints.
+  using Model = ::fw::RobotModel;
+  joint_names_.clear();
+  fw_to_plant_.clear();
+  for (int i = 0; i < Model::kNumJoints; ++i) {
+    const std::string name = Model::kJoints[static_cast<std::size_t>(i)].name;
+    const int j = robot_.FindJoint(name);
+    if (j < 0 || !robot_.joints()[j].moving()) {
+      *error = urdf + " has no moving joint '" + name + "' that the firmware (" + Model::kRobotName +
+               ") was built with; rebuild with ROBOT=" + urdf + " or pass the matching --urdf";
+      return false;
+    }
+    joint_names_.push_back(name);
+    fw_to_plant_.push_back(j);
+  }
+  int moving = 0;
+  for (const JointDesc& j : robot_.joints()) moving += j.moving() ? 1 : 0;
+  if (moving != Model::kNumJoints) {
+    *error = urdf + " has " + std::to_string(moving) + " moving joints, the firmware model " +
+             std::to_string(Model::kNumJoints);
+    return false;
+  }
+  joint_name_ptrs_.clear();
+  for (const std::string& n : joint_names_) joint_name_ptrs_.push_back(n.c_str());
+
+  // Timing.
+  dt_ns_ = static_cast<hal::TimeNs>(std::llround(1e9 / options.rate_Hz));
+  dt_s_ = static_cast<double>(dt_ns_) * 1e-9;
+  h_s_ = dt_s_ / options.substeps;
+  total_ticks_ = std::llround(options.duration_s / dt_s_);
+  log_every_ = static_cast<int>(std::max<long long>(1, std::llround(options.rate_Hz / options.log_rate_Hz)));
+
+  // Plant.
+  WorldOptions wo;
+  wo.dt_s = h_s_;
+  wo.gravity_mps2 = options.gravity_mps2;
+  wo.iterations = options.ode_iterations;
+  wo.sor = options.ode_sor;
+  wo.mu = options.mu;
+  wo.seed = options.seed;
+  wo.min_inertia_kgm2 = options.min_inertia_kgm2;
+  wo.exact_solver = options.exact_solver;
+  world_ = std::make_unique<OdeWorld>();
+  if (!world_->Build(robot_, wo, error)) return false;
+  BuildTerrain(options, options.seed, world_.get());
+
+  // Firmware behaviour.
+  behaviour::HoldPostureConfig hold;
+  if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk || behaviour_.Configure(hold) != Status::kOk) {
+    *error = "the standing hold configuration is invalid";
+    return false;
+  }
+
+  // Initial state: nominal posture, soles on z = 0.
+  pelvis_link_ = robot_.root_link();
+  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
+    const std::string& n = robot_.links()[l].name;
+    if (!EndsWith(n, "_sole")) continue;
+    if (n.rfind("l_", 0) == 0 || n.rfind("left", 0) == 0) sole_link_[hal::kLeftFoot] = static_cast<int>(l);
+    if (n.rfind("r_", 0) == 0 || n.rfind("right", 0) == 0) sole_link_[hal::kRightFoot] = static_cast<int>(l);
+  }
+  if (sole_link_[0] < 0 || sole_link_[1] < 0) {
+    *error = urdf + ": needs left and right sole frames (links named l_sole / r_sole)";
+    return false;
+  }
+  std::vector<double> q0(robot_.joints().size(), 0.0);
+  for (std::size_t i = 0; i < joint_names_.size(); ++i) q0[fw_to_plant_[i]] = hold.q_nominal_rad[i];
+  std::vector<Iso3> poses;
+  robot_.LinkPoses(Iso3::Identity(), q0, &poses);
+  double z_min = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
+    if (robot_.links()[l].name.find("_sole") != std::string::npos) z_min = std::min(z_min, poses[l].translation().z());
+  }
+  Iso3 base = Iso3::Identity();
+  base.translation() = Vec3(0.0, 0.0, -z_min);
+  world_->SetRobotState(base, q0);
+
+  // Buses, drivers and devices.
+  const drivers::Wiring& wiring = drivers::DefaultWiring();
+  network_ = std::make_unique<hal::sim::SimCanNetwork>(wiring.buses.size(), &clock_);
+  std::vector<hal::CanBus*> ports;
+  for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
+    network_->SetBitRates(static_cast<hal::BusId>(b), wiring.buses[b].rates);
+    ports.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kController));
+  }
+  io_ = std::make_unique<drivers::RobotIo>();
+  const hal::HalStatus io_status = io_->Init(wiring, ports, joint_name_ptrs_);
+  if (io_status != hal::HalStatus::kOk) {
+    *error = std::string("drivers: ") + hal::HalStatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
+    return false;
+  }
+  actuators_.clear();
+  actuators_on_bus_.assign(wiring.buses.size(), {});
+  feet_.clear();
+  foot_bus_.clear();
+  const SensorNoise noise = SensorNoise{}.Scaled(options.sensor_noise);
+  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
+    const drivers::DeviceWiring& dw = wiring.devices[d];
+    const drivers::BusConfig& bus = wiring.buses[dw.bus];
+    const std::uint64_t device_seed = options.seed * 0x100000001B3ull + d + 1;
+    if (dw.kind == drivers::DeviceKind::kActuator) {
+      const int j = robot_.FindJoint(dw.name);
+      if (j < 0) continue;  // wired but not in this robot
+      const JointDesc& jd = robot_.joints()[j];
+      ActuatorModelOptions ao;
+      ao.implicit_law = options.actuator_law == "implicit";
+      ao.latency_ticks = options.latency_ticks;
+      ao.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
+      ao.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
+      ao.encoder_bits = options.encoder_bits;
+      const double effort = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
+      actuators_on_bus_[dw.bus].push_back(static_cast<int>(actuators_.size()));
+      actuators_.emplace_back(dw, bus, wiring.reply_id, j, effort, ao);
+      actuators_.back().ConfigureFriction(*world_);
+    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
+      imu_ = std::make_unique<ImuModel>(dw, bus, pelvis_link_, options.gravity_mps2, noise, device_seed);
+      imu_bus_ = dw.bus;
+    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
+      feet_.emplace_back(dw, bus, sole_link_[dw.foot], noise, device_seed);
+      foot_bus_.push_back(dw.bus);
+    }
+  }
+  outgoing_.assign(wiring.buses.size(), {});
+  rx_buffer_.assign(64, hal::CanFrame{});
+  push_links_.clear();
+  for (const PushSpec& p : options.pushes) {
+    push_links_.push_back(robot_.FindLink(p.body));
+    if (push_links_.back() < 0) {
+      *error = "--push: no link '" + p.body + "' in " + urdf;
+      return false;
+    }
+  }
+  actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
+    for (std::size_t a = 0; a < actuators_.size(); ++a) {
+      if (actuators_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
+    }
+  }
+
+  // Stats and log.
+  tick_ = 0;
+  stats_ = RunStats{};
+  stats_.num_buses = wiring.buses.size();
+  stats_.pelvis_z_start_m = world_->LinkPose(pelvis_link_).translation().z();
+  stats_.pelvis_z_min_m = stats_.pelvis_z_max_m = stats_.pelvis_z_start_m;
+  if (!options.log_path.empty()) {
+    if (!log_.Open(options.log_path, LogColumns(), options.log_precision, error)) return false;
+    row_.assign(log_.num_columns(), 0.0);
+    LogRow();
+  }
+  return true;
+}
+
+std::vector<std::string> LockstepRunner::LogColumns() const {
+  std::vector<std::string> c = {"t",     "base_x", "base_y",  "base_z",  "base_qw", "base_qx", "base_qy",
+                                "base_qz", "com_x", "com_y",  "com_z",   "cop_x",   "cop_y"};
+  for (const char* foot : {"l_foot", "r_foot"}) {
+    for (const char* axis : {"_fx", "_fy", "_fz"}) c.push_back(std::string(foot) + axis);
+  }
+  for (const char* sole : {"l_sole", "r_sole"}) {
+    for (const char* axis : {"_x", "_y", "_z", "_yaw"}) c.push_back(std::string(sole) + axis);
+  }
+  c.push_back("fw_phase");
+  c.push_back("stale_joints");
+  for (const std::string& j : joint_names_) c.push_back("q_" + j);
+  for (const std::string& j : joint_names_) c.push_back("qd_" + j);
+  for (const std::string& j : joint_names_) c.push_back("tau_" + j);
+  return c;
+}
+
+void LockstepRunner::ApplyPushes(double t_s, double h) {
+  for (std::size_t i = 0; i < options_.pushes.size(); ++i) {
+    const PushSpec& p = options_.pushes[i];
+    // Tested at the middle of the step, so a push aligned with the step grid covers exactly
+    // dur / h steps.
+    if (t_s + 0.5 * h >= p.t_s && t_s + 0.5 * h < p.t_s + p.dur_s) {
+      world_->AddLinkForce(push_links_[i], p.force_N);
+      stats_.push_impulse_Ns += p.force_N * h;
+    }
+  }
+}
+
+void LockstepRunner::Tick() {
+  if (finished()) return;
+  // 1. Firmware side: last tick's frames -> SensorFrame -> behaviour -> commands -> frames.
+  const hal::TimeNs t_ns = clock_.Now();
+  const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
+  const Status st = behaviour_.Step(sensors_, static_cast<double>(t_ns) * 1e-9, &commands_);
+  const hal::HalStatus tx = io_->Send(commands_);
+  if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
+  for (std::size_t i = 0; i < sensors_.num_joints; ++i) stats_.stale_joint_samples += sensors_.joints[i].freshness.stale;
+
+  // 2. Devices take their command frames.
+  for (std::size_t b = 0; b < actuators_on_bus_.size(); ++b) {
+    hal::sim::SimCanPort* port = network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
+    for (int batch = 0; batch < 64; ++batch) {
+      const hal::IoResult r = port->Receive(rx_buffer_);
+      for (std::size_t k = 0; k < r.count; ++k) {
+        for (int a : actuators_on_bus_[b]) {
+          if (actuators_[static_cast<std::size_t>(a)].Receive(rx_buffer_[k])) break;
+        }
+      }
+      if (r.count < rx_buffer_.size()) break;
+    }
+  }
+  for (ActuatorModel& a : actuators_) a.BeginTick(*world_);
+  if (imu_) imu_->BeginTick(*world_);
+  for (FootFtModel& f : feet_) f.BeginTick();
+
+  // 3. Physics substeps.
+  for (int s = 0; s < options_.substeps; ++s) {
+    const double t_sub = static_cast<double>(tick_ * options_.substeps + s) * h_s_;
+    for (ActuatorModel& a : actuators_) a.BeforeStep(*world_, h_s_);
+    ApplyPushes(t_sub, h_s_);
+    world_->Step();
+    for (ActuatorModel& a : actuators_) a.AfterStep(*world_, h_s_);
+    for (FootFtModel& f : feet_) f.AfterStep(*world_);
+  }
+
+  // 4. Physics time has advanced: clock to t + dt, then replies and sensor frames.
+  clock_.Advance(dt_ns_);
+  ++tick_;
+  const hal::TimeNs t_next = clock_.Now();
+  for (auto& frames : outgoing_) frames.clear();
+  for (ActuatorModel& a : actuators_) a.Reply(*world_, dt_s_, &outgoing_[a.wiring().bus]);
+  if (imu_) outgoing_[imu_bus_].push_back(imu_->Sample(*world_, dt_s_, t_next));
+  for (std::size_t f = 0; f < feet_.size(); ++f) outgoing_[foot_bus_[f]].push_back(feet_[f].Sample(*world_, t_next));
+  for (std::size_t b = 0; b < outgoing_.size(); ++b) {
+    network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices)->Send(outgoing_[b]);
+  }
+
+  UpdateStats();
+  if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
+}
+
+void LockstepRunner::UpdateStats() {
+  ++stats_.ticks;
+  const double z = world_->LinkPose(pelvis_link_).translation().z();
+  stats_.pelvis_z_min_m = std::min(stats_.pelvis_z_min_m, z);
+  stats_.pelvis_z_max_m = std::max(stats_.pelvis_z_max_m, z);
+  stats_.max_pelvis_dev_m = std::max(stats_.max_pelvis_dev_m, std::abs(z - stats_.pelvis_z_start_m));
+  bool hit = false;
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
+    const JointDesc& j = robot_.joints()[fw_to_plant_[i]];
+    const double q = world_->JointPosition(fw_to_plant_[i]);
+    if (q < j.lower + kLimitMargin_rad || q > j.upper - kLimitMargin_rad) {
+      if (stats_.first_limit_t_s < 0) {
+        stats_.first_limit_t_s = time_s();
+        stats_.first_limit_joint = j.name;
+      }
+      hit = true;
+    }
+  }
+  stats_.limit_hit_ticks += hit ? 1 : 0;
+  const double elapsed = time_s();
+  for (std::size_t b = 0; b < stats_.num_buses; ++b) {
+    stats_.bus_load[b] = static_cast<double>(network_->busy_ns(static_cast<hal::BusId>(b))) * 1e-9 / elapsed;
+  }
+}
+
+void LockstepRunner::LogRow() {
+  std::size_t k = 0;
+  auto put = [&](double v) { row_[k++] = v; };
+  const Iso3 base = world_->LinkPose(pelvis_link_);
+  Quat q(base.linear());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() *= -1.0;
+  put(time_s());
+  put(base.translation().x());
+  put(base.translation().y());
+  put(base.translation().z());
+  put(q.w());
+  put(q.x());
+  put(q.y());
+  put(q.z());
+  const Vec3 com = world_->CenterOfMass();
+  put(com.x());
+  put(com.y());
+  put(com.z());
+  Vec2 cop;
+  double fz = 0.0;
+  const bool have_cop = world_->CenterOfPressure(&cop, &fz);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  put(have_cop ? cop.x() : nan);
+  put(have_cop ? cop.y() : nan);
+  for (std::size_t foot = 0; foot < hal::kNumFeet; ++foot) {
+    Vec3 f = Vec3::Zero();
+    for (const FootFtModel& m : feet_) {
+      if (m.sole_link() == sole_link_[foot]) f = m.true_force_world_N();
+    }
+    put(f.x());
+    put(f.y());
+    put(f.z());
+  }
+  for (std::size_t foot = 0; foot < hal::kNumFeet; ++foot) {
+    const Iso3 sole = world_->LinkPose(sole_link_[foot]);
+    put(sole.translation().x());
+    put(sole.translation().y());
+    put(sole.translation().z());
+    put(Yaw(sole.linear()));
+  }
+  put(static_cast<double>(static_cast<int>(behaviour_.phase())));
+  double stale = 0;
+  for (std::size_t i = 0; i < sensors_.num_joints; ++i) stale += sensors_.joints[i].freshness.stale ? 1 : 0;
+  put(stale);
+  for (int j : fw_to_plant_) put(world_->JointPosition(j));
+  for (int j : fw_to_plant_) put(world_->JointVelocity(j));
+  for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
+  log_.Row(row_);
+}
+
+bool LockstepRunner::Finish(std::string* error) {
+  if (!log_.Close()) {
+    *error = "writing the log " + options_.log_path + " failed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fw::sim

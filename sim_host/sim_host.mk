@@ -1,0 +1,28 @@
+# sim_host.mk: the host simulation program (build/host/bin/sim, host only) and `make sim`.
+#
+#   make sim                    set up, build and run the default scenario headless
+#   make sim SIM_ARGS='--scenario stairs --duration 5'   other options (see sim --help)
+
+# The default robot description is the one the firmware model is generated from.
+$(BUILD)/obj/sim_host/lockstep_runner.o: EXTRA_CXXFLAGS += -DFW_SIM_DEFAULT_URDF='"$(abspath $(ROBOT))"'
+
+SIM_BIN := $(HOST_BUILD)/bin/sim
+SIM_LOG_DIR := $(HOST_BUILD)/sim
+SIM_ARGS ?=
+
+ifeq ($(IS_HOST),1)
+$(SIM_BIN): $(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(STACK_LIBS)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_SIM_HOST) $(STACK_LIBS) $(SIM_LIBS)
+PROGRAMS += $(SIM_BIN)
+endif
+
+.PHONY: sim
+ifeq ($(IS_HOST),1)
+sim: $(SETUP_STAMP) $(SIM_BIN)
+	$(Q)mkdir -p $(SIM_LOG_DIR)
+	$(Q)$(SIM_BIN) --log $(SIM_LOG_DIR)/default.csv $(SIM_ARGS)
+else
+sim:
+	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2
+endif

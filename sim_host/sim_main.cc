@@ -1,0 +1,108 @@
+// sim_main.cc: the `sim` program: parses options, runs the lockstep simulation headless, prints
+// progress and a summary.
+#include <time.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "drivers/wiring.h"
+#include "sim_host/lockstep_runner.h"
+#include "sim_host/sim_options.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// CPU time of this process, s (the run is single-threaded: this is its time on one core).
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fw::sim::SimOptions options;
+  std::string error, help;
+  const int parsed = fw::sim::ParseSimArgs(argc, argv, &options, &error, &help);
+  if (parsed == 1) {
+    std::fputs(help.c_str(), stdout);
+    return 0;
+  }
+  if (parsed < 0) {
+    std::fprintf(stderr, "sim: %s\n", error.c_str());
+    return 2;
+  }
+  fw::sim::LockstepRunner runner;
+  if (!runner.Init(options, &error)) {
+    std::fprintf(stderr, "sim: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("sim: scenario %s, %.3g s, seed %llu, %zu joints, %.2f kg, %.0f Hz control, %d physics step%s/tick%s%s\n",
+              options.scenario.c_str(), runner.duration_s(), static_cast<unsigned long long>(options.seed),
+              runner.num_joints(), runner.robot().total_mass_kg(), options.rate_Hz, options.substeps,
+              options.substeps > 1 ? "s" : "", options.realtime ? ", real time" : "",
+              options.log_path.empty() ? "" : (", log " + options.log_path).c_str());
+  std::fflush(stdout);
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const Clock::time_point start = Clock::now();
+  const double cpu_start = CpuSeconds();
+  double next_report_s = 1.0;
+  while (!runner.finished()) {
+    runner.Tick();
+    const double t = runner.time_s();
+    if (options.realtime) {
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
+    }
+    if (!options.quiet && (t + 1e-9 >= next_report_s || runner.finished())) {
+      const double wall = Seconds(Clock::now() - start);
+      std::fprintf(stderr, "%s  sim t = %6.2f / %.2f s   real-time factor %6.1fx%s", tty ? "\r" : "", t,
+                   runner.duration_s(), wall > 0 ? t / wall : 0.0, tty ? "" : "\n");
+      next_report_s += 1.0;
+    }
+  }
+  const double wall = Seconds(Clock::now() - start);
+  const double cpu = CpuSeconds() - cpu_start;
+  if (!options.quiet && tty) std::fputc('\n', stderr);
+  if (!runner.Finish(&error)) {
+    std::fprintf(stderr, "sim: %s\n", error.c_str());
+    return 1;
+  }
+
+  const fw::sim::RunStats& s = runner.stats();
+  const double rtf = wall > 0 ? runner.time_s() / wall : 0.0;
+  const double rtf_cpu = cpu > 0 ? runner.time_s() / cpu : 0.0;
+  std::printf("sim: done: %.3f s simulated in %.2f s wall (%.2f s CPU), real-time factor %.1fx (%.1fx per CPU second)\n",
+              runner.time_s(), wall, cpu, rtf, rtf_cpu);
+  std::printf("  pelvis height: start %.4f m, min %.4f, max %.4f, max deviation %.1f mm\n", s.pelvis_z_start_m,
+              s.pelvis_z_min_m, s.pelvis_z_max_m, 1e3 * s.max_pelvis_dev_m);
+  if (s.limit_hit_ticks == 0) {
+    std::printf("  joint limits: none reached (margin %.3f rad)\n", fw::sim::LockstepRunner::kLimitMargin_rad);
+  } else {
+    std::printf("  joint limits: reached in %lld ticks, first %s at t = %.3f s\n",
+                static_cast<long long>(s.limit_hit_ticks), s.first_limit_joint.c_str(), s.first_limit_t_s);
+  }
+  std::printf("  firmware: hold-posture phase %d, %lld stale joint samples, %lld ticks with a non-ok status\n",
+              static_cast<int>(runner.behaviour().phase()), static_cast<long long>(s.stale_joint_samples),
+              static_cast<long long>(s.controller_errors));
+  std::printf("  bus load (worst-case frame times, measured):");
+  const fw::drivers::Wiring& w = fw::drivers::DefaultWiring();
+  for (std::size_t b = 0; b < s.num_buses; ++b) std::printf(" %s %.1f%%", w.buses[b].name, 100.0 * s.bus_load[b]);
+  std::printf("\n");
+  if (!options.pushes.empty()) {
+    std::printf("  pushes: total impulse (%.3f, %.3f, %.3f) N s\n", s.push_impulse_Ns.x(), s.push_impulse_Ns.y(),
+                s.push_impulse_Ns.z());
+  }
+  const bool stood = s.pelvis_z_min_m > 0.5 * s.pelvis_z_start_m || options.scenario == "space";
+  std::printf("  result: %s\n", options.scenario == "space" ? "floating (no ground)" : (stood ? "standing" : "FELL"));
+  if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
+  return 0;
+}

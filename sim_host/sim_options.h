@@ -1,0 +1,83 @@
+// sim_options.h: everything a simulation run is configured with, and the command-line parser
+// (scenarios, pushes, model mismatch, device and solver options).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/core/types.h"
+
+namespace fw::sim {
+
+// --push t=2.0,body=pelvis,fx=0,fy=200,fz=0,dur=0.1 : a force (world axes, N) on the CoM of the
+// body that carries link `body`, applied during [t, t + dur) in whole physics steps.
+struct PushSpec {
+  double t_s = 0.0;
+  double dur_s = 0.1;
+  std::string body = "pelvis";
+  Vec3 force_N = Vec3::Zero();
+};
+
+// --mass-scale LINK=FACTOR : multiplies the link's mass and inertia in the plant only (the
+// firmware keeps the nominal model).
+struct MassScale {
+  std::string link;
+  double factor = 1.0;
+};
+
+struct SimOptions {
+  // Scenario and run.
+  std::string scenario = "flat";  // flat | slope | stairs | blocks | space
+  double duration_s = 10.0;
+  std::uint64_t seed = 1;
+  std::string log_path;           // empty: no log
+  double log_rate_Hz = 200.0;     // rows per second of sim time (<= control rate)
+  int log_precision = 9;          // significant digits in the CSV
+  std::string urdf;               // robot description; empty: the built-in default
+  bool realtime = false;          // pace to the wall clock
+  bool quiet = false;             // no progress line
+
+  // Terrain.
+  double slope_deg = 10.0, slope_start_m = 1.0, slope_length_m = 4.0;
+  double stair_height_m = 0.15, stair_depth_m = 0.30, stair_start_m = 1.0;
+  int stair_count = 5;
+  int block_count = 20;
+  double block_size_m = 0.20, block_mass_kg = 3.0;
+  double mu = 1.0;                // ground friction coefficient
+  double gravity_mps2 = 9.81;     // scenario "space" defaults to 0
+
+  // Disturbances and model mismatch.
+  std::vector<PushSpec> pushes;
+  std::vector<MassScale> mass_scales;
+
+  // Timing and solver.
+  double rate_Hz = 1000.0;        // control (bus cycle) rate
+  int substeps = 1;               // physics steps per control tick
+  int ode_iterations = 20;
+  double ode_sor = 1.3;
+  double min_inertia_kgm2 = 0.005;
+  bool exact_solver = false;
+
+  // Devices.
+  std::string actuator_law = "implicit";  // implicit | explicit
+  int latency_ticks = 0;          // 0 or 1: command applied in the tick it arrives, or the next
+  double coulomb_Nm = -1.0;       // joint Coulomb friction; < 0: the URDF value
+  double viscous_Nms = -1.0;      // joint viscous friction; < 0: the URDF damping
+  int encoder_bits = 18;          // counts per revolution = 2^bits
+  double sensor_noise = 1.0;      // scale of IMU and F/T noise and bias (0: ideal sensors)
+};
+
+// Parses argv[1..argc). Returns 0 to run, 1 when --help was printed to *help_text (no run),
+// -1 on an error with a one-line message in *error naming the option and the bad value.
+int ParseSimArgs(int argc, const char* const* argv, SimOptions* options, std::string* error,
+                 std::string* help_text);
+// Parses one --push value; false with *error on a malformed spec.
+bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error);
+// Parses one --mass-scale value.
+bool ParseMassScale(const std::string& text, MassScale* scale, std::string* error);
+std::string SimHelpText();
+// The scenario names --scenario accepts.
+const std::vector<std::string>& ScenarioNames();
+
+}  // namespace fw::sim
