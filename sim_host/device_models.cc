@@ -165,8 +165,20 @@ hal::CanFrame ImuModel::Sample(const OdeWorld& world, double tick_dt_s, hal::Tim
   q.normalize();
   if (q.w() < 0.0) q.coeffs() *= -1.0;  // one hemisphere, so the frame never flips sign
   s.quat_wxyz = {q.w(), q.x(), q.y(), q.z()};
-  const Vec3 gyro = r.transpose() * world.LinkAngularVelocity(link_) + gyro_bias_ + NoiseVec(rng_, noise_.gyro_noise_radps);
-  const Vec3 accel = r.transpose() * (a_world + Vec3(0, 0, gravity_)) + accel_bias_ + NoiseVec(rng_, noise_.accel_noise_mps2);
+  const Vec3 gyro_true = r.transpose() * world.LinkAngularVelocity(link_);
+  const Vec3 accel_true = r.transpose() * (a_world + Vec3(0, 0, gravity_));
+  if (!filter_started_ || noise_.imu_bandwidth_Hz <= 0.0) {
+    gyro_filtered_ = gyro_true;
+    accel_filtered_ = accel_true;
+    filter_started_ = true;
+  } else {
+    const double tau = 1.0 / (2.0 * M_PI * noise_.imu_bandwidth_Hz);
+    const double alpha = tick_dt_s / (tick_dt_s + tau);
+    gyro_filtered_ += alpha * (gyro_true - gyro_filtered_);
+    accel_filtered_ += alpha * (accel_true - accel_filtered_);
+  }
+  const Vec3 gyro = gyro_filtered_ + gyro_bias_ + NoiseVec(rng_, noise_.gyro_noise_radps);
+  const Vec3 accel = accel_filtered_ + accel_bias_ + NoiseVec(rng_, noise_.accel_noise_mps2);
   s.gyro_radps = {gyro.x(), gyro.y(), gyro.z()};
   s.accel_mps2 = {accel.x(), accel.y(), accel.z()};
   std::array<std::uint8_t, drivers::kImuFrameLen> payload{};

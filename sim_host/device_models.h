@@ -88,12 +88,15 @@ struct SensorNoise {
   double accel_noise_mps2 = 2e-2, accel_bias_mps2 = 2e-2;
   double orientation_noise_rad = 1e-3;
   double force_noise_N = 1.0, torque_noise_Nm = 0.1;
+  // Bandwidth of the IMU's internal first-order low-pass on rate and acceleration (MEMS IMUs
+  // filter before output; it also tames the contact solver's step-to-step jitter), Hz.
+  double imu_bandwidth_Hz = 100.0;
   SensorNoise Scaled(double s) const;
 };
 
 // IMU on `link` (its link frame is the IMU frame): orientation, body-frame rate and specific
-// force (finite difference of the link origin velocity over the tick, minus gravity), with
-// white noise and a constant seeded bias.
+// force (finite difference of the link origin velocity over the tick, minus gravity), through a
+// first-order low-pass of noise.imu_bandwidth_Hz, plus white noise and a constant seeded bias.
 class ImuModel {
  public:
   ImuModel(const drivers::DeviceWiring& wiring, const drivers::BusConfig& bus, int link, double gravity_mps2,
@@ -110,6 +113,8 @@ class ImuModel {
   Rng rng_;
   Vec3 gyro_bias_, accel_bias_;
   Vec3 v_prev_ = Vec3::Zero();
+  Vec3 gyro_filtered_ = Vec3::Zero(), accel_filtered_ = Vec3::Zero();
+  bool filter_started_ = false;
   std::uint8_t sequence_ = 0;
 };
 

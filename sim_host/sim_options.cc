@@ -88,7 +88,7 @@ timing and solver:
   --substeps N          physics steps per control tick (default 1)
   --ode-iterations N    QuickStep iterations (default 20)
   --ode-sor W           QuickStep over-relaxation (default 1.3)
-  --min-inertia I       smallest body inertia in the plant, kg m^2 (default 0.005; 0 = URDF)
+  --min-inertia I       smallest body inertia in the plant, kg m^2 (default 0.01; 0 = URDF)
   --exact-solver        dWorldStep instead of QuickStep (about 10x slower)
 devices:
   --actuator-law L      implicit (default: the impedance law with the joint state at the end

@@ -56,7 +56,7 @@ struct SimOptions {
   int substeps = 1;               // physics steps per control tick
   int ode_iterations = 20;
   double ode_sor = 1.3;
-  double min_inertia_kgm2 = 0.005;
+  double min_inertia_kgm2 = 0.01;
   bool exact_solver = false;
 
   // Devices.
