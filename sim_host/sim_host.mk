@@ -22,6 +22,7 @@ ifeq ($(IS_HOST),1)
 sim: $(SETUP_STAMP) $(SIM_BIN)
 	$(Q)mkdir -p $(SIM_LOG_DIR)
 	$(Q)$(SIM_BIN) --log $(SIM_LOG_DIR)/default.csv $(SIM_ARGS)
+	$(Q)echo "  plots: $(PYTHON) tools/plot/plot_sim.py $(SIM_LOG_DIR)/default.csv"
 else
 sim:
 	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2
