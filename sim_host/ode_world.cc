@@ -1,7 +1,9 @@
 // ode_world.cc: ODE bodies, joints, geoms and contacts for the robot and its terrain.
 #include "sim_host/ode_world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -392,6 +394,20 @@ Vec3 OdeWorld::LinearMomentum() const {
     p += mass.mass * V(dBodyGetLinearVel(b.id));
   }
   return p;
+}
+
+double OdeWorld::TerrainHeight(double x, double y) const {
+  const double top = 10.0;
+  dGeomID ray = dCreateRay(nullptr, top + 1000.0);
+  dGeomRaySet(ray, x, y, top, 0.0, 0.0, -1.0);
+  double best = -std::numeric_limits<double>::infinity();
+  const int n = dSpaceGetNumGeoms(env_space_);
+  for (int i = 0; i < n; ++i) {
+    dContactGeom c;
+    if (dCollide(ray, dSpaceGetGeom(env_space_, i), 1, &c, sizeof(dContactGeom)) > 0) best = std::max(best, c.pos[2]);
+  }
+  dGeomDestroy(ray);
+  return best;
 }
 
 ContactWrench OdeWorld::LinkContactWrench(int link) const {

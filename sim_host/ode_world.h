@@ -93,6 +93,9 @@ class OdeWorld {
   // Centre of pressure of all robot-environment contacts of the last step (world xy), and the
   // total vertical force; false when no contact carries force.
   bool CenterOfPressure(Vec2* cop, double* fz_total) const;
+  // Height of the highest terrain surface (ground, boxes, blocks) below (x, y), found with a
+  // vertical ray from z = 10 m; -infinity when there is none (scenario space).
+  double TerrainHeight(double x, double y) const;
   int body_of_link(int link) const { return link_body_[link]; }
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
   int last_contact_count() const { return num_contacts_; }
