@@ -40,8 +40,8 @@ struct BankCounters {
 //     enabled and kOff/kEntering -> enter-motor-mode until a reply confirms it, then kOn;
 //     kOn -> the impedance command; kOn but silent for kReenterAfterCycles -> enter again
 //     (a power-cycled actuator comes back limp).
-// Actuators reply to every frame addressed to them (DESIGN of the sim device model and of the
-// MIT firmware). No heap; all buffers are members.
+// Actuators answer every frame addressed to them (the MIT firmware does, and so does the sim's
+// device model). No heap; all buffers are members.
 class ActuatorBank {
  public:
   static constexpr std::size_t kMaxActuators = hal::kMaxJoints;

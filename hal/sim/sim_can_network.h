@@ -46,6 +46,8 @@ class SimCanPort final : public CanBus {
   FrameQueue<kSimQueueCapacity> rx_;
 };
 
+// About 330 KB (kMaxBuses x 2 ports x kSimQueueCapacity frames): allocate it statically or on
+// the heap, not on a small stack.
 class SimCanNetwork {
  public:
   // A network of num_buses buses (1..kMaxBuses); clock (may be null: timestamps stay 0) is
