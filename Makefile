@@ -172,7 +172,9 @@ PROGRAMS :=
 CHECKS :=
 
 # ---- folder fragments ------------------------------------------------------------------------
-MK_FRAGMENTS := $(sort $(shell find firmware hal drivers sim_host tests tools ld -name '*.mk' 2>/dev/null))
+# tools/ and ld/ first: they define the generators (e.g. MODEL_GEN) other fragments' rules name.
+MK_FRAGMENTS := $(sort $(shell find tools ld -name '*.mk' 2>/dev/null)) \
+  $(sort $(shell find firmware hal drivers sim_host tests -name '*.mk' 2>/dev/null))
 include $(MK_FRAGMENTS)
 
 ACTIVE_TEST_DIRS := $(foreach d,$(TEST_DIRS),$(if $(filter $(call test_name,$(d)),$(if $(IS_HOST),,$(HOST_ONLY_TESTS))),,$(d)))
