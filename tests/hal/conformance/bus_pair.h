@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -42,5 +43,8 @@ struct BackendSpec {
 //   FW_CONFORMANCE_VCAN=vcan0          an FD-capable interface (MTU 72)
 //   FW_CONFORMANCE_VCAN_CLASSIC=vcan1  a classic-only interface (MTU 16)
 std::vector<BackendSpec> AllBackends();
+
+// GoogleTest prints a parameter with this (the name instead of the object's bytes).
+inline void PrintTo(const BackendSpec& spec, std::ostream* os) { *os << spec.name; }
 
 }  // namespace fw::conformance
