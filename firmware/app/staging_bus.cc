@@ -19,7 +19,8 @@ int Gravity(hal::HalStatus s) {
 void StagingBus::Count(const hal::CanFrame& f) {
   if (f.extended()) return;
   if (f.id == expect_.reply_id && f.len == expect_.reply_len) {
-    ++replies_seen_;
+    const std::uint8_t id = f.data[0];
+    replied_[id / 64] |= std::uint64_t{1} << (id % 64);
     return;
   }
   for (std::size_t k = 0; k < expect_.num_sensor_ids; ++k) {
@@ -47,8 +48,16 @@ std::size_t StagingBus::Pull() {
   return pulled;
 }
 
+std::size_t StagingBus::replies_seen() const {
+  std::size_t n = 0;
+  for (std::size_t w = 0; w < replied_.size(); ++w) n += static_cast<std::size_t>(__builtin_popcountll(replied_[w] & expect_.actuators[w]));
+  return n;
+}
+
 bool StagingBus::Complete() const {
-  if (replies_seen_ < expect_.replies) return false;
+  for (std::size_t w = 0; w < replied_.size(); ++w) {
+    if ((replied_[w] & expect_.actuators[w]) != expect_.actuators[w]) return false;
+  }
   for (std::size_t k = 0; k < expect_.num_sensor_ids; ++k) {
     if (!sensor_seen_[k]) return false;
   }
@@ -69,7 +78,7 @@ hal::IoResult StagingBus::Receive(std::span<hal::CanFrame> out) {
     head_ = (head_ + 1) % kCapacity;
     --size_;
   }
-  replies_seen_ = 0;
+  replied_ = {};
   sensor_seen_ = {};
   // Frames left in the stage (a caller with a small span) still belong to this cycle's count.
   for (std::size_t i = 0; i < size_; ++i) Count(stage_[(head_ + i) % kCapacity]);

@@ -10,14 +10,19 @@
 
 namespace fw::app {
 
-// Expected traffic of one bus per cycle: actuator replies (id reply_id, 6 bytes) and the frames
-// of the sensors streaming on this bus.
+// Expected traffic of one bus per cycle: one reply (id reply_id, 6 bytes, byte 0 = actuator id)
+// from each listed actuator and one frame of each sensor streaming on this bus. Replies are
+// counted by actuator id, so a stray reply-shaped frame (an unknown id, a repeat) cannot end the
+// wait early.
 struct ReplyExpectation {
   std::uint16_t reply_id = 0;
   std::uint8_t reply_len = 6;
-  std::size_t replies = 0;                       // actuator replies to wait for
+  std::array<std::uint64_t, 4> actuators{};      // bit set for each actuator id (0..255) to wait for
   std::size_t num_sensor_ids = 0;
   std::array<std::uint16_t, 4> sensor_ids{};     // one frame of each per cycle
+
+  void ExpectActuator(std::uint8_t id) { actuators[id / 64] |= std::uint64_t{1} << (id % 64); }
+  bool expects(std::uint8_t id) const { return (actuators[id / 64] >> (id % 64)) & 1u; }
 };
 
 // Send passes straight through. Pull() moves whatever the inner bus holds into the stage
@@ -38,7 +43,8 @@ class StagingBus final : public hal::CanBus {
   // True when this cycle's expected replies and sensor frames are staged (counted since the
   // last Receive), or when nothing is expected.
   bool Complete() const;
-  std::size_t replies_seen() const { return replies_seen_; }
+  // Distinct expected actuators that replied since the last Receive.
+  std::size_t replies_seen() const;
 
   hal::IoResult Send(std::span<const hal::CanFrame> frames) override;
   hal::IoResult Receive(std::span<hal::CanFrame> out) override;
@@ -52,7 +58,7 @@ class StagingBus final : public hal::CanBus {
   std::array<hal::CanFrame, kCapacity> stage_{};
   std::size_t head_ = 0;
   std::size_t size_ = 0;
-  std::size_t replies_seen_ = 0;
+  std::array<std::uint64_t, 4> replied_{};  // bit per actuator id seen since the last Receive
   std::array<bool, 4> sensor_seen_{};
   hal::HalStatus pending_status_ = hal::HalStatus::kOk;
   std::array<hal::CanFrame, 32> pull_buf_{};

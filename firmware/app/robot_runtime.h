@@ -1,0 +1,150 @@
+// robot_runtime.h: the robot-side loop: buses -> drivers -> safety -> controller -> drivers ->
+// buses, with start-up gating, absolute-time or free-running cycles and run statistics.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "drivers/robot_io.h"
+#include "firmware/app/cycle_schedule.h"
+#include "firmware/app/robot_config.h"
+#include "firmware/app/safety_monitor.h"
+#include "firmware/app/staging_bus.h"
+#include "firmware/core/status.h"
+#include "hal/can_bus.h"
+#include "hal/clock.h"
+#include "hal/command_frame.h"
+#include "hal/sensor_frame.h"
+
+namespace fw::app {
+
+// What the loop runs between receiving and sending (the hold-posture behaviour on the robot).
+class Controller {
+ public:
+  // One tick at controller time t_s. The output is used whatever the status (it must be safe).
+  virtual Status Step(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out) = 0;
+  // Starts over; called when the motors are enabled after start-up.
+  virtual void Reset() = 0;
+
+ protected:
+  Controller() = default;
+  Controller(const Controller&) = default;
+  Controller& operator=(const Controller&) = default;
+  ~Controller() = default;
+};
+
+// Blocks until some bus has received something or the deadline passes (free-run mode).
+class ActivityWaiter {
+ public:
+  virtual void WaitActivity(hal::TimeNs deadline_ns) = 0;
+
+ protected:
+  ActivityWaiter() = default;
+  ActivityWaiter(const ActivityWaiter&) = default;
+  ActivityWaiter& operator=(const ActivityWaiter&) = default;
+  ~ActivityWaiter() = default;
+};
+
+struct RuntimeOptions {
+  // false: cycle k starts at t0 + k / rate_hz (absolute-time sleeps, overruns counted).
+  // true: the next cycle starts as soon as every expected reply is in or the reply deadline
+  //   passed; the controller then runs on nominal time (k / rate_hz), the time base of a
+  //   frame-driven bench whose kernel cannot keep a 1 ms timer.
+  bool free_run = false;
+  // Replies missed in cycles 1 .. fault_free_cycles-1 are reported separately as `lost`
+  // (0: the whole run is fault-free). Cycle 0 has no replies to miss: nothing was sent before.
+  std::uint64_t fault_free_cycles = 0;
+};
+
+enum class StartupState : std::uint8_t {
+  kWaitingForActuators,  // motors disabled (exit-motor-mode frames, which actuators answer)
+  kRunning,              // every actuator answered: motors enabled, controller output sent
+  kRefused,              // the safety monitor tripped before start-up: motors stay disabled
+};
+const char* StartupStateName(StartupState state);
+
+struct RuntimeStats {
+  std::uint64_t cycles = 0;
+  std::uint64_t start_cycle = 0;            // cycle in which the motors were enabled (0: never)
+  bool started = false;
+  std::uint64_t missed_replies = 0;         // joint-cycles without a reply (cycles >= 1)
+  std::uint64_t missed_replies_fault_free = 0;
+  std::uint64_t reply_timeouts = 0;         // free-run cycles that ended at the reply deadline
+  std::uint64_t receive_errors = 0;         // cycles whose drivers receive was not kOk
+  std::uint64_t send_errors = 0;
+  std::uint64_t controller_errors = 0;
+  std::uint64_t damping_cycles = 0;         // cycles that sent the damping command
+  std::uint64_t first_damping_cycle = 0;    // 0: never
+  // For a stale-actuator trip: the first cycle of the tripping joint's run of missed replies.
+  std::uint64_t trip_onset_cycle = 0;
+  std::array<std::uint64_t, hal::kMaxBuses> first_bus_off_cycle{};  // 0: never seen bus-off
+  hal::TimeNs max_work_ns = 0;              // receive .. send, wall time
+  hal::TimeNs sum_work_ns = 0;
+  hal::TimeNs max_cycle_ns = 0;             // start to start, wall time
+  hal::TimeNs sum_cycle_ns = 0;
+};
+
+class RobotRuntime {
+ public:
+  static constexpr std::size_t kMaxWaitRounds = 64;  // WaitActivity calls per free-run cycle
+
+  // joint_names: the robot description's joints in order, each with an actuator in `config`;
+  // buses[b]: the opened HAL bus of config bus b. kInvalidInput for null pointers, a bus count
+  // mismatch or a configuration the drivers or the safety monitor reject; kNotFound when a
+  // joint has no actuator. The config, buses, clock, waiter and controller must outlive this.
+  Status Init(const RobotConfig& config, std::span<const char* const> joint_names,
+              std::span<hal::CanBus* const> buses, hal::Clock* clock, ActivityWaiter* waiter,
+              Controller* controller, const RuntimeOptions& options);
+
+  // One cycle: receive and decode, start-up gate, safety check, controller, damping override,
+  // send, then wait (free-run: for the replies; else: until the next grid point). kNotReady
+  // before Init; otherwise kOk (bus and controller trouble is counted, not returned).
+  Status Cycle();
+
+  const RuntimeStats& stats() const { return stats_; }
+  const ScheduleStats& schedule_stats() const { return schedule_.stats(); }
+  const SafetyMonitor& safety() const { return safety_; }
+  const drivers::RobotIo& io() const { return io_; }
+  StartupState startup_state() const { return state_; }
+  const hal::SensorFrame& sensors() const { return sensors_; }
+  const hal::CommandFrame& last_command() const { return cmd_; }
+  std::size_t num_buses() const { return num_buses_; }
+  hal::BusCounters bus_counters(std::size_t b) const { return staging_[b].Counters(); }
+  std::uint64_t cycle() const { return cycle_; }
+  // Bus of joint i.
+  hal::BusId joint_bus(std::size_t i) const { return joint_bus_[i]; }
+
+ private:
+  void SetExpectations();
+  void WaitForReplies();
+
+  bool ready_ = false;
+  const RobotConfig* config_ = nullptr;
+  hal::Clock* clock_ = nullptr;
+  ActivityWaiter* waiter_ = nullptr;
+  Controller* controller_ = nullptr;
+  RuntimeOptions options_;
+  std::size_t num_buses_ = 0;
+  std::size_t num_joints_ = 0;
+  std::array<StagingBus, hal::kMaxBuses> staging_{};
+  std::array<hal::CanBus*, hal::kMaxBuses> staged_ptrs_{};
+  std::array<hal::BusId, hal::kMaxJoints> joint_bus_{};
+  std::array<std::uint16_t, hal::kMaxJoints> joint_can_id_{};
+  std::array<std::uint64_t, hal::kMaxJoints> stale_since_{};  // first cycle of the current miss run
+  drivers::RobotIo io_;
+  SafetyMonitor safety_;
+  CycleSchedule schedule_;
+  StartupState state_ = StartupState::kWaitingForActuators;
+  hal::SensorFrame sensors_;
+  hal::CommandFrame cmd_;
+  RuntimeStats stats_;
+  std::uint64_t cycle_ = 0;
+  hal::TimeNs period_ns_ = hal::kNsPerMs;
+  hal::TimeNs t0_ns_ = 0;
+  hal::TimeNs last_start_ns_ = 0;
+  std::array<hal::BusState, hal::kMaxBuses> bus_states_{};
+};
+
+}  // namespace fw::app
