@@ -199,6 +199,7 @@ int main(int argc, char** argv) {
                                                                                  : "motors stay disabled");
     }
   }
+  g_runtime.Settle(50 * fw::hal::kNsPerMs);  // count the replies to the last commands
   const std::span<const fw::hal::socketcan::SocketCanBus* const> sc(sc_ptrs.data(), g_config.num_buses);
   fw::app::WriteRunReport(stdout, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);
   if (args.report != nullptr) {

@@ -90,17 +90,34 @@ void RobotRuntime::SetExpectations() {
 
 void RobotRuntime::WaitForReplies() {
   const hal::TimeNs deadline = clock_->Now() + config_->loop.reply_deadline_ns;
+  std::uint32_t ready = ~0u;  // first round: look at every bus
   for (std::size_t round = 0; round <= kMaxWaitRounds; ++round) {
     bool complete = true;
     for (std::size_t b = 0; b < num_buses_; ++b) {
-      staging_[b].Pull();
+      if ((ready >> b) & 1u) staging_[b].Pull();
       complete = complete && staging_[b].Complete();
     }
     if (complete) return;
-    if (clock_->Now() >= deadline || round == kMaxWaitRounds) break;
-    waiter_->WaitActivity(deadline);
+    if (round == kMaxWaitRounds) break;
+    ready = waiter_->WaitActivity(deadline);
+    if (ready == 0 && clock_->Now() >= deadline) break;
   }
   ++stats_.reply_timeouts;
+}
+
+void RobotRuntime::Settle(hal::TimeNs quiet_ns) {
+  if (!ready_ || waiter_ == nullptr) return;
+  for (std::size_t round = 0; round < kMaxWaitRounds; ++round) {
+    std::size_t pulled = 0;
+    for (std::size_t b = 0; b < num_buses_; ++b) pulled += staging_[b].Pull();
+    if (pulled == 0 && round > 0) {
+      const hal::TimeNs deadline = clock_->Now() + quiet_ns;
+      waiter_->WaitActivity(deadline);
+      std::size_t more = 0;
+      for (std::size_t b = 0; b < num_buses_; ++b) more += staging_[b].Pull();
+      if (more == 0) return;
+    }
+  }
 }
 
 Status RobotRuntime::Cycle() {

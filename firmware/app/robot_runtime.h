@@ -38,7 +38,9 @@ class Controller {
 // Blocks until some bus has received something or the deadline passes (free-run mode).
 class ActivityWaiter {
  public:
-  virtual void WaitActivity(hal::TimeNs deadline_ns) = 0;
+  // Returns a mask of the buses (bit b for bus b) that may have frames; 0 after a timeout.
+  // A waiter that cannot tell returns all bits set.
+  virtual std::uint32_t WaitActivity(hal::TimeNs deadline_ns) = 0;
 
  protected:
   ActivityWaiter() = default;
@@ -102,6 +104,11 @@ class RobotRuntime {
   // send, then wait (free-run: for the replies; else: until the next grid point). kNotReady
   // before Init; otherwise kOk (bus and controller trouble is counted, not returned).
   Status Cycle();
+
+  // After the last cycle: pulls what is still arriving (the last replies) into the staging
+  // buffers so the bus counters include it, until no frame came for quiet_ns (bounded by
+  // kMaxWaitRounds waits). Needs the waiter.
+  void Settle(hal::TimeNs quiet_ns);
 
   const RuntimeStats& stats() const { return stats_; }
   const ScheduleStats& schedule_stats() const { return schedule_.stats(); }

@@ -15,10 +15,14 @@ class SocketCanWaiter final : public ActivityWaiter {
   void Add(const hal::socketcan::SocketCanBus* bus) {
     if (count_ < buses_.size()) buses_[count_++] = bus;
   }
-  void WaitActivity(hal::TimeNs deadline_ns) override {
+  // Buses are added in configuration order, so bit b of the mask is config bus b.
+  std::uint32_t WaitActivity(hal::TimeNs deadline_ns) override {
     std::uint32_t mask = 0;
-    hal::socketcan::WaitReadable(std::span<const hal::socketcan::SocketCanBus* const>(buses_.data(), count_),
-                                 deadline_ns, &mask);
+    if (hal::socketcan::WaitReadable(std::span<const hal::socketcan::SocketCanBus* const>(buses_.data(), count_),
+                                     deadline_ns, &mask) != hal::HalStatus::kOk) {
+      return ~0u;
+    }
+    return mask;
   }
 
  private:

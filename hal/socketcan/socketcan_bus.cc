@@ -49,6 +49,7 @@ HalStatus SocketCanBus::Open(const SocketCanOptions& options) {
   counters_ = BusCounters{};
   stats_ = SocketCanStats{};
   overflow_pending_ = false;
+  offset_valid_ = false;
   configured_ = true;
   const HalStatus s = OpenSocket();
   // A classic interface where FD is required is a wiring error, not a transient: give up.
@@ -174,12 +175,17 @@ void SocketCanBus::HandleErrorFrame(const canfd_frame& wire) {
   }
 }
 
-std::int64_t SocketCanBus::MonoMinusRealNs() const {
-  timespec mono{};
-  timespec real{};
-  api_->clock_gettime(CLOCK_MONOTONIC, &mono);
-  api_->clock_gettime(CLOCK_REALTIME, &real);
-  return ToNs(mono) - ToNs(real);
+std::int64_t SocketCanBus::MonoMinusRealNs() {
+  if (!offset_valid_ || ++receives_since_offset_ >= kOffsetRefreshReceives) {
+    timespec mono{};
+    timespec real{};
+    api_->clock_gettime(CLOCK_MONOTONIC, &mono);
+    api_->clock_gettime(CLOCK_REALTIME, &real);
+    mono_minus_real_ns_ = ToNs(mono) - ToNs(real);
+    receives_since_offset_ = 0;
+    offset_valid_ = true;
+  }
+  return mono_minus_real_ns_;
 }
 
 IoResult SocketCanBus::Send(std::span<const CanFrame> frames) {

@@ -26,6 +26,7 @@ inline constexpr std::size_t kSocketBatch = 32;
 // Bound on the recvmmsg calls one Receive makes (error-frame floods cannot keep it busy):
 // at most kMaxReceiveRounds * kSocketBatch frames are read per call.
 inline constexpr std::size_t kMaxReceiveRounds = 16;
+inline constexpr std::uint32_t kOffsetRefreshReceives = 64;
 
 // Receive filter: a frame passes when (frame id & mask) == (id & mask) and its format
 // (11/29-bit) matches `extended`. Remote requests do not pass.
@@ -73,8 +74,10 @@ struct SocketCanStats {
 //     (SO_RXQ_OVFL; the number lost is added to rx_overflow). {kBusOff, n} while bus-off.
 //   Both: {kUnavailable, 0} when the interface is down (ENETDOWN) or gone (ENODEV/ENXIO, the
 //     socket is then closed and reopened by a later call once the interface exists again).
-// Receive timestamps are the kernel's software receive time (SO_TIMESTAMPNS), converted to
-// CLOCK_MONOTONIC ns.
+// Receive timestamps are the kernel's software receive time (SO_TIMESTAMPNS, CLOCK_REALTIME),
+// converted to CLOCK_MONOTONIC ns with an offset read every kOffsetRefreshReceives receives that
+// got frames (two clock reads; NTP slewing, at most 500 ppm, moves the offset by <= 32 us
+// between refreshes at 1 kHz).
 class SocketCanBus final : public CanBus {
  public:
   explicit SocketCanBus(const SocketApi& api = SystemSocketApi()) : api_(&api) {}
@@ -112,8 +115,8 @@ class SocketCanBus final : public CanBus {
   void NoteReopenTick();
   HalStatus OnSocketError(int err);
   void HandleErrorFrame(const canfd_frame& wire);
-  // Monotonic minus realtime clock, ns (refreshed per Receive that got frames).
-  std::int64_t MonoMinusRealNs() const;
+  // Monotonic minus realtime clock, ns (re-read every kOffsetRefreshReceives receives).
+  std::int64_t MonoMinusRealNs();
 
   const SocketApi* api_;
   int fd_ = -1;
@@ -134,6 +137,9 @@ class SocketCanBus final : public CanBus {
   BusCounters counters_;
   SocketCanStats stats_;
   bool overflow_pending_ = false;
+  std::int64_t mono_minus_real_ns_ = 0;
+  std::uint32_t receives_since_offset_ = 0;
+  bool offset_valid_ = false;
 
   // Batch buffers (members: no large stack locals, no heap).
   std::array<canfd_frame, kSocketBatch> tx_wire_{};

@@ -74,6 +74,7 @@ bool EmulatedActuator::Handle(const hal::CanFrame& frame, hal::CanFrame* reply) 
     case drivers::MitFrameKind::kCommand:
       last_ = decoded.cmd;
       Step(decoded.cmd);
+      if (motor_on_ && decoded.cmd.kp_Nm_per_rad > 0.0) hold_error_rad_ = std::fabs(q_rad() - decoded.cmd.q_rad);
       break;
   }
   if (silenced_) return false;

@@ -46,6 +46,8 @@ class EmulatedActuator {
   std::uint64_t replies() const { return replies_; }
   std::uint64_t bad_frames() const { return bad_frames_; }
   const hal::JointCommand& last_command() const { return last_; }
+  // |q - q_d| after the last command with stiffness (kp > 0): how well the posture was held.
+  double hold_error_rad() const { return hold_error_rad_; }
   drivers::MitFrameKind last_kind() const { return last_kind_; }
 
  private:
@@ -66,6 +68,7 @@ class EmulatedActuator {
   std::uint64_t replies_ = 0;
   std::uint64_t bad_frames_ = 0;
   hal::JointCommand last_{};
+  double hold_error_rad_ = 0.0;
   drivers::MitFrameKind last_kind_ = drivers::MitFrameKind::kExitMotorMode;
 };
 

@@ -119,11 +119,12 @@ void Emulator::SendBurst(hal::BusId b) {
   stats_[b].malformed_unknown += unknown.size();
 }
 
-std::size_t Emulator::Service() {
+std::size_t Emulator::Service(std::uint32_t mask) {
   std::size_t received = 0;
   std::array<hal::CanFrame, 64> rx{};
   std::vector<hal::CanFrame> out;
   for (std::size_t b = 0; b < buses_.size(); ++b) {
+    if (((mask >> b) & 1u) == 0) continue;
     bool burst = false;
     for (int round = 0; round < 16; ++round) {
       const hal::IoResult r = buses_[b]->Receive(rx);

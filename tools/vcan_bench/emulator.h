@@ -53,9 +53,9 @@ class Emulator {
   bool Init(const app::RobotConfig& config, const std::vector<hal::CanBus*>& buses, double dt_s,
             double robot_mass_kg, const FaultPlan& plan, ErrorInjector* injector, std::string* error);
 
-  // Receives everything pending on every bus, answers it, fires due faults. Returns the number
-  // of frames received.
-  std::size_t Service();
+  // Receives everything pending on the buses in `mask` (bit b: bus b), answers it, fires due
+  // faults. Returns the number of frames received.
+  std::size_t Service(std::uint32_t mask = ~0u);
 
   std::int64_t cycle() const { return cycle_; }
   const std::vector<EmulatorBusStats>& bus_stats() const { return stats_; }

@@ -6,7 +6,8 @@
 #   fwroot=DIR   the checkout (binaries are run from there; /tmp is not usable)
 #   fwout=DIR    host folder mounted read-write at /mnt/out: the only way results get back
 #   fwvcan=LIST  buses to create, e.g. vcan0:72,vcan1:16 (name:MTU; 72 = CAN FD, 16 = classic)
-#   fwjob=FILE   shell script to run with /mnt/out as its output folder
+#   fwjob=FILE   shell script to run with /mnt/out as its output folder (FW_OUT)
+#   fwparams=FILE  handed to the job as FW_PARAMS
 # The job's exit status lands in /mnt/out/job.rc (the kernel's own exit status means nothing).
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 mount -t proc proc /proc
@@ -33,7 +34,7 @@ log=/mnt/out/guest.log
   done
 } >"$log" 2>&1
 cd "$fwroot" || halt -f
-FW_OUT=/mnt/out sh "$fwjob" >/mnt/out/job.log 2>&1
+FW_OUT=/mnt/out FW_PARAMS="$fwparams" sh "$fwjob" >/mnt/out/job.log 2>&1
 echo $? >/mnt/out/job.rc
 sync
 halt -f

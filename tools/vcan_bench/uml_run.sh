@@ -4,7 +4,8 @@
 #   uml_run.sh OUT_DIR VCAN_LIST JOB_SCRIPT [TIMEOUT_S]
 # OUT_DIR (created, emptied) receives the job's files, guest.log, job.log, console.log and
 # job.rc; VCAN_LIST is name:mtu[,name:mtu...]; JOB_SCRIPT runs inside with FW_OUT=/mnt/out and
-# the checkout as working directory. Exit status: the job's (from job.rc), 124 on timeout,
+# the checkout as working directory, and FW_PARAMS set to $VCAN_BENCH_PARAMS (a file the job
+# may source; it must live outside OUT). Exit status: the job's (from job.rc), 124 on timeout,
 # 125 when the kernel did not hand back a status.
 set -u
 out=$1; vcans=$2; job=$3; timeout_s=${4:-300}
@@ -19,7 +20,7 @@ rm -rf "$out" && mkdir -p "$out"
 # stdin from /dev/null and console 0 to our stdout, as in CI (DESIGN.md section 6).
 timeout "$timeout_s" "$kernel" mem=256M rootfstype=hostfs rootflags=/ ro \
   init="$root/tools/vcan_bench/guest_init.sh" con=null con0=null,fd:1 \
-  fwroot="$root" fwout="$out" fwvcan="$vcans" fwjob="$job" </dev/null >"$out/console.log" 2>&1
+  fwroot="$root" fwout="$out" fwvcan="$vcans" fwjob="$job" fwparams="${VCAN_BENCH_PARAMS:-}" </dev/null >"$out/console.log" 2>&1
 krc=$?
 if [[ $krc -eq 124 ]]; then
   echo "uml_run: the bench kernel timed out after ${timeout_s}s" >&2; exit 124

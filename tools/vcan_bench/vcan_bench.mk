@@ -1,0 +1,32 @@
+# vcan_bench.mk: the vcan bench: the actuator/sensor emulator and the checker (host tools), the
+# user-mode Linux boot, and `make vcan-bench`, which also runs inside `make test` (host only).
+VCAN_EMULATOR_BIN := $(HOST_BUILD)/bin/vcan-emulator
+VCAN_CHECK_BIN := $(HOST_BUILD)/bin/vcan-bench-check
+VCAN_BENCH_LIB_OBJS := $(call obj_of,tools/vcan_bench/emulated_devices.cc tools/vcan_bench/emulator.cc)
+LIB_VCAN_BENCH := $(BUILD)/lib/libvcan_bench.a
+$(LIB_VCAN_BENCH): $(VCAN_BENCH_LIB_OBJS)
+
+ifeq ($(IS_HOST),1)
+$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)
+$(VCAN_CHECK_BIN): $(BUILD)/obj/tools/vcan_bench/bench_check.o $(LIB_FW_APP) $(STACK_LIBS)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_FW_APP) $(STACK_LIBS)
+PROGRAMS += $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN)
+
+# Everything the bench runs inside the bench kernel.
+VCAN_BENCH_DEPS := $(FW_ROBOT_BIN) $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN) \
+  $(BUILD)/bin/test_hal_conformance $(BUILD)/bin/test_hal_socketcan
+TEST_SCRIPT_DEPS += $(VCAN_BENCH_DEPS)
+SCRIPT_TESTS += tools/vcan_bench/vcan_bench.sh
+endif
+
+.PHONY: vcan-bench
+ifeq ($(IS_HOST),1)
+vcan-bench: $(SETUP_STAMP) $(VCAN_BENCH_DEPS)
+	$(Q)tools/vcan_bench/vcan_bench.sh
+else
+vcan-bench:
+	$(Q)echo 'vcan-bench: runs on the host only (make vcan-bench without CROSS=)' >&2; exit 2
+endif

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# vcan_bench.sh: `make vcan-bench`: fw-robot against emulated actuators on virtual CAN inside the
+# user-mode Linux kernel, with fault injection and an independent candump cross-check.
+#
+# Boots the bench kernel (uml_run.sh) with one vcan bus per bus of the robot configuration
+# (firmware/app/config/atlas_v5.conf with canN -> vcanN) plus three for the SocketCAN suites,
+# runs bench_job.sh there, then judges the results on the host with vcan-bench-check. Prints
+# one line per check and per bus, then
+#   vcan-bench: cycles=N tx=N rx=N lost=N stale_events=N damping_after_fault_cycles=N result=PASS|FAIL
+# and, for `make test`, "N passed, M failed". Exit status 0 on PASS.
+# Environment: BUILD (default build/host), VCAN_BENCH_CYCLES (default 1700; the fault cycles
+# scale with it).
+set -u
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$root"
+build=${BUILD:-build/host}
+bin=$root/$build/bin
+out=$root/$build/vcan_bench
+cycles=${VCAN_BENCH_CYCLES:-1700}
+malformed_at=$((cycles * 13 / 17))      # 1300 of 1700: after the 1 s ramp of the hold posture
+silence_at=$((cycles * 15 / 17))        # 1500
+bus_off_at=$((cycles * 16 / 17))        # 1600
+restart_after=$((cycles / 34))          # 50
+silence_joint=l_arm_elx
+malformed_bus=left_leg
+bus_off_bus=right_arm
+
+for b in fw-robot vcan-emulator vcan-bench-check test_hal_conformance test_hal_socketcan; do
+  if [[ ! -x $bin/$b ]]; then echo "vcan-bench: $bin/$b missing (run make first)" >&2; exit 2; fi
+done
+stage=$root/$build/vcan_bench_stage
+rm -rf "$stage" && mkdir -p "$stage"
+conf=$stage/bench.conf
+# The robot's configuration with the bench's interfaces, and a reply deadline for a slow kernel:
+# the user-mode kernel needs a few ms per cycle (several processes on one virtual CPU), so
+# the free-running loop waits up to 100 ms for replies instead of the robot's 2 ms.
+sed -E -e 's/\bif=can([0-9]+)/if=vcan\1/' -e 's/\breply_deadline_us=[0-9]+/reply_deadline_us=100000/' \
+  firmware/app/config/atlas_v5.conf >"$conf"
+vcans=$(awk '$1 == "bus" { fd = 0; for (i = 3; i <= NF; ++i) { if ($i ~ /^if=/) n = substr($i, 4); if ($i == "fd=yes") fd = 1 }
+               printf "%s%s:%d", sep, n, fd ? 72 : 16; sep = "," }' "$conf")
+vcans="$vcans,vcanfd:72,vcancl:16,vcanlink:72"
+candump_if=$(awk '$1 == "bus" { for (i = 3; i <= NF; ++i) if ($i ~ /^if=/) { print substr($i, 4); exit } }' "$conf")
+
+job_params() {
+  cat <<PARAMS
+BIN=$bin
+CONF=$conf
+CYCLES=$cycles
+SILENCE=$silence_joint@$silence_at
+MALFORMED=$malformed_bus@$malformed_at
+BUS_OFF=$bus_off_bus@$bus_off_at
+RESTART_AFTER=$restart_after
+FAULT_FREE=$((silence_at + 1))
+CANDUMP_IF=$candump_if
+CONF_FD_IF=vcanfd
+CONF_CLASSIC_IF=vcancl
+LINK_IF=vcanlink
+FW_ROBOT_FLAGS="${VCAN_BENCH_FW_FLAGS:-}"
+PARAMS
+}
+t0=$(date +%s.%N)
+job_params >"$stage/params.sh"
+VCAN_BENCH_PARAMS=$stage/params.sh tools/vcan_bench/uml_run.sh "$out" "$vcans" tools/vcan_bench/bench_job.sh 600
+urc=$?
+t1=$(date +%s.%N)
+pass=0; fail=0
+note() { if [[ $1 == ok ]]; then pass=$((pass + 1)); else fail=$((fail + 1)); fi; printf 'check: %-34s %s  %s\n' "$2" "$([[ $1 == ok ]] && echo 'ok  ' || echo FAIL)" "$3"; }
+if [[ $urc -ne 0 ]]; then
+  note fail "bench kernel ran the job" "uml_run exit $urc (see $out/console.log, $out/guest.log)"
+  echo "vcan-bench: cycles=0 tx=0 rx=0 lost=0 stale_events=0 damping_after_fault_cycles=0 result=FAIL"
+  echo "$pass passed, $((fail)) failed"
+  exit 1
+fi
+gsummary() { grep -E '^\[  (PASSED|FAILED|SKIPPED) \]' "$1" | tr '\n' ' '; }
+for suite in conformance socketcan; do
+  rc=$(cat "$out/$suite.rc" 2>/dev/null || echo 99)
+  what="SocketCAN $suite suite on vcan"
+  if [[ $rc -eq 0 ]] && ! grep -q SKIPPED.*Vcan "$out/$suite.log"; then note ok "$what" "$(gsummary "$out/$suite.log")"
+  else note fail "$what" "exit $rc: $(gsummary "$out/$suite.log") (see $out/$suite.log)"; fi
+done
+if [[ $(cat "$out/fw-robot.rc" 2>/dev/null) == 0 ]]; then note ok "fw-robot exit status" "0"
+else note fail "fw-robot exit status" "$(cat "$out/fw-robot.rc" 2>/dev/null) (see $out/fw-robot.log)"; fi
+"$bin/vcan-bench-check" --config "$conf" --fw "$out/fw-robot.txt" --emu "$out/emulator.txt" \
+  --candump "$out/candump.log" --candump-bus 0 --cycles "$cycles" --silence "$silence_joint@$silence_at" \
+  --malformed "$malformed_bus@$malformed_at" --bus-off "$bus_off_bus@$bus_off_at" \
+  --restart-after "$restart_after" >"$out/check.txt"
+crc=$?
+grep -v '^vcan-bench: cycles=' "$out/check.txt"
+pass=$((pass + $(grep -c '^check: .* ok  ' "$out/check.txt")))
+fail=$((fail + $(grep -c '^check: .* FAIL ' "$out/check.txt")))
+[[ $crc -le 1 ]] || fail=$((fail + 1))
+if [[ -s $out/fw-robot-rt.log ]]; then grep '^rt: ' "$out/fw-robot-rt.log" | sed 's/^/vcan-bench: (bench kernel) /'; fi
+read -r s e <"$out/fw-robot.time" 2>/dev/null || { s=0; e=0; }
+awk -v s="$s" -v e="$e" -v c="$cycles" -v a="$t0" -v b="$t1" 'BEGIN {
+  printf "vcan-bench: timing fw-robot %d free-run cycles in %.2f s (%.0f us/cycle), bench kernel total %.1f s\n", c, e - s, (e - s) / c * 1e6, b - a }'
+final=$(grep '^vcan-bench: cycles=' "$out/check.txt")
+if [[ $fail -gt 0 ]]; then final=${final/result=PASS/result=FAIL}; fi
+echo "${final:-vcan-bench: cycles=0 tx=0 rx=0 lost=0 stale_events=0 damping_after_fault_cycles=0 result=FAIL}"
+echo "$pass passed, $fail failed"
+[[ $fail -eq 0 ]]
