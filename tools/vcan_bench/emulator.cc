@@ -64,6 +64,16 @@ bool Emulator::Init(const app::RobotConfig& config, const std::vector<hal::CanBu
   return true;
 }
 
+bool Emulator::SetSilenced(const std::string& joint, bool silenced) {
+  for (auto& a : actuators_) {
+    if (joint == a.wiring().name) {
+      a.set_silenced(silenced);
+      return true;
+    }
+  }
+  return false;
+}
+
 void Emulator::OnCycle() {
   if (silenced_ >= 0 && cycle_ == static_cast<std::int64_t>(plan_.silence_at)) actuators_[silenced_].set_silenced(true);
   if (plan_.bus_off_bus > 0) {

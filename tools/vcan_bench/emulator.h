@@ -57,6 +57,9 @@ class Emulator {
   // faults. Returns the number of frames received.
   std::size_t Service(std::uint32_t mask = ~0u);
 
+  // Silences (or revives) the actuator of a joint at once; false for an unknown joint.
+  bool SetSilenced(const std::string& joint, bool silenced);
+
   std::int64_t cycle() const { return cycle_; }
   const std::vector<EmulatorBusStats>& bus_stats() const { return stats_; }
   const std::vector<EmulatedActuator>& actuators() const { return actuators_; }

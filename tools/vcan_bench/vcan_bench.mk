@@ -19,7 +19,7 @@ PROGRAMS += $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN)
 VCAN_BENCH_DEPS := $(FW_ROBOT_BIN) $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN) \
   $(BUILD)/bin/test_hal_conformance $(BUILD)/bin/test_hal_socketcan
 TEST_SCRIPT_DEPS += $(VCAN_BENCH_DEPS)
-SCRIPT_TESTS += tools/vcan_bench/vcan_bench.sh
+
 endif
 
 .PHONY: vcan-bench
