@@ -31,10 +31,8 @@ void WriteRunReport(std::FILE* out, const RobotConfig& config, const RobotRuntim
     std::fprintf(out, "\n");
   }
   const RuntimeStats& st = runtime.stats();
-  std::uint64_t overflow_and_refused = 0;
   for (std::size_t b = 0; b < runtime.num_buses(); ++b) {
     const hal::BusCounters c = runtime.bus_counters(b);
-    overflow_and_refused += c.rx_overflow + c.tx_refused;
     std::fprintf(out,
                  "fw-robot: bus=%zu label=%s if=%s fd=%d tx=%llu rx=%llu rx_overflow=%llu tx_refused=%llu "
                  "error_frames=%llu bus_off_events=%llu state=%s first_bus_off_cycle=%llu",
@@ -73,11 +71,11 @@ void WriteRunReport(std::FILE* out, const RobotConfig& config, const RobotRuntim
                                     : 0;
   std::fprintf(out,
                "fw-robot: run cycles=%llu started=%d start_cycle=%llu state=%s missed_replies=%llu "
-               "lost_fault_free=%llu reply_timeouts=%llu stale_events=%llu trip=%s trip_index=%d trip_name=%s "
+               "missed_replies_fault_free=%llu reply_timeouts=%llu stale_events=%llu trip=%s trip_index=%d trip_name=%s "
                "trip_cycle=%llu fault_onset_cycle=%llu first_damping_cycle=%llu damping_after_fault_cycles=%llu "
                "damping_cycles=%llu controller_errors=%llu stale_limit=%u\n",
                U(st.cycles), st.started ? 1 : 0, U(st.start_cycle), StartupStateName(runtime.startup_state()),
-               U(st.missed_replies), U(st.missed_replies_fault_free + overflow_and_refused), U(st.reply_timeouts),
+               U(st.missed_replies), U(st.missed_replies_fault_free), U(st.reply_timeouts),
                U(runtime.safety().stale_events()), TripReasonName(trip.reason), trip.index, trip_name, U(trip.cycle),
                U(st.trip_onset_cycle), U(st.first_damping_cycle), U(latency), U(st.damping_cycles),
                U(st.controller_errors), static_cast<unsigned>(config.loop.stale_limit_cycles));

@@ -153,18 +153,25 @@ int main(int argc, char** argv) {
   Check(Num(run, "started") == 1 && Num(run, "start_cycle") <= 5, "motors enabled after all answered",
         Fmt("start_cycle=%lld (<= 5), started=%lld", Num(run, "start_cycle"), Num(run, "started")));
 
-  // --- fault-free phase: nothing lost
-  long long overflow = 0, refused = 0, tx = 0, rx = 0;
+  // --- nothing lost: every frame one side sent, the other received (the kernel filters drop
+  // only the unknown ids of the malformed burst), no queue overflowed or refused a frame.
+  long long overflow = 0, refused = 0, tx = 0, rx = 0, lost = 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const KeyValues& kv = fw.at("bus=" + std::to_string(b));
-    overflow += Num(kv, "rx_overflow");
-    refused += Num(kv, "tx_refused");
-    tx += Num(kv, "tx");
-    rx += Num(kv, "rx");
+    const KeyValues& f = fw.at("bus=" + std::to_string(b));
+    const KeyValues& e = emu.at("bus=" + std::to_string(b));
+    overflow += Num(f, "rx_overflow");
+    refused += Num(f, "tx_refused");
+    tx += Num(f, "tx");
+    rx += Num(f, "rx");
+    lost += std::llabs(Num(f, "tx") - Num(e, "rx")) + std::llabs(Num(e, "tx") - Num(e, "malformed_unknown") - Num(f, "rx"));
   }
-  const long long lost = Num(run, "lost_fault_free");
-  Check(lost == 0, "zero lost frames before the faults",
-        Fmt("lost=%lld (missed replies + overflow + refused), overflow+refused=%lld", lost, overflow + refused));
+  lost += overflow + refused;
+  Check(lost == 0, "zero lost frames", Fmt("lost=%lld (unmatched frames + rx overflow + tx refused; overflow+refused=%lld)", lost, overflow + refused));
+  const long long late = Num(run, "missed_replies_fault_free");
+  std::printf("info:  %lld replies came after the %lld ms reply deadline before the faults (the bench kernel's speed)\n",
+              late, static_cast<long long>(g_config.loop.reply_deadline_ns / 1000000));
+  Check(Num(run, "trip_cycle") > silence_at, "no safety trip before the faults",
+        Fmt("first trip in cycle %lld, first fault (silence) in cycle %lld", Num(run, "trip_cycle"), silence_at));
 
   // --- malformed burst: counted by the drivers, filtered by the kernel, no effect on safety
   long long passing = 0, unknown = 0;

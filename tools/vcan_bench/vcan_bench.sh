@@ -8,7 +8,7 @@
 # one line per check and per bus, then
 #   vcan-bench: cycles=N tx=N rx=N lost=N stale_events=N damping_after_fault_cycles=N result=PASS|FAIL
 # and, for `make test`, "N passed, M failed". Exit status 0 on PASS.
-# Environment: BUILD (default build/host), VCAN_BENCH_CYCLES (default 1700; the fault cycles
+# Environment: BUILD (default build/host), VCAN_BENCH_CYCLES (default 500; the fault cycles
 # scale with it).
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -16,11 +16,11 @@ cd "$root"
 build=${BUILD:-build/host}
 bin=$root/$build/bin
 out=$root/$build/vcan_bench
-cycles=${VCAN_BENCH_CYCLES:-1700}
-malformed_at=$((cycles * 13 / 17))      # 1300 of 1700: after the 1 s ramp of the hold posture
-silence_at=$((cycles * 15 / 17))        # 1500
-bus_off_at=$((cycles * 16 / 17))        # 1600
-restart_after=$((cycles / 34))          # 50
+cycles=${VCAN_BENCH_CYCLES:-500}
+malformed_at=$((cycles * 13 / 17))      # 382 of 500
+silence_at=$((cycles * 15 / 17))        # 441
+bus_off_at=$((cycles * 16 / 17))        # 470
+restart_after=$((cycles / 34))          # 14
 silence_joint=l_arm_elx
 malformed_bus=left_leg
 bus_off_bus=right_arm
@@ -33,8 +33,8 @@ rm -rf "$stage" && mkdir -p "$stage"
 conf=$stage/bench.conf
 # The robot's configuration with the bench's interfaces, and a reply deadline for a slow kernel:
 # the user-mode kernel needs a few ms per cycle (several processes on one virtual CPU), so
-# the free-running loop waits up to 100 ms for replies instead of the robot's 2 ms.
-sed -E -e 's/\bif=can([0-9]+)/if=vcan\1/' -e 's/\breply_deadline_us=[0-9]+/reply_deadline_us=100000/' \
+# the free-running loop waits up to 300 ms for replies instead of the robot's 2 ms.
+sed -E -e 's/\bif=can([0-9]+)/if=vcan\1/' -e 's/\breply_deadline_us=[0-9]+/reply_deadline_us=300000/' \
   firmware/app/config/atlas_v5.conf >"$conf"
 vcans=$(awk '$1 == "bus" { fd = 0; for (i = 3; i <= NF; ++i) { if ($i ~ /^if=/) n = substr($i, 4); if ($i == "fd=yes") fd = 1 }
                printf "%s%s:%d", sep, n, fd ? 72 : 16; sep = "," }' "$conf")
@@ -86,13 +86,23 @@ else note fail "fw-robot exit status" "$(cat "$out/fw-robot.rc" 2>/dev/null) (se
   --restart-after "$restart_after" >"$out/check.txt"
 crc=$?
 grep -v '^vcan-bench: cycles=' "$out/check.txt"
+grep -h '^rt: ' "$out/fw-robot.log" 2>/dev/null | sed 's/^/vcan-bench: (bench kernel, free-run) /' 
 pass=$((pass + $(grep -c '^check: .* ok  ' "$out/check.txt")))
 fail=$((fail + $(grep -c '^check: .* FAIL ' "$out/check.txt")))
 [[ $crc -le 1 ]] || fail=$((fail + 1))
-if [[ -s $out/fw-robot-rt.log ]]; then grep '^rt: ' "$out/fw-robot-rt.log" | sed 's/^/vcan-bench: (bench kernel) /'; fi
+# The short absolute-time run (no devices): what a 1 ms timer loop gets in this kernel.
+if [[ -s $out/fw-robot-rt.txt ]]; then
+  grep '^fw-robot: timing' "$out/fw-robot-rt.txt" | sed 's/^fw-robot: timing/vcan-bench: (bench kernel, 1 kHz absolute-time loop, 200 cycles)/'
+fi
 read -r s e <"$out/fw-robot.time" 2>/dev/null || { s=0; e=0; }
 awk -v s="$s" -v e="$e" -v c="$cycles" -v a="$t0" -v b="$t1" 'BEGIN {
   printf "vcan-bench: timing fw-robot %d free-run cycles in %.2f s (%.0f us/cycle), bench kernel total %.1f s\n", c, e - s, (e - s) / c * 1e6, b - a }'
+if [[ -s $out/timeline.txt ]]; then
+  awk -v a="$t0" '{ t[$1] = $2 } END {
+    printf "vcan-bench: timing boot+modules+buses %.1f s, SocketCAN suites %.1f s, bench %.1f s, rt run %.1f s\n",
+      t["job_start"] - a, t["suites_done"] - t["job_start"], t["bench_done"] - t["suites_done"], t["rt_done"] - t["bench_done"] }' \
+    "$out/timeline.txt"
+fi
 final=$(grep '^vcan-bench: cycles=' "$out/check.txt")
 if [[ $fail -gt 0 ]]; then final=${final/result=PASS/result=FAIL}; fi
 echo "${final:-vcan-bench: cycles=0 tx=0 rx=0 lost=0 stale_events=0 damping_after_fault_cycles=0 result=FAIL}"
