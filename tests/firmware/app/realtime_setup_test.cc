@@ -64,6 +64,12 @@ TEST(RealtimeSetup, AStackPrefaultBeyondTheLimitIsRefusedNotAttempted) {
   rlimit two_mib = saved;
   two_mib.rlim_cur = 2u << 20;  // lower the soft limit for this test (always allowed)
   ASSERT_EQ(setrlimit(RLIMIT_STACK, &two_mib), 0);
+  rlimit now{};
+  getrlimit(RLIMIT_STACK, &now);
+  if (now.rlim_cur != two_mib.rlim_cur) {
+    setrlimit(RLIMIT_STACK, &saved);
+    GTEST_SKIP() << "RLIMIT_STACK cannot be lowered here (qemu-user keeps the host's stack limit)";
+  }
   RtConfig c;
   c.lock_memory = false;
   c.priority = 0;
