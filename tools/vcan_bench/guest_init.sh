@@ -27,11 +27,14 @@ log=/mnt/out/guest.log
     insmod "$mods/$m" || echo "guest: insmod $m failed"
   done
   ip link set lo up
+  # One `ip` process for every bus (process start-up is slow in this kernel).
+  batch=/tmp/vcan.batch
+  : >"$batch"
   for spec in $(echo "$fwvcan" | tr ',' ' '); do
-    name=${spec%%:*}; mtu=${spec#*:}
-    ip link add dev "$name" type vcan && ip link set "$name" mtu "$mtu" && ip link set "$name" up \
-      && echo "guest: $name up (mtu $mtu)" || echo "guest: cannot create $name"
+    echo "link add dev ${spec%%:*} mtu ${spec#*:} type vcan" >>"$batch"
+    echo "link set ${spec%%:*} up" >>"$batch"
   done
+  ip -batch "$batch" && echo "guest: vcan buses up: $fwvcan" || echo "guest: cannot create the vcan buses"
 } >"$log" 2>&1
 cd "$fwroot" || halt -f
 FW_OUT=/mnt/out FW_PARAMS="$fwparams" sh "$fwjob" >/mnt/out/job.log 2>&1
