@@ -10,9 +10,9 @@ stamp job_start
 
 # 1. The bus conformance suite and the link tests against the real kernel's SocketCAN.
 FW_CONFORMANCE_VCAN=$CONF_FD_IF FW_CONFORMANCE_VCAN_CLASSIC=$CONF_CLASSIC_IF \
-  "$BIN/test_hal_conformance" --gtest_brief=1 >"$out/conformance.log" 2>&1
+  "$BIN/test_hal_conformance" >"$out/conformance.log" 2>&1
 echo $? >"$out/conformance.rc"
-FW_VCAN_LINK_TESTS=$LINK_IF "$BIN/test_hal_socketcan" --gtest_brief=1 >"$out/socketcan.log" 2>&1
+FW_VCAN_LINK_TESTS=$LINK_IF "$BIN/test_hal_socketcan" >"$out/socketcan.log" 2>&1
 echo $? >"$out/socketcan.rc"
 
 stamp suites_done

@@ -71,12 +71,16 @@ if [[ $urc -ne 0 ]]; then
   echo "$pass passed, $((fail)) failed"
   exit 1
 fi
-gsummary() { grep -E '^\[  (PASSED|FAILED|SKIPPED) \]' "$1" | tr '\n' ' '; }
+# The suites must have run their real-kernel cases (named ...Vcan...), none skipped.
 for suite in conformance socketcan; do
+  log=$out/$suite.log
   rc=$(cat "$out/$suite.rc" 2>/dev/null || echo 99)
+  ran=$(grep -cE '^\[       OK \] .*Vcan' "$log" 2>/dev/null); ran=${ran:-0}
+  skipped=$(grep -cE '^\[  SKIPPED \] .*Vcan' "$log" 2>/dev/null); skipped=${skipped:-0}
+  summary=$(grep -E '^\[  (PASSED|FAILED) +\]' "$log" | head -2 | tr -s ' ' | tr '\n' ' ')
   what="SocketCAN $suite suite on vcan"
-  if [[ $rc -eq 0 ]] && ! grep -q SKIPPED.*Vcan "$out/$suite.log"; then note ok "$what" "$(gsummary "$out/$suite.log")"
-  else note fail "$what" "exit $rc: $(gsummary "$out/$suite.log") (see $out/$suite.log)"; fi
+  if [[ $rc -eq 0 && $ran -gt 0 && $skipped -eq 0 ]]; then note ok "$what" "$ran real-kernel cases passed; ${summary}"
+  else note fail "$what" "exit $rc, $ran real-kernel cases passed, $skipped skipped (see $log)"; fi
 done
 if [[ $(cat "$out/fw-robot.rc" 2>/dev/null) == 0 ]]; then note ok "fw-robot exit status" "0"
 else note fail "fw-robot exit status" "$(cat "$out/fw-robot.rc" 2>/dev/null) (see $out/fw-robot.log)"; fi
