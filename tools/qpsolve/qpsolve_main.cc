@@ -7,6 +7,12 @@
 // --repeat runs (default 21). Semi-definite G: when G is not positive definite the solve is
 // repeated with proximal regularisation rho (--reg, default 1e-7 * max(1, max |G_jj|)).
 // Exit status: 0 when the status is ok, 1 for another solver status, 2 for bad usage or files.
+
+// The tool's capacity (256 variables) makes single matrices larger than Eigen's 128 KiB guard for
+// fixed-size objects; they live in static storage here, never on the stack, so the guard is off
+// in this translation unit only.
+#define EIGEN_STACK_ALLOCATION_LIMIT 0
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
