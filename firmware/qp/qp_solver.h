@@ -24,6 +24,7 @@
 #include "firmware/core/status.h"
 #include "firmware/core/types.h"
 #include "firmware/qp/detail/cholesky.h"
+#include "firmware/qp/detail/kernels.h"
 #include "firmware/qp/detail/qr_update.h"
 #include "firmware/qp/qp_options.h"
 #include "firmware/qp/qp_problem.h"
@@ -55,8 +56,10 @@ class Solver {
     R_eq_.setZero();
     G_key_.setZero();
     CE_key_.setZero();
+    final_rows_.setZero();
     for (Vec<NV>* v : {&x_, &u_, &d_, &z_, &r_, &w_, &y1_, &c_, &g_mod_, &x_prox_}) v->setZero();
     inv_norm_.setZero();
+    res_.setZero();
     Reset();
   }
 
@@ -81,10 +84,14 @@ class Solver {
     last_n_ = 0;
     last_x_.setZero();
     cache_valid_ = false;
+    final_valid_ = false;
   }
 
   // Replaces the remembered active set used by the next Solve with Options::warm_start.
-  void SetWarmStart(const ActiveSet<NV>& active) { warm_ = active; }
+  void SetWarmStart(const ActiveSet<NV>& active) {
+    warm_ = active;
+    final_valid_ = false;
+  }
   const ActiveSet<NV>& warm_start_set() const { return warm_; }
 
  private:
@@ -147,16 +154,29 @@ class Solver {
       if (norm == 0.0 && p.ci[i] < 0.0) return Status::kInfeasible;
     }
 
+    const bool had_cache = cache_valid_;
     status = Factorize(p, o, rho);
-    if (status != Status::kOk) return status;
-    q_ = q_eq_;
-    for (int k = 0; k < q_eq_; ++k) act_[k] = act_eq_[k];
-    J_.topLeftCorner(n_, n_) = J_eq_.topLeftCorner(n_, n_);
-    R_.topLeftCorner(n_, n_) = R_eq_.topLeftCorner(n_, n_);
-    std::fill(ineq_active_.begin(), ineq_active_.end(), std::uint8_t{0});
-    std::fill(lower_active_.begin(), lower_active_.end(), std::uint8_t{0});
-    std::fill(upper_active_.begin(), upper_active_.end(), std::uint8_t{0});
-    if (o.warm_start) InstallWarmStart(p);
+    if (status != Status::kOk) {
+      final_valid_ = false;
+      return status;
+    }
+    // Hot start: G, CE, rho and the rows of the remembered active set are bitwise those of the
+    // last optimal solve, so its final factors J, R are still exact for that active set.
+    const bool hot = o.warm_start && o.reuse_factorization && had_cache && cache_valid_ && final_valid_ &&
+                     FinalRowsUnchanged(p);
+    final_valid_ = false;
+    if (hot) {
+      q_ = q_final_;
+    } else {
+      q_ = q_eq_;
+      for (int k = 0; k < q_eq_; ++k) act_[k] = act_eq_[k];
+      J_.topLeftCorner(n_, n_) = J_eq_.topLeftCorner(n_, n_);
+      R_.topLeftCorner(n_, n_) = R_eq_.topLeftCorner(n_, n_);
+      std::fill(ineq_active_.begin(), ineq_active_.end(), std::uint8_t{0});
+      std::fill(lower_active_.begin(), lower_active_.end(), std::uint8_t{0});
+      std::fill(upper_active_.begin(), upper_active_.end(), std::uint8_t{0});
+      if (o.warm_start) InstallWarmStart(p);
+    }
 
     const bool proximal = rho > 0.0;
     if (proximal) {
@@ -196,14 +216,15 @@ class Solver {
       return Status::kOk;
     }
     cache_valid_ = false;
-    if (!detail::CholeskyLower(p.G, rho, n_, &R_)) return Status::kNotPositiveDefinite;
+    final_valid_ = false;
+    if (!detail::CholeskyLower(p.G, rho, n_, &R_, &w_)) return Status::kNotPositiveDefinite;
     detail::InverseTranspose(R_, n_, &J_eq_);
     int q = 0;
     for (int i = 0; i < me_; ++i) {
       eq_dependent_[i] = 1;
       if (q >= n_) continue;
       TransformRow(J_eq_, p.CE.row(i), q);
-      if (detail::AddColumn(&J_eq_, &R_eq_, n_, q, d_, kDependenceTolerance, &w_)) {
+      if (detail::AddColumn(&J_eq_, &R_eq_, n_, q, d_, kDependenceTolerance, &w_, &y1_)) {
         act_[q] = ActiveConstraint{Kind::kEquality, static_cast<std::int16_t>(i)};
         eq_dependent_[i] = 0;
         ++q;
@@ -235,6 +256,25 @@ class Solver {
     return true;
   }
 
+  // True when every active constraint of the last optimal solve still exists with the same
+  // row (bounds: still finite; inequality rows bitwise equal to the copies kept in Succeed).
+  bool FinalRowsUnchanged(const ProblemType& p) const {
+    if (final_n_ != n_ || final_mi_ != mi_ || q_final_ < q_eq_) return false;
+    int row = 0;
+    for (int k = q_eq_; k < q_final_; ++k) {
+      const ActiveConstraint& c = act_[k];
+      if (!Exists(p, c)) return false;
+      if (c.kind == Kind::kInequality) {
+        if (std::memcmp(&final_rows_(row, 0), &p.CI(c.index, 0), sizeof(double) * static_cast<std::size_t>(n_)) !=
+            0) {
+          return false;
+        }
+        ++row;
+      }
+    }
+    return true;
+  }
+
   // Adds the remembered active set (those of its constraints that still exist and are
   // independent) to the factors, without moving x.
   void InstallWarmStart(const ProblemType& p) {
@@ -242,7 +282,7 @@ class Solver {
       if (q_ >= n_) break;
       if (!Exists(p, c) || IsActive(c)) continue;
       Transform(p, c);
-      if (detail::AddColumn(&J_, &R_, n_, q_, d_, kDependenceTolerance, &w_)) {
+      if (detail::AddColumn(&J_, &R_, n_, q_, d_, kDependenceTolerance, &w_, &y1_)) {
         act_[q_++] = c;
         SetActive(c, 1);
       }
@@ -298,9 +338,8 @@ class Solver {
         const bool dependent =
             !(std::sqrt(d2_sq) > kDependenceTolerance * std::sqrt(d_sq));
         if (!dependent) {
-          auto z = z_.head(n_);
-          z.setZero();
-          for (int k = q_; k < n_; ++k) z += d_[k] * J_.col(k).head(n_);
+          z_.head(n_).setZero();
+          detail::AxpyColumns(J_.data() + static_cast<long>(q_) * NV, NV, n_ - q_, d_.data() + q_, z_.data(), n_);
         }
         BackSubstitute();
         double t1 = kInf;
@@ -325,7 +364,7 @@ class Solver {
         u_p += t;
         if (!dependent && t2 <= t1) {
           // Same dependence decision as above (tolerance 0 here only rejects an exact zero).
-          if (!detail::AddColumn(&J_, &R_, n_, q_, d_, 0.0, &w_)) return Status::kNumericalFailure;
+          if (!detail::AddColumn(&J_, &R_, n_, q_, d_, 0.0, &w_, &y1_)) return Status::kNumericalFailure;
           act_[q_] = c;
           u_[q_] = u_p;
           ++q_;
@@ -343,13 +382,14 @@ class Solver {
 
   // Most violated inactive constraint (largest distance past its boundary); false if none is
   // violated by more than the tolerance.
-  bool SelectViolated(const ProblemType& p, const Options& o, ActiveConstraint* c, double* s) const {
+  bool SelectViolated(const ProblemType& p, const Options& o, ActiveConstraint* c, double* s) {
     const double tol = o.feasibility_tolerance * (1.0 + x_.head(n_).cwiseAbs().maxCoeff());
     double best = tol;
     bool found = false;
+    if (mi_ > 0) detail::DotColumns(p.CI.data(), NV, mi_, x_.data(), n_, res_.data());
     for (int i = 0; i < mi_; ++i) {
       if (ineq_active_[i]) continue;
-      const double res = p.CI.row(i).head(n_).dot(x_.head(n_)) + p.ci[i];
+      const double res = res_[i] + p.ci[i];
       const double viol = -res * inv_norm_[i];
       if (viol > best) {
         best = viol;
@@ -437,8 +477,7 @@ class Solver {
   // d = J' row' (all n entries; the first `skip` are not needed but computed anyway when 0).
   template <typename RowExpr>
   void TransformRow(const Mat<NV, NV>& J, const RowExpr& row, int /*skip*/) {
-    const auto nrow = row.head(n_).transpose();
-    for (int k = 0; k < n_; ++k) d_[k] = J.col(k).head(n_).dot(nrow);
+    detail::DotColumns(J.data(), NV, n_, row.data(), n_, d_.data());
   }
 
   // ---- factor algebra ----------------------------------------------------------------------
@@ -458,11 +497,11 @@ class Solver {
       const double acc = i > 0 ? R_.col(i).head(i).dot(y1_.head(i)) : 0.0;
       y1_[i] = (-Offset(p, act_[i]) - acc) / R_(i, i);
     }
-    for (int k = 0; k < n_; ++k) c_[k] = J_.col(k).head(n_).dot(g_mod_.head(n_));
-    auto x = x_.head(n_);
-    x.setZero();
-    for (int k = 0; k < q_; ++k) x += y1_[k] * J_.col(k).head(n_);
-    for (int k = q_; k < n_; ++k) x -= c_[k] * J_.col(k).head(n_);
+    detail::DotColumns(J_.data(), NV, n_, g_mod_.data(), n_, c_.data());
+    w_.head(q_) = y1_.head(q_);
+    w_.segment(q_, n_ - q_) = -c_.segment(q_, n_ - q_);
+    x_.head(n_).setZero();
+    detail::AxpyColumns(J_.data(), NV, n_, w_.data(), x_.data(), n_);
     d_.head(q_) = y1_.head(q_) + c_.head(q_);
     BackSubstitute();
     u_.head(q_) = r_.head(q_);
@@ -501,6 +540,15 @@ class Solver {
     }
     result->objective = EvalObjective(p, result->x);
     warm_ = result->active;
+    // Keep the active inequality rows so that a hot start can verify them bitwise.
+    int row = 0;
+    for (int k = q_eq_; k < q_; ++k) {
+      if (act_[k].kind == Kind::kInequality) final_rows_.row(row++).head(n_) = p.CI.row(act_[k].index).head(n_);
+    }
+    q_final_ = q_;
+    final_n_ = n_;
+    final_mi_ = mi_;
+    final_valid_ = true;
     last_x_ = result->x;
     last_n_ = n_;
     have_last_x_ = true;
@@ -550,6 +598,7 @@ class Solver {
 
   Vec<NV> x_, u_, d_, z_, r_, w_, y1_, c_, g_mod_, x_prox_;
   Vec<StorageRows(NI)> inv_norm_;
+  Vec<StorageRows(NI)> res_;  // CI x (row residuals without offsets)
   std::array<ActiveConstraint, NV> act_{};
   std::array<ActiveConstraint, NV> act_eq_{};
   std::array<std::uint8_t, StorageRows(NE)> eq_dependent_{};
@@ -558,6 +607,9 @@ class Solver {
   std::array<std::uint8_t, NV> upper_active_{};
 
   ActiveSet<NV> warm_;
+  RowMat<NV, NV> final_rows_;  // active CI rows of the last optimal solve (hot start check)
+  int q_final_ = 0, final_n_ = 0, final_mi_ = 0;
+  bool final_valid_ = false;   // J_, R_, act_ and the flags are those of the last optimal solve
   Vec<NV> last_x_;
   int last_n_ = 0;
   bool have_last_x_ = false;

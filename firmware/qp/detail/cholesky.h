@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "firmware/core/types.h"
+#include "firmware/qp/detail/kernels.h"
 
 namespace fw::qp::detail {
 
@@ -14,16 +15,17 @@ inline constexpr double kPivotFloor = 1e-14;
 
 // Writes into L's lower triangle (leading n x n) the factor of G + rho I = L L', reading only G's
 // lower triangle. Left-looking, column by column, with contiguous column updates. Returns false
-// when a pivot is not positive (L is then partially written).
+// when a pivot is not positive (L is then partially written). coef is scratch (length n).
 template <int N>
-bool CholeskyLower(const Mat<N, N>& G, double rho, int n, Mat<N, N>* L_out) {
+bool CholeskyLower(const Mat<N, N>& G, double rho, int n, Mat<N, N>* L_out, Vec<N>* coef) {
   Mat<N, N>& L = *L_out;
   for (int j = 0; j < n; ++j) {
     const int len = n - j;
     auto col = L.col(j).segment(j, len);
     col = G.col(j).segment(j, len);
     col[0] += rho;
-    for (int k = 0; k < j; ++k) col -= L(j, k) * L.col(k).segment(j, len);
+    for (int k = 0; k < j; ++k) (*coef)[k] = -L(j, k);
+    AxpyColumns(L.data() + j, N, j, coef->data(), col.data(), len);
     const double pivot = col[0];
     const double diag = G(j, j) + rho;
     if (!(pivot > kPivotFloor * diag) || !(diag > 0.0)) return false;

@@ -7,16 +7,17 @@
 #include <cmath>
 
 #include "firmware/core/types.h"
+#include "firmware/qp/detail/kernels.h"
 
 namespace fw::qp::detail {
 
 // Appends a constraint whose transformed normal is d = J' n_p (length n). A Householder
 // reflector on J[:, q:n] maps d[q:n] to (beta, 0, ..., 0); column q of R becomes
 // (d[0:q], beta). Returns false and changes nothing when |d[q:n]| <= dependence_tol * |d|,
-// i.e. n_p is (numerically) a combination of the active normals. w is scratch (length n).
+// i.e. n_p is (numerically) a combination of the active normals. w, v are scratch (length n).
 template <int N>
 bool AddColumn(Mat<N, N>* J_io, Mat<N, N>* R_io, int n, int q, const Vec<N>& d,
-               double dependence_tol, Vec<N>* w_scratch) {
+               double dependence_tol, Vec<N>* w_scratch, Vec<N>* v_scratch) {
   Mat<N, N>& J = *J_io;
   Mat<N, N>& R = *R_io;
   const int len = n - q;
@@ -36,14 +37,16 @@ bool AddColumn(Mat<N, N>* J_io, Mat<N, N>* R_io, int n, int q, const Vec<N>& d,
   const double v0 = alpha - beta;
   const double tau = (beta - alpha) / beta;
   const double inv_v0 = 1.0 / v0;
-  // w = J2 v
   Vec<N>& w = *w_scratch;
-  auto wn = w.head(n);
-  wn = J.col(q).head(n);
-  for (int k = 1; k < len; ++k) wn += (d[q + k] * inv_v0) * J.col(q + k).head(n);
-  // J2 <- J2 - tau w v'
-  J.col(q).head(n) -= tau * wn;
-  for (int k = 1; k < len; ++k) J.col(q + k).head(n) -= (tau * d[q + k] * inv_v0) * wn;
+  Vec<N>& v = *v_scratch;
+  v[0] = 1.0;
+  for (int k = 1; k < len; ++k) v[k] = d[q + k] * inv_v0;
+  // w = J2 v, then J2 <- J2 - w (tau v)'.
+  double* J2 = J.data() + static_cast<long>(q) * N;
+  w.head(n).setZero();
+  AxpyColumns(J2, N, len, v.data(), w.data(), n);
+  v.head(len) *= tau;
+  Rank1Columns(J2, N, len, v.data(), w.data(), n);
   R(q, q) = beta;
   return true;
 }
