@@ -14,6 +14,9 @@ namespace {
 
 using Problem = fw::qp::Problem<48, 6, 90>;
 
+// The workspace of the ID-sized instance, as quoted in the README (bytes, x86-64 and aarch64).
+static_assert(sizeof(fw::qp::Solver<48, 6, 90>) == 119440, "update the README's workspace size");
+
 TEST(QpAllocation, SolvesOfEveryStatusAllocateNothing) {
   static fw::qp::Solver<48, 6, 90> solver;
   static fw::qp::Result<48, 6, 90> result;

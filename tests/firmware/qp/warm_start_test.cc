@@ -111,3 +111,31 @@ TEST(QpWarmStart, StaleWarmSetIsRepairedAndExplicitSetIsUsed) {
 }
 
 }  // namespace
+
+namespace {
+
+// A hot start (bitwise equal G, CE) must notice when a row of its active set changed.
+TEST(QpWarmStart, HotStartNoticesChangedActiveRow) {
+  static fw::qp::Solver<30, 3, 60> hot, cold;
+  static fw::qp::Problem<30, 3, 60> p;
+  fw::qp::Result<30, 3, 60> rh, rc;
+  std::mt19937_64 rng(51);
+  qp_test::MakeKnownProblem(rng, 30, 3, 60, 1e4, false, true, &p);
+  Options o;
+  o.warm_start = true;
+  ASSERT_EQ(hot.Solve(p, o, &rh), Status::kOk);
+  int changed = 0;
+  for (const auto& c : rh.active) {
+    if (c.kind != fw::qp::ConstraintKind::kInequality) continue;
+    p.CI.row(c.index).head(30) *= 1.01;  // same constraint scaled... and tilted:
+    p.CI(c.index, 0) += 0.05;
+    if (++changed == 3) break;
+  }
+  ASSERT_EQ(changed, 3);
+  ASSERT_EQ(hot.Solve(p, o, &rh), Status::kOk);
+  ASSERT_EQ(cold.Solve(p, Options{}, &rc), Status::kOk);
+  EXPECT_LT((rh.x - rc.x).cwiseAbs().maxCoeff() / (1 + rc.x.cwiseAbs().maxCoeff()), 1e-10);
+  EXPECT_LT(qp_test::ComputeKkt(p, rh).Max(), 1e-9);
+}
+
+}  // namespace
