@@ -6,8 +6,9 @@
 //   Warm: 100 consecutive ticks of one problem whose every coefficient changes by 1e-3 a tick;
 //         the active set of the previous tick is the start (factorisation recomputed).
 //   Hot:  the same, but only g, ce, ci change (G, CE, CI fixed), so the factorisation is reused.
-// Counters: median_us / worst_us (per solve, measured with steady_clock around Solve, over all
-// benchmark repetitions), iters_median / iters_worst.
+// Counters: median_us / worst_us (per solve, steady_clock around Solve, over all benchmark
+// iterations), cpu_median_us / cpu_worst_us (the same with the thread's CPU clock, which leaves
+// out time the thread was preempted on a shared machine), iters_median / iters_worst.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <time.h>
 
 #include "firmware/qp/qp_solver.h"
 #include "tools/qp_bench/qp_families.h"
@@ -50,6 +53,12 @@ Family<NV, NE, NI>& GetFamily(std::uint64_t seed) {
 
 enum Mode { kCold = 0, kWarm = 1, kHot = 2 };
 
+double ThreadCpuUs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -65,8 +74,9 @@ void BM_Qp(benchmark::State& state, std::uint64_t seed, Mode mode) {
   fw::qp::Options o;
   o.warm_start = mode != kCold;
   o.reuse_factorization = mode == kHot;
-  std::vector<double> us, iters;
+  std::vector<double> us, cpu, iters;
   us.reserve(1 << 16);
+  cpu.reserve(1 << 16);
   iters.reserve(1 << 16);
   int k = 0;
   int failures = 0;
@@ -75,19 +85,24 @@ void BM_Qp(benchmark::State& state, std::uint64_t seed, Mode mode) {
     if (k == 0 && mode != kCold) {  // the sequence restarts: the first tick starts cold
       solver.Reset();
     }
+    const double c0 = ThreadCpuUs();
     const auto t0 = std::chrono::steady_clock::now();
     const fw::Status s = solver.Solve(pool[k], o, &result);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = ThreadCpuUs();
     benchmark::DoNotOptimize(result.x.data());
     if (s != fw::Status::kOk) ++failures;
     if (k > 0 || mode == kCold) {
       us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      cpu.push_back(c1 - c0);
       iters.push_back(result.iterations);
     }
     k = (k + 1) % kPool;
   }
   state.counters["median_us"] = Median(us);
   state.counters["worst_us"] = us.empty() ? 0.0 : *std::max_element(us.begin(), us.end());
+  state.counters["cpu_median_us"] = Median(cpu);
+  state.counters["cpu_worst_us"] = cpu.empty() ? 0.0 : *std::max_element(cpu.begin(), cpu.end());
   state.counters["iters_median"] = Median(iters);
   state.counters["iters_worst"] = iters.empty() ? 0.0 : *std::max_element(iters.begin(), iters.end());
   state.counters["failures"] = failures;
