@@ -14,8 +14,10 @@ namespace qp_kkt {
 // Normalised KKT residuals of (x, y, z, z_bound) for a problem (dimensionless):
 //   stationarity   |Gx + g - CE'y - CI'z - z_bound|_inf / (1 + max of the terms' inf-norms)
 //   primal         worst equality / inequality / bound violation / (1 + max(|row||x|, |offset|))
-//   dual           worst sign violation of z (< 0) and z_bound (wrong side) / (1 + |z|_inf)
-//   complementarity max |multiplier * slack| / ((1 + |mult|_inf)(1 + max constraint scale))
+//   dual           worst sign violation of z (< 0) and z_bound (on a side without a bound)
+//                  / (1 + max(|z|_inf, |z_bound|_inf))
+//   complementarity max |multiplier * slack| / (row scale (1 + max(|z|_inf, |z_bound|_inf))),
+//                  row scale = 1 + max(|row|_inf |x|_inf, |offset|) as for primal
 struct Residuals {
   double stationarity = 0, primal = 0, dual = 0, complementarity = 0;
   double Max() const { return std::max({stationarity, primal, dual, complementarity}); }
@@ -23,7 +25,7 @@ struct Residuals {
 
 template <int NV, int NE, int NI>
 Residuals Compute(const fw::qp::Problem<NV, NE, NI>& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
-               const Eigen::VectorXd& z, const Eigen::VectorXd& zb) {
+                  const Eigen::VectorXd& z, const Eigen::VectorXd& zb) {
   const int n = p.n, me = p.me, mi = p.mi;
   Eigen::MatrixXd G = p.G.topLeftCorner(n, n);
   G.triangularView<Eigen::StrictlyUpper>() = G.transpose();  // the solver reads the lower part
