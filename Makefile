@@ -156,7 +156,7 @@ $(BUILD)/bin/$(call test_name,$(1)): $(call obj_of,$(wildcard $(1)/*_test.cc)) \
   $(TEST_SUPPORT_OBJS) $$(TEST_DEPS_$(call test_name,$(1))) $$(STACK_LIBS) $$(GTEST_MAIN_LIB) $$(GTEST_LIB)
 	$$(call msg,LINK,$$@)
 	$$(Q)mkdir -p $$(@D) && $$(CXX) $$(LDFLAGS) -o $$@ $$(filter %.o,$$^) \
-	  $$(TEST_DEPS_$(call test_name,$(1))) $$(STACK_LIBS) $$(TEST_LIBS_$(call test_name,$(1))) \
+	  $$(filter-out %.o,$$(TEST_DEPS_$(call test_name,$(1)))) $$(STACK_LIBS) $$(TEST_LIBS_$(call test_name,$(1))) \
 	  $$(GTEST_MAIN_LIB) $$(GTEST_LIB) -lpthread
 endef
 
