@@ -258,6 +258,7 @@ void Dynamics<ModelT>::ComputeMassMatrix() {
   const Vec3 hb = r0.transpose() * root.h;
   Mat3 ib;
   ib.noalias() = r0.transpose() * (root.rot * r0);
+  ib = 0.5 * (ib + ib.transpose()).eval();  // exactly symmetric (rounding differs per triangle)
   mass_matrix_.template block<3, 3>(0, 0) = m * Mat3::Identity();
   mass_matrix_.template block<3, 3>(0, 3) = -Skew(hb);
   mass_matrix_.template block<3, 3>(3, 0) = Skew(hb);
