@@ -1,0 +1,9 @@
+# model_probe.mk: build/host/bin/model-probe, JSON-lines access to the ROBOT= model (host only).
+ifneq ($(IS_HOST),)
+MODEL_PROBE := $(BUILD)/bin/model-probe
+MODEL_PROBE_OBJS := $(call obj_of,$(sort $(wildcard tools/model_probe/*.cc)))
+$(MODEL_PROBE): $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
+PROGRAMS += $(MODEL_PROBE)
+endif
