@@ -64,7 +64,9 @@ class Dynamics {
   // then holds the neutral configuration. The quaternion is normalised.
   Status ComputeKinematics(const ConfigVector& q);
   // Stage 2 (after stage 1): mass matrix M (CRBA), centroidal momentum matrix C, CoM Jacobian.
-  void ComputeMassMatrix();
+  void ComputeMassMatrix() { CompositeColumns<true>(); }
+  // Stage 2 without M, for callers that need only C and the CoM Jacobian.
+  void ComputeCentroidalMatrix() { CompositeColumns<false>(); }
   // Stage 3 (after stage 1): body velocities and bias accelerations, h(q, v) (RNEA with a = 0,
   // gravity included), Cdot_v, centroidal momentum, energies. kInvalidInput for non-finite v:
   // the velocity terms are then those of v = 0.
@@ -112,6 +114,8 @@ class Dynamics {
   static constexpr int Parent(int b) { return Model::kBodies[Index(b)].parent; }
   void FramePoint(int frame, Mat3* rot, Vec3* rel) const;  // rel: origin minus base origin
   void SetNeutral();
+  template <bool kWithMassMatrix>
+  void CompositeColumns();
   void VelocityPass(const TangentVector& v);
 
   // Constant model data copied into aligned Eigen types.
@@ -249,20 +253,23 @@ Status Dynamics<ModelT>::ComputeKinematics(const ConfigVector& q) {
 }
 
 template <class ModelT>
-void Dynamics<ModelT>::ComputeMassMatrix() {
+template <bool kWithMassMatrix>
+void Dynamics<ModelT>::CompositeColumns() {
   const Mat3& r0 = rot_[0];
   const SpatialInertia& root = composite_[0];
   const double m = root.mass;
   const Vec3& c = com_rel_;
-  // Base block: S_0 = diag(R, R), so M_bb = S_0^T Ic_0 S_0 in base axes.
-  const Vec3 hb = r0.transpose() * root.h;
-  Mat3 ib;
-  ib.noalias() = r0.transpose() * (root.rot * r0);
-  ib = 0.5 * (ib + ib.transpose()).eval();  // exactly symmetric (rounding differs per triangle)
-  mass_matrix_.template block<3, 3>(0, 0) = m * Mat3::Identity();
-  mass_matrix_.template block<3, 3>(0, 3) = -Skew(hb);
-  mass_matrix_.template block<3, 3>(3, 0) = Skew(hb);
-  mass_matrix_.template block<3, 3>(3, 3) = ib;
+  if constexpr (kWithMassMatrix) {
+    // Base block: S_0 = diag(R, R), so M_bb = S_0^T Ic_0 S_0 in base axes.
+    const Vec3 hb = r0.transpose() * root.h;
+    Mat3 ib;
+    ib.noalias() = r0.transpose() * (root.rot * r0);
+    ib = 0.5 * (ib + ib.transpose()).eval();  // exactly symmetric (rounding differs per triangle)
+    mass_matrix_.template block<3, 3>(0, 0) = m * Mat3::Identity();
+    mass_matrix_.template block<3, 3>(0, 3) = -Skew(hb);
+    mass_matrix_.template block<3, 3>(3, 0) = Skew(hb);
+    mass_matrix_.template block<3, 3>(3, 3) = ib;
+  }
   // CMM base block: [[m R, -m [c]x R], [0, I_G R]], I_G the inertia about the CoM.
   Mat3 i_g = root.rot;
   i_g.diagonal().array() -= m * c.squaredNorm();
@@ -275,18 +282,20 @@ void Dynamics<ModelT>::ComputeMassMatrix() {
     const std::size_t kk = Index(k);
     const int col = 5 + k;
     const Vec6 f = composite_[kk].Apply(motion_[kk]);  // Ic_k S_k
-    mass_matrix_(col, col) = motion_[kk].dot(f);
-    for (int j = Parent(k); j > 0; j = Parent(j)) {
-      const double mij = motion_[Index(j)].dot(f);
-      mass_matrix_(5 + j, col) = mij;
-      mass_matrix_(col, 5 + j) = mij;
+    if constexpr (kWithMassMatrix) {
+      mass_matrix_(col, col) = motion_[kk].dot(f);
+      for (int j = Parent(k); j > 0; j = Parent(j)) {  // ancestors; parent < child bounds it
+        const double mij = motion_[Index(j)].dot(f);
+        mass_matrix_(5 + j, col) = mij;
+        mass_matrix_(col, 5 + j) = mij;
+      }
+      const Vec3 f_lin = r0.transpose() * f.template head<3>();
+      const Vec3 f_ang = r0.transpose() * f.template tail<3>();
+      mass_matrix_.template block<3, 1>(0, col) = f_lin;
+      mass_matrix_.template block<3, 1>(3, col) = f_ang;
+      mass_matrix_.template block<1, 3>(col, 0) = f_lin.transpose();
+      mass_matrix_.template block<1, 3>(col, 3) = f_ang.transpose();
     }
-    const Vec3 f_lin = r0.transpose() * f.template head<3>();
-    const Vec3 f_ang = r0.transpose() * f.template tail<3>();
-    mass_matrix_.template block<3, 1>(0, col) = f_lin;
-    mass_matrix_.template block<3, 1>(3, col) = f_ang;
-    mass_matrix_.template block<1, 3>(col, 0) = f_lin.transpose();
-    mass_matrix_.template block<1, 3>(col, 3) = f_ang.transpose();
     cmm_.col(col) = ShiftForce(f, c);
   }
 }
