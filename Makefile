@@ -60,6 +60,19 @@ HOST_CXXFLAGS := $(COMMON_FLAGS)
 TEST_CPPFLAGS := -isystem $(GTEST_DIR)/include
 LDFLAGS :=
 
+# ---- the robot -------------------------------------------------------------------------------
+# `make ROBOT=path/to/robot.urdf` builds everything against another robot. The host tool
+# MODEL_GEN (tools/model_gen/) turns it into ROBOT_HEADER, included as "gen/robot_model.h";
+# the rules are in firmware/model/model.mk.
+ROBOT ?= firmware/robot/atlas_v5.urdf
+ifeq ($(wildcard $(ROBOT)),)
+  $(error ROBOT=$(ROBOT): no such file)
+endif
+MODEL_GEN := $(HOST_BUILD)/bin/model-gen
+GEN_DIR := $(BUILD)/gen
+ROBOT_HEADER := $(GEN_DIR)/robot_model.h
+CPPFLAGS += -I$(BUILD)
+
 # ---- setup stamp -----------------------------------------------------------------------------
 SETUP_STAMP := build/.setup-$(shell cksum < tools/setup/debian-packages.txt | cut -d' ' -f1)
 $(SETUP_STAMP): tools/setup/setup.sh tools/setup/debian-packages.txt
@@ -172,9 +185,7 @@ PROGRAMS :=
 CHECKS :=
 
 # ---- folder fragments ------------------------------------------------------------------------
-# tools/ and ld/ first: they define the generators (e.g. MODEL_GEN) other fragments' rules name.
-MK_FRAGMENTS := $(sort $(shell find tools ld -name '*.mk' 2>/dev/null)) \
-  $(sort $(shell find firmware hal drivers sim_host tests -name '*.mk' 2>/dev/null))
+MK_FRAGMENTS := $(sort $(shell find firmware hal drivers sim_host tests tools ld -name '*.mk' 2>/dev/null))
 include $(MK_FRAGMENTS)
 
 ACTIVE_TEST_DIRS := $(foreach d,$(TEST_DIRS),$(if $(filter $(call test_name,$(d)),$(if $(IS_HOST),,$(HOST_ONLY_TESTS))),,$(d)))

@@ -4,20 +4,10 @@
 # The header for ROBOT is $(BUILD)/gen/robot_model.h (`#include "gen/robot_model.h"`, namespace
 # fw::robot::<robot name>, alias fw::RobotModel), made by the host tool $(MODEL_GEN)
 # (tools/model_gen/model_gen.mk builds it). It is regenerated when the URDF, the generator or the
-# ROBOT choice changes, and rewritten only when its bytes change. This fragment sorts before the
-# others that use these variables in their prerequisites.
+# ROBOT choice changes, and rewritten only when its bytes change.
 
-ROBOT ?= firmware/robot/atlas_v5.urdf
-ifeq ($(wildcard $(ROBOT)),)
-  $(error ROBOT=$(ROBOT): no such file)
-endif
-
-MODEL_GEN := $(HOST_BUILD)/bin/model-gen
-
-# Generated headers live under $(BUILD)/gen and are included as "gen/...".
-GEN_DIR := $(BUILD)/gen
-CPPFLAGS += -I$(BUILD)
-ROBOT_HEADER := $(GEN_DIR)/robot_model.h
+# ROBOT, MODEL_GEN, GEN_DIR and ROBOT_HEADER are defined in the top-level Makefile, so every
+# fragment can name them whatever the include order.
 ROBOT_STAMP := $(GEN_DIR)/robot_model.stamp
 ROBOT_CHOICE := $(GEN_DIR)/robot_choice.txt
 
