@@ -25,6 +25,13 @@ bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
 
 double Yaw(const Mat3& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
+behaviour::BalanceTask BalanceTaskOf(const std::string& scenario) {
+  if (scenario == "shift") return behaviour::BalanceTask::kShiftLeft;
+  if (scenario == "squat") return behaviour::BalanceTask::kSquat;
+  if (scenario == "one_foot") return behaviour::BalanceTask::kStandOnLeft;
+  return behaviour::BalanceTask::kStand;
+}
+
 }  // namespace
 
 std::string DefaultUrdfPath() {
@@ -93,10 +100,22 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (!world_->Build(robot_, wo, error)) return false;
   BuildTerrain(options, options.seed, world_.get());
 
-  // Firmware behaviour.
+  // Firmware controller: hold posture only, or the whole-body controller for a balance task.
   behaviour::HoldPostureConfig hold;
-  if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk || behaviour_.Configure(hold) != Status::kOk) {
-    *error = "the standing hold configuration is invalid";
+  controller::ControllerConfig cc;
+  const behaviour::BalanceTask task = BalanceTaskOf(options.scenario);
+  if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk ||
+      controller::MakeDefaultControllerConfig(task, &cc) != Status::kOk) {
+    *error = "the standing hold / controller configuration is invalid";
+    return false;
+  }
+  cc.balance_enabled = IsBalanceScenario(options.scenario);
+  cc.force_compensation = cc.offset_com_target = options.force_compensation;
+  cc.estimator.gravity_mps2 = options.gravity_mps2 > 0.0 ? options.gravity_mps2 : cc.estimator.gravity_mps2;
+  controller_ = std::make_unique<controller::Controller>();
+  const Status cs = controller_->Configure(cc);
+  if (cs != Status::kOk) {
+    *error = std::string("controller configuration: ") + StatusName(cs);
     return false;
   }
 
@@ -214,7 +233,53 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("q_" + j);
   for (const std::string& j : joint_names_) c.push_back("qd_" + j);
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
+  AppendControllerColumns(&c);
   return c;
+}
+
+// Whole-body controller columns (mode, QP status and iterations, failures so far, CoM target
+// and estimate in the estimator's world frame, support factors, ID normal forces and CoPs).
+void LockstepRunner::AppendControllerColumns(std::vector<std::string>* c) const {
+  for (const char* n : {"wbc_mode", "qp_status", "qp_iterations", "qp_failures", "fallbacks", "com_ref_x", "com_ref_y",
+                        "com_ref_z", "com_est_x", "com_est_y", "com_est_z", "support_l", "support_r", "fz_id_l",
+                        "fz_id_r", "cop_id_lx", "cop_id_ly", "cop_id_rx", "cop_id_ry", "f_comp_x", "f_comp_y", "xerr_x", "xerr_y", "cop_meas_x",
+                        "cop_meas_y"}) {
+    c->push_back(n);
+  }
+}
+
+void LockstepRunner::PutControllerColumns(std::size_t* k) {
+  const controller::Controller& ctl = *controller_;
+  const wbc::IdOutput& id = ctl.id_output();
+  const controller::ControllerStats& cs = ctl.stats();
+  const bool wbc = ctl.mode() == controller::ControllerMode::kHandover || ctl.mode() == controller::ControllerMode::kBalance;
+  const Vec3 com_est = ctl.dynamics().CoM();
+  const double vals[] = {static_cast<double>(static_cast<int>(ctl.mode())),
+                         static_cast<double>(static_cast<int>(id.status)),
+                         static_cast<double>(id.qp_iterations),
+                         static_cast<double>(cs.qp_failure_ticks),
+                         static_cast<double>(cs.fallbacks),
+                         ctl.targets().com_pos_m.x(),
+                         ctl.targets().com_pos_m.y(),
+                         ctl.targets().com_pos_m.z(),
+                         wbc ? com_est.x() : 0.0,
+                         wbc ? com_est.y() : 0.0,
+                         wbc ? com_est.z() : 0.0,
+                         id.support[0],
+                         id.support[1],
+                         id.wrench_sole[0](2),
+                         id.wrench_sole[1](2),
+                         id.cop_sole_m[0].x(),
+                         id.cop_sole_m[0].y(),
+                         id.cop_sole_m[1].x(),
+                         id.cop_sole_m[1].y(),
+                         ctl.applied_force_N().x(),
+                         ctl.applied_force_N().y(),
+                         ctl.estimate().com_offset.offset_world_m.x(),
+                         ctl.estimate().com_offset.offset_world_m.y(),
+                         ctl.estimate().com_offset.cop_world_m.x(),
+                         ctl.estimate().com_offset.cop_world_m.y()};
+  for (double v : vals) row_[(*k)++] = v;
 }
 
 void LockstepRunner::ApplyPushes(double t_s, double h) {
@@ -231,13 +296,22 @@ void LockstepRunner::ApplyPushes(double t_s, double h) {
 
 void LockstepRunner::Tick() {
   if (finished()) return;
-  // 1. Firmware side: last tick's frames -> SensorFrame -> behaviour -> commands -> frames.
+  FirmwareStep();
+  PlantStep();
+}
+
+void LockstepRunner::FirmwareStep() {
+  // 1. Firmware side: last tick's frames -> SensorFrame -> controller -> commands -> frames.
   const hal::TimeNs t_ns = clock_.Now();
   const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
-  const Status st = behaviour_.Step(sensors_, static_cast<double>(t_ns) * 1e-9, &commands_);
+  const Status st = controller_->Step(sensors_, t_ns, commands_);
   const hal::HalStatus tx = io_->Send(commands_);
   if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
   for (std::size_t i = 0; i < sensors_.num_joints; ++i) stats_.stale_joint_samples += sensors_.joints[i].freshness.stale;
+}
+
+void LockstepRunner::PlantStep() {
+  if (finished()) return;
 
   // 2. Devices take their command frames.
   for (std::size_t b = 0; b < actuators_on_bus_.size(); ++b) {
@@ -348,13 +422,14 @@ void LockstepRunner::LogRow() {
     put(sole.translation().z());
     put(Yaw(sole.linear()));
   }
-  put(static_cast<double>(static_cast<int>(behaviour_.phase())));
+  put(static_cast<double>(static_cast<int>(controller_->hold().phase())));
   double stale = 0;
   for (std::size_t i = 0; i < sensors_.num_joints; ++i) stale += sensors_.joints[i].freshness.stale ? 1 : 0;
   put(stale);
   for (int j : fw_to_plant_) put(world_->JointPosition(j));
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
+  PutControllerColumns(&k);
   log_.Row(row_);
 }
 

@@ -11,6 +11,7 @@
 
 #include "drivers/robot_io.h"
 #include "firmware/behaviour/hold_posture.h"
+#include "firmware/controller/controller.h"
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
 #include "sim_host/csv_log.h"
@@ -49,8 +50,11 @@ class LockstepRunner {
   // false with *error on any failure.
   bool Init(const SimOptions& options, std::string* error);
   // One control tick: firmware Receive/Step/Send, devices read commands, physics substeps,
-  // clock advance, replies and sensor frames, stats and log.
+  // clock advance, replies and sensor frames, stats and log. Tick() = FirmwareStep() +
+  // PlantStep() (tests measure the firmware half alone).
   void Tick();
+  void FirmwareStep();
+  void PlantStep();
   bool finished() const { return tick_ >= total_ticks_; }
   // Closes the log; false when writing it failed.
   bool Finish(std::string* error);
@@ -60,7 +64,9 @@ class LockstepRunner {
   const RunStats& stats() const { return stats_; }
   const OdeWorld& world() const { return *world_; }
   const RobotDescription& robot() const { return robot_; }
-  const behaviour::HoldPosture& behaviour() const { return behaviour_; }
+  const behaviour::HoldPosture& behaviour() const { return controller_->hold(); }
+  // The firmware's top-level controller (hold posture only unless the scenario is a balance one).
+  const controller::Controller& controller() const { return *controller_; }
   const hal::SensorFrame& last_sensors() const { return sensors_; }
   const hal::CommandFrame& last_commands() const { return commands_; }
   // Firmware joint i -> plant (description) joint index.
@@ -74,6 +80,8 @@ class LockstepRunner {
   void UpdateStats();
   void LogRow();
   std::vector<std::string> LogColumns() const;
+  void AppendControllerColumns(std::vector<std::string>* columns) const;
+  void PutControllerColumns(std::size_t* k);
 
   SimOptions options_;
   RobotDescription robot_;
@@ -81,7 +89,7 @@ class LockstepRunner {
   hal::sim::SteppedClock clock_;
   std::unique_ptr<hal::sim::SimCanNetwork> network_;
   std::unique_ptr<drivers::RobotIo> io_;
-  behaviour::HoldPosture behaviour_;
+  std::unique_ptr<controller::Controller> controller_;  // large: on the heap (host side)
   hal::SensorFrame sensors_;
   hal::CommandFrame commands_;
   std::vector<std::string> joint_names_;   // firmware order

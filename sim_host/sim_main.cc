@@ -93,6 +93,17 @@ int main(int argc, char** argv) {
   std::printf("  firmware: hold-posture phase %d, %lld stale joint samples, %lld ticks with a non-ok status\n",
               static_cast<int>(runner.behaviour().phase()), static_cast<long long>(s.stale_joint_samples),
               static_cast<long long>(s.controller_errors));
+  if (fw::sim::IsBalanceScenario(options.scenario)) {
+    const fw::controller::Controller& c = runner.controller();
+    const fw::controller::ControllerStats& cs = c.stats();
+    std::printf("  controller: mode %s (whole-body control from t = %.3f s), %llu QP ticks, %llu QP failures "
+                "(max %d in a row), %u fallbacks%s, force compensation %s\n",
+                fw::controller::ControllerModeName(c.mode()), cs.handover_t_s,
+                static_cast<unsigned long long>(cs.wbc_ticks), static_cast<unsigned long long>(cs.qp_failure_ticks),
+                cs.max_consecutive_qp_failures, cs.fallbacks,
+                cs.fallbacks ? (" (first at t = " + std::to_string(cs.fallback_t_s) + " s)").c_str() : "",
+                options.force_compensation ? "on" : "off");
+  }
   std::printf("  bus load (worst-case frame times, measured):");
   const fw::drivers::Wiring& w = fw::drivers::DefaultWiring();
   for (std::size_t b = 0; b < s.num_buses; ++b) std::printf(" %s %.1f%%", w.buses[b].name, 100.0 * s.bus_load[b]);

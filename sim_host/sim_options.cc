@@ -42,16 +42,21 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"flat", "slope", "stairs", "blocks", "space"};
+  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",  "space",
+                                                 "stand", "shift", "squat",  "one_foot"};
   return names;
+}
+
+bool IsBalanceScenario(const std::string& scenario) {
+  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot";
 }
 
 std::string SimHelpText() {
   return R"(usage: sim [--scenario NAME] [--duration S] [--seed N] [--log FILE.csv] [options]
 
-Runs the firmware's hold-posture behaviour on the simulated robot: the firmware's commands
-leave as CAN frames through drivers/ and the in-memory bus (hal/sim), simulated actuators and
-sensors answer as CAN frames, ODE is the plant. Same options and seed -> identical log bytes.
+Runs the firmware's controller on the simulated robot: the firmware's commands leave as CAN
+frames through drivers/ and the in-memory bus (hal/sim), simulated actuators and sensors answer
+as CAN frames, ODE is the plant. Same options and seed -> identical log bytes.
 
 scenarios (--scenario, default flat):
   flat     flat ground
@@ -61,6 +66,14 @@ scenarios (--scenario, default flat):
   blocks   flat ground with loose dynamic boxes ahead (--block-count, --block-size,
            --block-mass)
   space    no ground and no gravity (the robot floats; use with --push)
+  (the five above run the hold-posture behaviour; the four below the whole-body controller:
+  estimator -> balance behaviour -> ID QP -> joint law, after a hold-posture start-up of about
+  1.5 s; flat ground)
+  stand    double-support standing balance (use with --push, --mass-scale)
+  shift    CoM over the left foot and back (about 8 s)
+  squat    CoM 10 cm down and back up (about 8 s)
+  one_foot CoM over the left foot, right foot lifted 5 cm, 5 s on one foot, down and back
+           (about 15 s)
 
 run:
   --duration S          simulated time, s (default 10)
@@ -83,6 +96,8 @@ disturbances and model mismatch (repeatable):
                         force in world axes (N) on LINK's body during [T, T+D) s
   --mass-scale LINK=F   scale LINK's mass and inertia in the plant by F (the firmware keeps
                         the nominal model)
+  --force-comp on|off   whole-body controller: CoM offset / external force compensation
+                        (thesis 3.7, Eq. 3.45; default on)
 timing and solver:
   --rate HZ             control and bus-cycle rate (default 1000)
   --substeps N          physics steps per control tick (default 1)
@@ -209,7 +224,7 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
              return true;
            }
          }
-         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space)";
+         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot)";
          return false;
        }},
       {"--duration", real(&opt.duration_s, 1e-3, 1e6, "seconds")},
@@ -284,6 +299,15 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
          return true;
        }},
       {"--latency-ticks", integer(&opt.latency_ticks, 0, 1, "ticks")},
+      {"--force-comp",
+       [&](const std::string& v) {
+         if (v != "on" && v != "off") {
+           *error = "needs on or off, got '" + v + "'";
+           return false;
+         }
+         opt.force_compensation = v == "on";
+         return true;
+       }},
       {"--coulomb", real(&opt.coulomb_Nm, 0, big, "N m")},
       {"--viscous", real(&opt.viscous_Nms, 0, big, "N m s/rad")},
       {"--encoder-bits", integer(&opt.encoder_bits, 8, 32, "bits")},

@@ -28,7 +28,8 @@ struct MassScale {
 
 struct SimOptions {
   // Scenario and run.
-  std::string scenario = "flat";  // flat | slope | stairs | blocks | space
+  std::string scenario = "flat";  // flat | slope | stairs | blocks | space (hold posture);
+                                  // stand | shift | squat | one_foot (whole-body controller)
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
@@ -59,6 +60,9 @@ struct SimOptions {
   double min_inertia_kgm2 = 0.01;
   bool exact_solver = false;
 
+  // Whole-body controller (scenarios stand, shift, squat, one_foot).
+  bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
+
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
   int latency_ticks = 0;          // 0 or 1: command applied in the tick it arrives, or the next
@@ -79,5 +83,7 @@ bool ParseMassScale(const std::string& text, MassScale* scale, std::string* erro
 std::string SimHelpText();
 // The scenario names --scenario accepts.
 const std::vector<std::string>& ScenarioNames();
+// True for the scenarios run by the whole-body controller (flat ground).
+bool IsBalanceScenario(const std::string& scenario);
 
 }  // namespace fw::sim

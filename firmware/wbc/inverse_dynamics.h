@@ -46,8 +46,8 @@ struct IdOutput {
   TangentVec qdd = TangentVec::Zero();       // generalised acceleration (model convention)
   WrenchVec wrench_world = WrenchVec::Zero();  // lambda: [F; M] per sole, world axes, sole origin
   JointVec tau_Nm = JointVec::Zero();        // joint torques, Eq. 3.15
-  std::array<Vec6, kNumContacts> wrench_sole{};  // the same wrenches in the sole frames
-  std::array<Vec2, kNumContacts> cop_sole_m{};   // CoP of each sole in its frame (0 when Fz ~ 0)
+  std::array<Vec6, kNumContacts> wrench_sole{{Vec6::Zero(), Vec6::Zero()}};  // the same wrenches in the sole frames
+  std::array<Vec2, kNumContacts> cop_sole_m{{Vec2::Zero(), Vec2::Zero()}};   // CoP of each sole in its frame (0 when Fz ~ 0)
   std::array<double, kNumContacts> support{};    // blended support factors s (3.5.1)
   int qp_iterations = 0;
   double objective = 0.0;
@@ -118,9 +118,9 @@ class InverseDynamicsQp {
   // Per-tick model terms.
   Mat<kNumWrench, kNv> Jc_;                 // stacked sole Jacobians (world axes)
   WrenchVec jdv_c_;                         // stacked Jdot v
-  std::array<Mat3, kNumContacts> rot_c_{};  // sole axes in the world
-  std::array<Vec3, kNumContacts> pos_c_{};
-  std::array<Vec6, kNumContacts> vel_c_{};
+  std::array<Mat3, kNumContacts> rot_c_{{Mat3::Identity(), Mat3::Identity()}};  // sole axes in the world
+  std::array<Vec3, kNumContacts> pos_c_{{Vec3::Zero(), Vec3::Zero()}};
+  std::array<Vec6, kNumContacts> vel_c_{{Vec6::Zero(), Vec6::Zero()}};
   TangentVec h_mod_;                        // h' = h - J_com' F_err (Eq. 3.45)
   Mat<kNumJoints, kNumVariables> T_;        // Eq. 3.15: tau = T X + t0
   JointVec t0_;
@@ -133,7 +133,7 @@ class InverseDynamicsQp {
   std::array<double, kNumContacts> support_{};
   bool support_init_ = false;
   std::array<bool, kNumContacts> plan_prev_{};      // last tick's in_contact
-  std::array<Vec6, kNumContacts> wrench_release_{}; // wrench when the plan released the contact
+  std::array<Vec6, kNumContacts> wrench_release_{{Vec6::Zero(), Vec6::Zero()}}; // wrench when the plan released the contact
   JointVec tau_prev_;
   WrenchVec wrench_prev_;
   std::uint64_t total_failures_ = 0;

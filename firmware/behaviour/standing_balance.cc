@@ -1,0 +1,214 @@
+// standing_balance.cc: the standing balance behaviour and the scenario scripts.
+#include "firmware/behaviour/standing_balance.h"
+
+#include <cmath>
+#include <string_view>
+
+#include "firmware/behaviour/min_jerk.h"
+#include "firmware/behaviour/standing_posture.h"
+
+namespace fw::behaviour {
+namespace {
+
+// Scenario figures (the issue): squat 10 cm, stand on one foot for 5 s. The lift height of the
+// free foot (5 cm) and the move times (2 s for a CoM shift of 11 cm, so the CoM acceleration
+// stays under 0.2 m/s^2) are chosen here.
+constexpr double kSquatDepth_m = 0.10;
+constexpr double kFootLift_m = 0.05;
+constexpr double kSingleSupport_s = 5.0;
+// The lowered foot aims 3 mm below its start pose, so it is surely on the ground when the plan
+// loads it again.
+constexpr double kTouchdownDepth_m = 0.003;
+
+BalanceKeyframe Frame(double duration_s, ComAnchor anchor, double height_m = 0.0, bool left = true,
+                      bool right = true, double lift_right_m = 0.0) {
+  BalanceKeyframe k;
+  k.duration_s = duration_s;
+  k.com_anchor = anchor;
+  k.com_height_offset_m = height_m;
+  k.in_contact = {left, right};
+  k.foot_lift_m = {0.0, lift_right_m};
+  return k;
+}
+
+}  // namespace
+
+const char* BalanceTaskName(BalanceTask task) {
+  switch (task) {
+    case BalanceTask::kStand: return "stand";
+    case BalanceTask::kShiftLeft: return "shift_left";
+    case BalanceTask::kSquat: return "squat";
+    case BalanceTask::kStandOnLeft: return "stand_on_left";
+  }
+  return "unknown";
+}
+
+Status MakeBalanceScript(BalanceTask task, BalanceScript* script) {
+  script->Clear();
+  using A = ComAnchor;
+  Status s = script->PushBack(Frame(1.0, A::kSupportCentre));  // from the hand-over CoM to the centre
+  auto add = [&](const BalanceKeyframe& k) {
+    if (Ok(s)) s = script->PushBack(k);
+  };
+  switch (task) {
+    case BalanceTask::kStand:
+      break;
+    case BalanceTask::kShiftLeft:
+      add(Frame(0.5, A::kSupportCentre));
+      add(Frame(2.0, A::kLeftSole));
+      add(Frame(2.0, A::kLeftSole));
+      add(Frame(2.0, A::kSupportCentre));
+      break;
+    case BalanceTask::kSquat:
+      add(Frame(0.5, A::kSupportCentre));
+      add(Frame(2.0, A::kSupportCentre, -kSquatDepth_m));
+      add(Frame(1.0, A::kSupportCentre, -kSquatDepth_m));
+      add(Frame(2.0, A::kSupportCentre));
+      break;
+    case BalanceTask::kStandOnLeft:
+      add(Frame(0.5, A::kSupportCentre));
+      add(Frame(2.0, A::kLeftSole));
+      add(Frame(0.5, A::kLeftSole, 0.0, true, false));               // unload the right foot
+      add(Frame(1.0, A::kLeftSole, 0.0, true, false, kFootLift_m));   // lift it
+      add(Frame(kSingleSupport_s, A::kLeftSole, 0.0, true, false, kFootLift_m));
+      add(Frame(1.0, A::kLeftSole, 0.0, true, false, -kTouchdownDepth_m));  // put it down
+      add(Frame(0.5, A::kLeftSole, 0.0, true, true, -kTouchdownDepth_m));   // load it
+      add(Frame(2.0, A::kSupportCentre));
+      break;
+  }
+  return s;
+}
+
+Status MakeDefaultBalanceConfig(BalanceTask task, BalanceConfig* config) {
+  BalanceConfig c;
+  Status s = MakeBalanceScript(task, &c.script);
+  if (!Ok(s)) return s;
+  HoldPostureConfig hold;
+  s = MakeStandingHoldConfig(&hold);
+  if (!Ok(s)) return s;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    const std::size_t i = static_cast<std::size_t>(j);
+    c.joint_posture_rad[j] = hold.q_nominal_rad[i];
+    c.posture_joint[i] = std::string_view(RobotModel::kJoints[i].name).find("_leg_") == std::string_view::npos;
+  }
+  *config = c;
+  return Status::kOk;
+}
+
+Status StandingBalance::Configure(const BalanceConfig& config, const wbc::IdParams& id_params) {
+  configured_ = false;
+  started_ = false;
+  keyframe_ = -1;
+  if (!config.joint_posture_rad.allFinite()) return Status::kInvalidInput;
+  for (const BalanceKeyframe& k : config.script) {
+    if (!std::isfinite(k.duration_s) || !(k.duration_s > 0.0) || !std::isfinite(k.com_height_offset_m) ||
+        !std::isfinite(k.foot_lift_m[0]) || !std::isfinite(k.foot_lift_m[1])) {
+      return Status::kInvalidInput;
+    }
+  }
+  if (!Ok(wbc::ValidateIdParams(id_params))) return Status::kInvalidInput;
+  config_ = config;
+  id_params_ = id_params;
+  configured_ = true;
+  return Status::kOk;
+}
+
+void StandingBalance::Start(const RobotDynamics& dyn, double t_s) {
+  if (!configured_) return;
+  started_ = true;
+  keyframe_ = 0;
+  t_start_s_ = t_s;
+  com_start_ = dyn.CoM();
+  for (int c = 0; c < 2; ++c) {
+    (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &sole_rot_[static_cast<std::size_t>(c)],
+                             &sole_pos_[static_cast<std::size_t>(c)]);
+  }
+  Vec3 p;
+  (void)dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot_, &p);
+  if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &torso_rot_, &p);
+  com_target_ = com_start_;
+}
+
+Vec3 StandingBalance::AnchorPoint(ComAnchor a) const {
+  switch (a) {
+    case ComAnchor::kLeftSole: return sole_pos_[0];
+    case ComAnchor::kRightSole: return sole_pos_[1];
+    case ComAnchor::kSupportCentre: break;
+  }
+  return 0.5 * (sole_pos_[0] + sole_pos_[1]);
+}
+
+void StandingBalance::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, double t_s, wbc::IdTargets* t) {
+  *t = wbc::IdTargets{};
+  if (!started_) {
+    t->com_pos_m = dyn.CoM();
+    Vec3 p;
+    (void)dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p);
+    if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p);
+    for (int c = 0; c < 2; ++c) {
+      wbc::FrameTarget& f = t->foot[static_cast<std::size_t>(c)];
+      (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &f.rot, &f.pos_m);
+    }
+    t->joint_q_ref_rad = q.tail<wbc::kNumJoints>();
+    com_target_ = t->com_pos_m;
+    return;
+  }
+  // The keyframe playing and the state the previous one ended in.
+  const int n = static_cast<int>(config_.script.size());
+  double t_in = t_s - t_start_s_;
+  int k = 0;
+  while (k < n && t_in >= config_.script[static_cast<std::size_t>(k)].duration_s) {
+    t_in -= config_.script[static_cast<std::size_t>(k)].duration_s;
+    ++k;
+  }
+  keyframe_ = k;
+  Vec2 from_xy = com_start_.head<2>();
+  double from_h = 0.0;
+  std::array<double, 2> from_lift{{0.0, 0.0}};
+  if (k > 0) {
+    const BalanceKeyframe& prev = config_.script[static_cast<std::size_t>(k - 1)];
+    from_xy = AnchorPoint(prev.com_anchor).head<2>();
+    from_h = prev.com_height_offset_m;
+    from_lift = prev.foot_lift_m;
+  }
+  BalanceKeyframe cur;
+  MinJerk m;
+  if (k < n) {
+    cur = config_.script[static_cast<std::size_t>(k)];
+    m = MinJerkAt(t_in, cur.duration_s);
+  } else {
+    // Finished: hold the last keyframe's state.
+    if (n > 0) cur = config_.script[static_cast<std::size_t>(n - 1)];
+    from_xy = n > 0 ? AnchorPoint(cur.com_anchor).head<2>() : com_start_.head<2>();
+    from_h = cur.com_height_offset_m;
+    from_lift = cur.foot_lift_m;
+    m.s = 1.0;
+  }
+  const Vec2 to_xy = n > 0 ? AnchorPoint(cur.com_anchor).head<2>() : from_xy;
+  const Vec2 d_xy = to_xy - from_xy;
+  const double d_h = cur.com_height_offset_m - from_h;
+  t->com_pos_m.head<2>() = from_xy + m.s * d_xy;
+  t->com_pos_m.z() = com_start_.z() + from_h + m.s * d_h;
+  t->com_vel_mps << m.ds * d_xy, m.ds * d_h;
+  t->com_acc_mps2 << m.dds * d_xy, m.dds * d_h;
+  com_target_ = t->com_pos_m;
+
+  t->pelvis.rot = pelvis_rot_;
+  t->torso.rot = torso_rot_;
+  t->in_contact = cur.in_contact;
+  for (int c = 0; c < 2; ++c) {
+    const std::size_t i = static_cast<std::size_t>(c);
+    wbc::FrameTarget& f = t->foot[i];
+    const double dl = cur.foot_lift_m[i] - from_lift[i];
+    f.rot = sole_rot_[i];
+    f.pos_m = sole_pos_[i];
+    f.pos_m.z() += from_lift[i] + m.s * dl;
+    f.vel_mps.z() = m.ds * dl;
+    f.acc_mps2.z() = m.dds * dl;
+  }
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    t->joint_q_ref_rad[j] = config_.posture_joint[static_cast<std::size_t>(j)] ? config_.joint_posture_rad[j] : q(7 + j);
+  }
+}
+
+}  // namespace fw::behaviour
