@@ -12,11 +12,11 @@ Status MakeDefaultInterimJointGains(InterimJointGains* gains) {
     const model::JointInfo& info = RobotModel::kJoints[static_cast<std::size_t>(j)];
     const std::string_view name = info.name;
     const double effort = std::isfinite(info.effort_limit) ? info.effort_limit : 100.0;
-    const bool velocity_loop = name.find("_leg_") != std::string_view::npos || name.rfind("back_", 0) == 0;
+    const bool velocity_loop = name.find("_leg_") != std::string_view::npos;
     g.integrate_velocity[static_cast<std::size_t>(j)] = velocity_loop;
     if (velocity_loop) {
       g.kp_Nm_per_rad[j] = 0.0;
-      g.kd_Nms_per_rad[j] = 0.02 * effort;
+      g.kd_Nms_per_rad[j] = 0.1 * effort;
     } else {
       g.kp_Nm_per_rad[j] = effort / 0.5;
       g.kd_Nms_per_rad[j] = 0.0125 * g.kp_Nm_per_rad[j];
