@@ -33,7 +33,7 @@ Status ComOffsetEstimator::Design(const ComOffsetNoise& noise, double lipm_heigh
       noise.offset_walk_m_per_sqrt_s * noise.offset_walk_m_per_sqrt_s * dt_s;
   Mat2 r = Mat2::Zero();
   r.diagonal() << noise.com_fk_m * noise.com_fk_m, noise.com_vel_fk_mps * noise.com_vel_fk_mps;
-  const Status s = DesignSteadyStateKalman<3, 2>(f, h, q, r, kMaxRiccatiIterations, kGainTolerance, &kf_);
+  const Status s = DesignSteadyStateKalman<3, 2>(f, h, q, r, kMaxRiccatiIterations, kRiccatiTolerance, &kf_);
   if (!Ok(s)) {
     kf_ = SteadyStateKalman<3, 2>{};
     return s;

@@ -9,13 +9,16 @@
 
 namespace fw::estimation {
 
-// Noise model of the offset filter (standard deviations).
+// Noise model of the offset filter (standard deviations). The kinematic CoM velocity carries the
+// gyro bias times the CoM-to-foot lever arm (1e-3 rad/s * 1 m = 1 mm/s in the simulation), which
+// the filter would integrate into a ramping offset; it is therefore weighted weakly (1 m/s) and
+// the offset is found from the CoM position and the LIPM dynamics (statically: CoP - model CoM).
 struct ComOffsetNoise {
   double com_walk_m_per_sqrt_s = 1e-3;        // true CoM position, unmodelled motion
   double com_vel_walk_mps_per_sqrt_s = 0.05;  // true CoM velocity (LIPM model error, pushes)
   double offset_walk_m_per_sqrt_s = 5e-3;     // the offset itself (sets how fast it adapts)
   double com_fk_m = 2e-3;                     // model CoM from kinematics
-  double com_vel_fk_mps = 0.02;               // model CoM velocity from kinematics
+  double com_vel_fk_mps = 1.0;                // model CoM velocity: weak on purpose (see above)
 };
 
 // Per horizontal axis (x and y share one gain), state s = [c; cdot; e]:
@@ -26,8 +29,8 @@ struct ComOffsetNoise {
 // whole-body controller uses h' = h - J_com^T F_err (Eq. 3.45).
 class ComOffsetEstimator {
  public:
-  static constexpr int kMaxRiccatiIterations = 200000;
-  static constexpr double kGainTolerance = 1e-12;
+  static constexpr int kMaxRiccatiIterations = 64;
+  static constexpr double kRiccatiTolerance = 1e-13;
 
   // Designs the steady-state gain for the LIPM height lipm_height_m (m) and tick dt_s.
   // kOk; kInvalidInput for non-positive or non-finite arguments; else the Riccati status.

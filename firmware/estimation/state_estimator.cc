@@ -201,6 +201,18 @@ void StateEstimator::UpdateComOffset(const hal::SensorFrame& s, double dt_s) {
   const Vec3 v = pelvis_.velocity();
   co.com_fk_world_m = p + com_rel_;
   co.com_vel_fk_world_mps = v + com_rel_vel_;
+  // In contact the CoM velocity is taken relative to the stance feet (assumed still): pure leg
+  // kinematics and gyro, free of the pelvis filter's IMU-driven velocity error.
+  {
+    Vec3 stance_vel = Vec3::Zero();
+    int n = 0;
+    for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
+      if (!InContact(contact_, f)) continue;
+      stance_vel += sole_rel_vel_[f];
+      ++n;
+    }
+    if (n > 0) co.com_vel_fk_world_mps = com_rel_vel_ - stance_vel / n;
+  }
   // Net wrench of the stance feet about the world origin, world axes.
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double z_sum = 0.0;

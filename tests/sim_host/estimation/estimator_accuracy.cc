@@ -9,7 +9,7 @@
 namespace fw::estimation::testing {
 
 bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorConfig& config, double settle_s,
-                              AccuracyFigures* figures, std::string* error) {
+                              AccuracyFigures* figures, std::string* error, double trace_every_s) {
   *figures = AccuracyFigures{};
   auto runner = std::make_unique<sim::LockstepRunner>();
   if (!runner->Init(options, error)) return false;
@@ -20,6 +20,10 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
   }
   auto model_dyn = std::make_unique<RobotDynamics>();
   const int pelvis = runner->robot().root_link();
+  const int soles[2] = {runner->robot().FindLink("l_sole"), runner->robot().FindLink("r_sole")};
+  Vec3 sole0[2] = {Vec3::Zero(), Vec3::Zero()};
+  Vec2 cop_err_sum = Vec2::Zero(), com_err_sum = Vec2::Zero();
+  int cop_n = 0;
   bool settled = false;
   Vec3 err0 = Vec3::Zero(), p_true0 = Vec3::Zero();
   Vec3 vel_sq = Vec3::Zero(), true_sq = Vec3::Zero();
@@ -39,9 +43,25 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
       q_true(7 + static_cast<int>(j)) = runner->world().JointPosition(runner->plant_joint(j));
     }
     const Vec3 com_true = runner->world().CenterOfMass();
+    Vec2 cop_true;
+    double fz_true = 0.0;
+    const bool have_cop = runner->world().CenterOfPressure(&cop_true, &fz_true);
+    const Vec3 sole_now[2] = {runner->world().LinkPose(soles[0]).translation(),
+                              runner->world().LinkPose(soles[1]).translation()};
     const double t = runner->time_s();
     runner->Tick();
     est->Step(runner->last_sensors(), &out);
+    if (trace_every_s > 0.0 && std::fmod(t + 1e-9, trace_every_s) < 1e-6 + 1e-9) {
+      std::printf("t %6.3f contact %-6s p_err %+.4f %+.4f %+.4f v_err %+.4f %+.4f %+.4f v_true %+.4f %+.4f %+.4f "
+                  "off %+.4f %+.4f cop-com %+.4f %+.4f\n",
+                  t, ContactStateName(out.contact), out.base_pos_world_m.x() - p_true.x(),
+                  out.base_pos_world_m.y() - p_true.y(), out.base_pos_world_m.z() - p_true.z(),
+                  out.base_vel_world_mps.x() - v_true.x(), out.base_vel_world_mps.y() - v_true.y(),
+                  out.base_vel_world_mps.z() - v_true.z(), v_true.x(), v_true.y(), v_true.z(),
+                  out.com_offset.offset_world_m.x(), out.com_offset.offset_world_m.y(),
+                  out.com_offset.cop_world_m.x() - out.com_offset.com_fk_world_m.x(),
+                  out.com_offset.cop_world_m.y() - out.com_offset.com_fk_world_m.y());
+    }
     if (t < settle_s) continue;
     if (out.contact != last_contact) ++figures->contact_changes;
     last_contact = out.contact;
@@ -51,6 +71,16 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
       err0 = err;
       p_true0 = p_true;
       figures->pos_error_start_m = err;
+      sole0[0] = sole_now[0];
+      sole0[1] = sole_now[1];
+    }
+    for (int f = 0; f < 2; ++f) {
+      figures->sole_travel_max_m = std::max(figures->sole_travel_max_m, (sole_now[f] - sole0[f]).head<2>().norm());
+    }
+    if (have_cop && out.com_offset.cop_valid) {
+      cop_err_sum += out.com_offset.cop_world_m - cop_true;
+      com_err_sum += (out.com_offset.com_fk_world_m - com_true).head<2>();
+      ++cop_n;
     }
     const Vec3 ev = out.base_vel_world_mps - v_true;
     vel_sq += ev.cwiseProduct(ev);
@@ -69,6 +99,8 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
       figures->com_force_end_N = out.com_offset.force_world_N;
     }
   }
+  figures->cop_error_mean_m = cop_err_sum / std::max(1, cop_n);
+  figures->com_fk_error_mean_m = com_err_sum / std::max(1, cop_n);
   const double n = std::max(1, figures->samples);
   figures->vel_rms_mps = (vel_sq / n).cwiseSqrt();
   figures->true_vel_rms_mps = (true_sq / n).cwiseSqrt();
@@ -89,6 +121,9 @@ void PrintFigures(const char* label, const AccuracyFigures& f) {
   std::printf("[%s] CoM offset est (x y) %.4f %.4f m, true %.4f %.4f m, F_err %.2f %.2f N\n", label,
               f.com_offset_end_m.x(), f.com_offset_end_m.y(), f.com_offset_true_end_m.x(), f.com_offset_true_end_m.y(),
               f.com_force_end_N.x(), f.com_force_end_N.y());
+  std::printf("[%s] CoP error mean %.4f %.4f m, model CoM error mean %.4f %.4f m, plant sole slide max %.4f m\n", label,
+              f.cop_error_mean_m.x(), f.cop_error_mean_m.y(), f.com_fk_error_mean_m.x(), f.com_fk_error_mean_m.y(),
+              f.sole_travel_max_m);
 }
 
 }  // namespace fw::estimation::testing

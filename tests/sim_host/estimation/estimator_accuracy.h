@@ -25,12 +25,16 @@ struct AccuracyFigures {
   Vec3 com_offset_end_m = Vec3::Zero();   // estimate at the end
   Vec3 com_offset_true_end_m = Vec3::Zero();  // true CoM (plant) - model CoM at the true state
   Vec3 com_force_end_N = Vec3::Zero();
+  Vec2 cop_error_mean_m = Vec2::Zero();   // estimator CoP - plant CoP, mean over samples with both
+  Vec2 com_fk_error_mean_m = Vec2::Zero();  // estimator model CoM - plant CoM (position error included)
+  double sole_travel_max_m = 0.0;   // max horizontal slide of either sole in the plant since settle
 };
 
 // Runs `options` (duration, pushes, ...) with `config`; figures over t >= settle_s.
 // Returns false with *error when the simulation does not start.
+// trace_every_s > 0 prints one line of estimate and truth every that many seconds.
 bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorConfig& config, double settle_s,
-                              AccuracyFigures* figures, std::string* error);
+                              AccuracyFigures* figures, std::string* error, double trace_every_s = 0.0);
 
 void PrintFigures(const char* label, const AccuracyFigures& f);
 

@@ -19,7 +19,7 @@ TEST(EstimatorSim, StandingTenSeconds) {
   o.quiet = true;
   AccuracyFigures f;
   std::string error;
-  ASSERT_TRUE(RunEstimatorAgainstTruth(o, DefaultConfig(), 1.0, &f, &error)) << error;
+  ASSERT_TRUE(RunEstimatorAgainstTruth(o, DefaultConfig(), 1.0, &f, &error, 0.5)) << error;
   PrintFigures("stand", f);
   EXPECT_GT(f.samples, 8000);
 }
