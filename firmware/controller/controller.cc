@@ -14,7 +14,7 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = wbc::MakeDefaultIdParams(&c.id);
   if (Ok(s)) s = behaviour::MakeStandingHoldConfig(&c.hold);
   if (Ok(s)) s = behaviour::MakeDefaultBalanceConfig(task, &c.balance);
-  if (Ok(s)) s = MakeDefaultInterimJointGains(&c.joint);
+  if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
@@ -41,8 +41,7 @@ Status Controller::Configure(const ControllerConfig& config) {
     if (!std::isfinite(t) || t < 0.0) return Status::kInvalidInput;
   }
   if (config.max_qp_failure_ticks < 0 || config.max_estimator_invalid_ticks < 0 ||
-      !(config.joint.alpha >= 0.0 && config.joint.alpha <= 1.0) || !(config.joint.dt_s > 0.0) ||
-      !config.joint.kp_Nm_per_rad.allFinite() || !config.joint.kd_Nms_per_rad.allFinite()) {
+      !Ok(ValidateJointStageConfig(config.joint))) {
     return Status::kInvalidInput;
   }
   Status s = estimator_.Configure(config.estimator);
@@ -51,7 +50,7 @@ Status Controller::Configure(const ControllerConfig& config) {
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
   if (!Ok(s)) return s;
   config_ = config;
-  joint_law_.Configure(config.joint);
+  joint_stage_.Configure(config.joint);
   dyn_.SetGravity(Vec3(0.0, 0.0, -config.estimator.gravity_mps2));
   configured_ = true;
   Reset();
@@ -92,7 +91,7 @@ void Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   }
   id_.Reset();
   id_.Seed(tau, wrench, {1.0, 1.0});
-  joint_law_.Reset(est_.v.tail<wbc::kNumJoints>());
+  joint_stage_.Reset(est_.v.tail<wbc::kNumJoints>());
   balance_.Start(dyn_, t_s);
   stats_.handover_t_s = t_s;
   mode_ = ControllerMode::kHandover;
@@ -138,9 +137,10 @@ Status Controller::WholeBodyTick(double t_s) {
   if (id_out_.consecutive_failures > stats_.max_consecutive_qp_failures) {
     stats_.max_consecutive_qp_failures = id_out_.consecutive_failures;
   }
-  joint_law_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm, est_.q.tail<wbc::kNumJoints>(),
-                  est_.v.tail<wbc::kNumJoints>(), targets_.joint_q_ref_rad, &wbc_cmd_);
-  return s;
+  const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,
+                                      est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),
+                                      est_.joint_tau_Nm, targets_.joint_q_ref_rad, &wbc_cmd_);
+  return Ok(s) ? js : s;
 }
 
 Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out) {

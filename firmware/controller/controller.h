@@ -1,5 +1,6 @@
 // controller.h: the top-level controller: one call per tick turns a SensorFrame into a
-// CommandFrame (DESIGN.md section 2): estimator -> behaviour -> whole-body ID QP -> joint law,
+// CommandFrame (DESIGN.md section 2): estimator -> behaviour -> whole-body ID QP -> joint servo
+// law (Eq. 3.46 with Eq. 4.1),
 // with the hold posture as start-up mode and fallback.
 //
 //   static fw::controller::Controller controller;        // ~1 MB of static state, no heap
@@ -22,7 +23,7 @@
 
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/behaviour/standing_balance.h"
-#include "firmware/controller/interim_joint_law.h"
+#include "firmware/controller/joint_stage.h"
 #include "firmware/core/status.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/model/robot.h"
@@ -38,7 +39,7 @@ struct ControllerConfig {
   wbc::IdParams id;
   behaviour::HoldPostureConfig hold;
   behaviour::BalanceConfig balance;
-  InterimJointGains joint;
+  JointStageConfig joint;
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
   double handover_s = 0.3;          // command blend from hold posture to whole-body control, s
@@ -137,7 +138,7 @@ class Controller {
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;
-  InterimJointLaw joint_law_;
+  JointStage joint_stage_;
   hal::CommandFrame hold_cmd_;
   hal::CommandFrame wbc_cmd_;
   Vec3 applied_force_ = Vec3::Zero();

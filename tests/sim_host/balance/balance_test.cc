@@ -72,7 +72,7 @@ TEST(Balance, StandsThirtySecondsUnderTheFullStack) {
   const double drift = PelvisRelFeetDrift(rec, rec.first_balance_t_s + 1.5);
   std::printf("[ stand 30 s ] pelvis drift relative to the feet %.1f mm, soles slid %.1f mm\n", 1e3 * drift,
               1e3 * (rec.samples.back().sole[0] - rec.samples[rec.At(2.0)].sole[0]).norm());
-  EXPECT_LT(drift, 0.03) << "m";
+  EXPECT_LT(drift, 0.01) << "m";
   EXPECT_LT(rec.stats.max_pelvis_dev_m, 0.02) << "m, pelvis height";
 }
 
@@ -222,6 +222,7 @@ TEST(Balance, ForceCompensationBringsTheComBackUnderModelMismatch) {
   // The hands sit ahead of the CoM: the error is sagittal.
   EXPECT_GT(err[0].x(), 0.01) << "m: without compensation the CoM sits ahead of its target";
   EXPECT_LT(std::fabs(err[1].x()), 0.5 * err[0].x()) << "m: compensation halves it at least";
+  EXPECT_LT(err[1].norm(), 0.006) << "m: and brings the CoM within 6 mm of its target";
 }
 
 }  // namespace
