@@ -1,0 +1,17 @@
+#!/bin/bash
+# push_sweep_test.sh: the push sweep tool recovers a 40 N s forward push (one trial) and rejects
+# bad options. Prints "N passed, M failed".
+set -u
+bin="${BUILD:-build/host}/bin/push_sweep"
+pass=0; fail=0
+check() { if eval "$2"; then pass=$((pass+1)); else echo "FAIL: $1"; fail=$((fail+1)); fi; }
+out=$("$bin" --directions front --max 40 --resolution 50 2>&1); rc=$?
+check "runs" "[ $rc -eq 0 ]"
+check "40 N s front recovered" "grep -q 'front       >= 40.0' <<< \"\$out\""
+check "trial line" "grep -qE 'front +40.0 N s: recovered' <<< \"\$out\""
+"$bin" --directions up >/dev/null 2>&1; rc=$?
+check "bad direction exits 2" "[ $rc -eq 2 ]"
+"$bin" --max -3 >/dev/null 2>&1; rc=$?
+check "bad max exits 2" "[ $rc -eq 2 ]"
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

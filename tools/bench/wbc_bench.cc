@@ -1,0 +1,136 @@
+// wbc_bench.cc: per-tick cost of the whole-body controller in the closed loop of the simulation:
+// median and worst of the estimator, the model update, the ID cost/constraint assembly, the QP
+// solve, the ID tick (model + assembly + solve) and the whole Controller::Step.
+//
+// Each benchmark iteration is one control tick of a lockstep run; only Controller::Step is timed
+// (manual time, steady_clock at the controller's stage hooks); the plant, the drivers and the
+// buses run untimed. Scenarios: stand (quiet double support), push (a 60 N s push at the pelvis
+// every 2 s, alternating front/back/left/right: active sets change), one_foot (CoM shift, contact
+// blending, 5 s single support). The start-up hold posture (2 s) runs before timing starts.
+// Counters: <stage>_median_us, <stage>_worst_us over every timed tick of the run (wall clock:
+// on a shared machine the worst values include preemption); firmware_cpu_* is the thread CPU
+// time of the whole firmware half (drivers Receive/Send + Controller::Step), which excludes it.
+#include <benchmark/benchmark.h>
+#include <time.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "firmware/controller/controller.h"
+#include "sim_host/lockstep_runner.h"
+#include "sim_host/sim_options.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Stage = fw::controller::ControllerStage;
+
+struct StageTimes {
+  std::array<Clock::time_point, 6> t{};
+  std::array<bool, 6> seen{};
+};
+
+void Record(void* context, Stage s) {
+  StageTimes* st = static_cast<StageTimes*>(context);
+  st->t[static_cast<std::size_t>(s)] = Clock::now();
+  st->seen[static_cast<std::size_t>(s)] = true;
+}
+
+double Us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+
+// CPU time of this thread, us (excludes time the shared machine gave to other processes).
+double ThreadCpuUs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Series {
+  std::vector<double> v;
+  void Add(double x) { v.push_back(x); }
+  double Median() {
+    if (v.empty()) return 0.0;
+    std::vector<double> c = v;
+    std::nth_element(c.begin(), c.begin() + static_cast<long>(c.size() / 2), c.end());
+    return c[c.size() / 2];
+  }
+  double Worst() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+};
+
+void Run(benchmark::State& state, const char* scenario, bool pushes) {
+  fw::sim::SimOptions o;
+  o.scenario = scenario;
+  o.duration_s = 3600.0;
+  o.quiet = true;
+  if (pushes) {
+    const double f = 600.0;  // N for 0.1 s: 60 N s
+    const double dirs[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (int k = 0; k < 200; ++k) {
+      fw::sim::PushSpec p;
+      p.t_s = 3.0 + 2.0 * k;
+      p.dur_s = 0.1;
+      p.force_N = fw::Vec3(f * dirs[k % 4][0], f * dirs[k % 4][1], 0.0);
+      o.pushes.push_back(p);
+    }
+  }
+  fw::sim::LockstepRunner runner;
+  std::string error;
+  if (!runner.Init(o, &error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  while (runner.time_s() < 2.0) runner.Tick();  // start-up and hand-over, untimed
+  StageTimes st;
+  runner.SetControllerStageHook(&Record, &st);
+  Series est, model, assembly, solve, id_tick, tick, tick_cpu;
+  for (auto _ : state) {
+    st.seen.fill(false);
+    const double cpu0 = ThreadCpuUs();
+    runner.FirmwareStep();
+    tick_cpu.Add(ThreadCpuUs() - cpu0);
+    runner.PlantStep();
+    const auto& t = st.t;
+    const double whole = Us(t[0], t[5]);
+    state.SetIterationTime(whole * 1e-6);
+    tick.Add(whole);
+    est.Add(Us(t[0], t[1]));
+    if (st.seen[static_cast<std::size_t>(Stage::kSolveDone)]) {
+      model.Add(Us(t[1], t[2]));
+      assembly.Add(Us(t[2], t[3]));
+      solve.Add(Us(t[3], t[4]));
+      id_tick.Add(Us(t[1], t[4]));
+    }
+  }
+  runner.SetControllerStageHook(nullptr, nullptr);
+  if (runner.controller().mode() != fw::controller::ControllerMode::kBalance) {
+    state.SkipWithError("the controller left whole-body control (fell or fell back)");
+  }
+  auto put = [&](const char* name, Series& s) {
+    state.counters[std::string(name) + "_median_us"] = s.Median();
+    state.counters[std::string(name) + "_worst_us"] = s.Worst();
+  };
+  put("estimator", est);
+  put("model", model);
+  put("assembly", assembly);
+  put("solve", solve);
+  put("id_tick", id_tick);
+  put("tick", tick);
+  put("firmware_cpu", tick_cpu);
+  state.counters["qp_failures"] = static_cast<double>(runner.controller().stats().qp_failure_ticks);
+}
+
+void BM_WbcTickStand(benchmark::State& state) { Run(state, "stand", false); }
+void BM_WbcTickPushes(benchmark::State& state) { Run(state, "stand", true); }
+void BM_WbcTickOneFoot(benchmark::State& state) { Run(state, "one_foot", false); }
+
+// 13,000 ticks each (13 s of simulated time after the start-up; one_foot's script is 13.5 s).
+BENCHMARK(BM_WbcTickStand)->UseManualTime()->Iterations(13000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WbcTickPushes)->UseManualTime()->Iterations(13000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WbcTickOneFoot)->UseManualTime()->Iterations(13000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
