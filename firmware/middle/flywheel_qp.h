@@ -61,6 +61,7 @@ class FlywheelQp {
   Status SetModel(const planner::LipFlywheelModel& model, const Mat2& r_weight);
   Status Solve(const FlywheelQpInput& in, FlywheelQpOutput& out);
   const ResultType& last_result() const { return result_; }
+  const ProblemType& last_problem() const { return problem_; }  // diagnostics and tests
 
  private:
   bool ready_ = false;
