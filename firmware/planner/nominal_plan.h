@@ -14,14 +14,14 @@ namespace fw::planner {
 //   V(X) ~= v0 + vx'(X - x) + 0.5 (X - x)' vxx (X - x),   u(X) = u - k (X - x).
 template <class Model>
 struct PlanSample {
-  typename Model::State x;       // nominal state
-  typename Model::Control u;     // nominal control (u0 of Eq. 2.3)
-  typename Model::State x_des;   // desired state X*
-  typename Model::Control u_des; // desired control u*
-  double v0 = 0.0;               // cost-to-go along the nominal from this instant
-  typename Model::State vx;      // dV/dX at the nominal
-  typename Model::StateMat vxx;  // d2V/dX2 at the nominal
-  typename Model::GainMat k;     // policy gain K
+  typename Model::State x = Model::State::Zero();          // nominal state
+  typename Model::Control u = Model::Control::Zero();      // nominal control (u0 of Eq. 2.3)
+  typename Model::State x_des = Model::State::Zero();      // desired state X*
+  typename Model::Control u_des = Model::Control::Zero();  // desired control u*
+  double v0 = 0.0;                     // cost-to-go along the nominal from this instant
+  typename Model::State vx = Model::State::Zero();         // dV/dX at the nominal
+  typename Model::StateMat vxx = Model::StateMat::Zero();  // d2V/dX2 at the nominal
+  typename Model::GainMat k = Model::GainMat::Zero();      // policy gain K
   bool clamped = false;          // the time was outside [t0, t_end] and was clamped
 };
 

@@ -1,0 +1,141 @@
+// planner_bench.cc: timing of the high level (DDP 3D three-footstep plan, LIPM replan) and the
+// middle level (foot placement QP, step timing search, flywheel QP with 120 variables).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "firmware/middle/flywheel_qp.h"
+#include "firmware/middle/foot_placement_qp.h"
+#include "firmware/middle/step_timing.h"
+#include "firmware/middle/value_samples.h"
+#include "firmware/planner/com_planner.h"
+
+namespace {
+
+using fw::Vec2;
+using fw::Vec4;
+namespace pl = fw::planner;
+namespace mid = fw::middle;
+
+// Left stance, then three 0.3 m steps every 0.6 s, 3 s horizon (300 knots at 10 ms).
+pl::PlanRequest ThreeStepRequest() {
+  pl::PlanRequest r;
+  r.horizon_s = 3.0;
+  for (int i = 0; i < 4; ++i) {
+    pl::Footstep f;
+    const bool left = i % 2 == 0;
+    f.side = left ? pl::FootSide::kLeft : pl::FootSide::kRight;
+    f.pos_m = fw::Vec3(0.3 * i, left ? 0.1 : -0.1, 0.0);
+    f.touchdown_s = 0.6 * i;
+    (void)r.footsteps.PushBack(f);
+  }
+  return r;
+}
+
+void BM_Ddp3DThreeFootsteps(benchmark::State& state) {
+  auto planner = std::make_unique<pl::PointMassPlanner>();
+  auto plan = std::make_unique<pl::PointMassPlanner::Plan>();
+  const pl::PlanRequest r = ThreeStepRequest();
+  pl::PointMassModel::State x0;
+  x0 << 0.0, 0.0, 0.88, 0.0, 0.0, 0.0;
+  pl::DdpReport rep;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planner->MakePlan(r, x0, *plan, &rep));
+  }
+  state.counters["knots"] = plan->n_knots;
+  state.counters["iterations"] = rep.iterations;
+}
+BENCHMARK(BM_Ddp3DThreeFootsteps)->Unit(benchmark::kMicrosecond);
+
+void BM_LipmReplan(benchmark::State& state) {
+  auto planner = std::make_unique<pl::LipmPlanner>();
+  auto plan = std::make_unique<pl::LipmPlanner::Plan>();
+  const pl::PlanRequest r = ThreeStepRequest();
+  pl::LipmModel::State x0(0.0, 0.0, 0.1, 0.2);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(planner->MakePlan(r, x0, *plan));
+  }
+  state.counters["knots"] = plan->n_knots;
+}
+BENCHMARK(BM_LipmReplan)->Unit(benchmark::kMicrosecond);
+
+// A walk-in-place plan and the samples of the stance after the touchdown at 0.5 s.
+struct MiddleSetup {
+  std::unique_ptr<pl::LipmPlanner> planner = std::make_unique<pl::LipmPlanner>();
+  std::unique_ptr<pl::LipmPlanner::Plan> plan = std::make_unique<pl::LipmPlanner::Plan>();
+  mid::ValueSamples samples{};
+  mid::FootPlacementInput in{};
+  MiddleSetup() {
+    pl::PlanRequest r;
+    r.horizon_s = 2.5;
+    for (int i = 0; i < 6; ++i) {
+      pl::Footstep f;
+      const bool left = i % 2 == 0;
+      f.side = left ? pl::FootSide::kLeft : pl::FootSide::kRight;
+      f.pos_m = fw::Vec3(0.0, left ? 0.17 : -0.17, 0.0);
+      f.touchdown_s = 0.5 * i;
+      (void)r.footsteps.PushBack(f);
+    }
+    (void)planner->MakePlan(r, pl::LipmModel::State(0.0, 0.0, 0.0, 0.35), *plan);
+    (void)mid::SampleLipmPlan(*plan, 0.5, 0.5, samples);
+    pl::PlanSample<pl::LipmModel> s;
+    (void)plan->Sample(0.2, s);
+    in.com = s.x;
+    in.com(3) += 0.3;  // pushed: the box bound becomes active
+    in.stance_xy_m = Vec2(0.0, 0.17);
+    in.time_to_touchdown_s = 0.3;
+    in.planned_xy_m = Vec2(0.0, -0.17);
+    in.samples = &samples;
+  }
+};
+
+void BM_FootPlacementQp(benchmark::State& state) {
+  MiddleSetup setup;
+  mid::FootPlacementQp qp;
+  mid::FootPlacementOutput out;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(qp.Solve(setup.in, out));
+  }
+}
+BENCHMARK(BM_FootPlacementQp);
+
+void BM_StepTimingSearch(benchmark::State& state) {
+  MiddleSetup setup;
+  auto opt = std::make_unique<mid::StepTimingOptimizer>();
+  mid::StepTimingInput in;
+  in.placement = setup.in;
+  in.bounds = mid::StepTimingBounds(0.3);
+  mid::StepTimingOutput out;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(opt->Solve(in, out));
+  }
+  state.counters["evaluations"] = out.evaluations;
+}
+BENCHMARK(BM_StepTimingSearch)->Unit(benchmark::kMicrosecond);
+
+// Flywheel QP after a sideways push; arg 0: a new state every call (cold factorisation when the
+// terminal V changes, here constant so the factorisation is reused), arg 1: a changing V.
+void BM_FlywheelQp(benchmark::State& state) {
+  static mid::FlywheelQp qp;
+  pl::LipFlywheelModel model;
+  (void)qp.SetModel(model, pl::LipFlywheelModel::DefaultR());
+  mid::FlywheelQpInput in;
+  for (auto& u : in.u_ref) u.setZero();
+  Eigen::Matrix4d l;
+  l << 30, 0, 0, 0, 1, 2, 0, 0, 8, 0.5, 6, 0, 0.2, 0.6, 0.1, 1.5;
+  in.v_terminal = l * l.transpose();
+  mid::FlywheelQpOutput out;
+  int k = 0;
+  for (auto _ : state) {
+    in.x1 = Vec4(0.0, 0.0, 0.3 + 1e-4 * (k % 100), 0.0);
+    if (state.range(0) == 1) in.v_terminal(0, 0) = 900.0 + 1e-3 * (k % 100);
+    ++k;
+    benchmark::DoNotOptimize(qp.Solve(in, out));
+  }
+  state.counters["qp_iterations"] = out.qp_iterations;
+}
+BENCHMARK(BM_FlywheelQp)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
