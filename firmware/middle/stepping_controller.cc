@@ -33,9 +33,12 @@ Status SteppingController::Update(const SteppingInput& in, SteppingCommand& out)
       !std::isfinite(in.next_stance_s) || !(in.next_stance_s > 0.0)) {
     return Status::kInvalidInput;
   }
-  // Stance CoP: the DDP policy (Eq. 2.3), bounded by the stance foot.
+  // Stance CoP: the DDP policy (Eq. 2.3) of the current stance, bounded by the stance foot. A
+  // swing that outlasts its planned touchdown keeps the policy of the stance's last instant
+  // (the plan's later knots belong to the next foot).
+  const double policy_s = std::min(in.now_s, in.planned_touchdown_s - 1e-6);
   planner::LipmModel::Control u;
-  Status s = in.plan->Policy(in.now_s, in.com, u);
+  Status s = in.plan->Policy(policy_s, in.com, u);
   if (s != Status::kOk) return s;
   out.cop_xy_m = ClampToFoot(u, foot, st.yaw_rad, config.foot_half_size_m);
   out.cop_saturated = (out.cop_xy_m - u).norm() > 1e-12;

@@ -41,7 +41,8 @@ struct SteppingInput {
 };
 
 struct SteppingCommand {
-  Vec2 cop_xy_m = Vec2::Zero();       // stance CoP command (DDP policy, clamped to the foot)
+  Vec2 cop_xy_m = Vec2::Zero();       // stance CoP command (DDP policy, clamped to the foot;
+                                      // past the planned touchdown: the policy at its instant)
   bool cop_saturated = false;         // the policy's CoP was outside the foot
   Vec2 foot_xy_m = Vec2::Zero();      // next foothold
   double time_to_touchdown_s = 0.0;   // remaining swing time

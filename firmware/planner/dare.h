@@ -2,11 +2,11 @@
 // algorithm, in a bounded number of iterations, for the planner's LQR initialisation.
 #pragma once
 
-#include <Eigen/LU>
 #include <Eigen/Cholesky>
 
 #include "firmware/core/status.h"
 #include "firmware/core/types.h"
+#include "firmware/planner/small_solve.h"
 
 namespace fw::planner {
 
@@ -28,15 +28,19 @@ Status SolveDare(const Mat<Nx, Nx>& a, const Mat<Nx, Nu>& b, const Mat<Nx, Nx>& 
   const Eigen::LLT<Mat<Nu, Nu>> r_llt(r);
   if (r_llt.info() != Eigen::Success) return Status::kNotPositiveDefinite;
   using M = Mat<Nx, Nx>;
+  Mat<Nu, Nx> r_inv_bt = b.transpose();
+  if (!SolveSmall<Nu, Nx>(r, r_inv_bt)) return Status::kNumericalFailure;
   M ak = a;
-  M gk = b * r_llt.solve(b.transpose());
+  M gk = b * r_inv_bt;
   M hk = q;
   bool converged = false;
   for (int it = 0; it < max_iterations; ++it) {
     const M w = M::Identity() + gk * hk;
-    const Eigen::PartialPivLU<M> lu(w);
-    const M w_inv_a = lu.solve(ak);
-    const M w_inv_g = lu.solve(gk);
+    M w_inv_a = ak;
+    M w_inv_g = gk;
+    if (!SolveSmall<Nx, Nx>(w, w_inv_a) || !SolveSmall<Nx, Nx>(w, w_inv_g)) {
+      return Status::kNumericalFailure;
+    }
     const M h_next = hk + ak.transpose() * hk * w_inv_a;
     const M g_next = gk + ak * w_inv_g * ak.transpose();
     ak = ak * w_inv_a;
@@ -53,7 +57,8 @@ Status SolveDare(const Mat<Nx, Nx>& a, const Mat<Nx, Nu>& b, const Mat<Nx, Nx>& 
   const Mat<Nu, Nu> s = r + b.transpose() * p * b;
   const Eigen::LLT<Mat<Nu, Nu>> s_llt(s);
   if (s_llt.info() != Eigen::Success) return Status::kNumericalFailure;
-  k = s_llt.solve(b.transpose() * p * a);
+  k = b.transpose() * p * a;
+  if (!SolveSmall<Nu, Nx>(s, k)) return Status::kNumericalFailure;
   if (!converged) return Status::kIterationLimit;
   const M residual = a.transpose() * p * a - a.transpose() * p * b * k + q - p;
   if (!(residual.norm() <= 1e-8 * (1.0 + p.norm()))) return Status::kNumericalFailure;

@@ -9,6 +9,7 @@
 
 #include "firmware/planner/lip_flywheel_model.h"
 #include "firmware/planner/point_mass_model.h"
+#include "firmware/planner/small_solve.h"
 
 namespace {
 
@@ -79,6 +80,22 @@ TEST(SolveDare, RejectsNonFiniteAndIndefiniteR) {
   EXPECT_EQ((fw::planner::SolveDare<1, 1>(fw::Mat<1, 1>(1.0), fw::Mat<1, 1>(1.0),
                                          fw::Mat<1, 1>(1.0), fw::Mat<1, 1>(-1.0), p, k)),
             fw::Status::kNotPositiveDefinite);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SolveSmall, MatchesEigenAndNeedsPivoting) {
+  fw::Mat<6, 6> a = fw::Mat<6, 6>::Random();
+  a(0, 0) = 0.0;  // forces a row exchange at the first column
+  const fw::Mat<6, 3> b = fw::Mat<6, 3>::Random();
+  fw::Mat<6, 3> x = b;
+  ASSERT_TRUE((fw::planner::SolveSmall<6, 3>(a, x)));
+  EXPECT_LT((a * x - b).norm(), 1e-12 * (1.0 + x.norm()));
+  fw::Mat<3, 3> singular = fw::Mat<3, 3>::Ones();
+  fw::Mat<3, 1> y = fw::Mat<3, 1>::Ones();
+  EXPECT_FALSE((fw::planner::SolveSmall<3, 1>(singular, y)));
 }
 
 }  // namespace
