@@ -22,7 +22,7 @@ struct DdpConfig {
   // on a non-positive-definite Q_uu or a failed line search, lowered after a success.
   double mu_min = 1e-9;
   double mu_max = 1e8;
-  double mu_factor = 10.0;
+  double mu_factor = 10.0;  // >= 2 (checked)
 };
 
 struct DdpReport {

@@ -116,7 +116,9 @@ bool DdpPlanner<Model, kCapacity>::InputsValid(const Model& model, const Cost& c
   if (!cost.q.allFinite() || !cost.r.allFinite()) return false;
   if (config.max_iterations < 1 || config.max_iterations > kMaxDdpIterations) return false;
   if (config.max_line_search_steps < 1 || config.max_line_search_steps > 60) return false;
-  if (!(config.mu_factor > 1.0) || !(config.mu_min > 0.0) || !(config.mu_max > config.mu_min)) {
+  // mu_factor >= 2 bounds the regularisation loop: at most log2(mu_max / mu_min) increases.
+  if (!(config.mu_factor >= 2.0) || !(config.mu_min > 0.0) || !(config.mu_max > config.mu_min) ||
+      !(config.mu_max <= 1e20)) {
     return false;
   }
   for (int t = 0; t <= n; ++t) {
