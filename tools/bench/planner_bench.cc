@@ -113,8 +113,9 @@ void BM_StepTimingSearch(benchmark::State& state) {
 }
 BENCHMARK(BM_StepTimingSearch)->Unit(benchmark::kMicrosecond);
 
-// Flywheel QP after a sideways push; arg 0: a new state every call (cold factorisation when the
-// terminal V changes, here constant so the factorisation is reused), arg 1: a changing V.
+// Flywheel QP after a sideways push, a new state every call. Arg 0: constant terminal V (as in
+// the fixed-point balance of 5.3.2, where the sampled V_xx is bitwise constant): G is unchanged
+// and the solver hot-starts. Arg 1: V changes every call (a walking plan): G is refactorised.
 void BM_FlywheelQp(benchmark::State& state) {
   static mid::FlywheelQp qp;
   pl::LipFlywheelModel model;
