@@ -13,8 +13,17 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
   *figures = AccuracyFigures{};
   auto runner = std::make_unique<sim::LockstepRunner>();
   if (!runner->Init(options, error)) return false;
+  // The estimator's world origin is put where the plant's soles start, so absolute errors mean
+  // something (the estimator cannot observe its horizontal placement).
+  EstimatorConfig placed = config;
+  {
+    const Vec3 l = runner->world().LinkPose(runner->robot().FindLink("l_sole")).translation();
+    const Vec3 r = runner->world().LinkPose(runner->robot().FindLink("r_sole")).translation();
+    placed.initial_soles_xy_m = 0.5 * (l + r).head<2>();
+    placed.initial_ground_z_m = 0.5 * (l.z() + r.z());
+  }
   auto est = std::make_unique<StateEstimator>();
-  if (est->Configure(config) != Status::kOk) {
+  if (est->Configure(placed) != Status::kOk) {
     *error = "estimator configuration rejected";
     return false;
   }
@@ -63,7 +72,7 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
                   out.com_offset.cop_world_m.y() - out.com_offset.com_fk_world_m.y());
     }
     if (t < settle_s) continue;
-    if (out.contact != last_contact) ++figures->contact_changes;
+    if (settled && out.contact != last_contact) ++figures->contact_changes;
     last_contact = out.contact;
     const Vec3 err = out.base_pos_world_m - p_true;
     if (!settled) {
