@@ -39,7 +39,15 @@ Status FlywheelQp::SetModel(const planner::LipFlywheelModel& model, const Mat2& 
     }
   }
   solver_.Reset();
+  held_valid_ = false;
   ready_ = true;
+  return Status::kOk;
+}
+
+Status FlywheelQp::SetTerminalHold(double relative_tolerance) {
+  if (!std::isfinite(relative_tolerance) || relative_tolerance < 0.0) return Status::kInvalidInput;
+  hold_tolerance_ = relative_tolerance;
+  held_valid_ = false;
   return Status::kOk;
 }
 
@@ -64,23 +72,36 @@ Status FlywheelQp::Solve(const FlywheelQpInput& in, FlywheelQpOutput& out) {
   if (!finite) return Status::kInvalidInput;
 
   // Cost: 0.5 U'(B'VB + Rbar)U + U'(B'V e - Rbar U*),  e = A^N X_1 - X*.
-  const Mat4 v = 0.5 * (in.v_terminal + in.v_terminal.transpose());
-  const Vec4 e = a_pow_[kN] * in.x1 - in.x_terminal_ref;
-  const Mat<4, kFlywheelVariables> vb = v * b_stack_;
+  const Mat4 v_in = 0.5 * (in.v_terminal + in.v_terminal.transpose());
+  const double v_in_norm = v_in.norm();
+  double deviation = held_valid_ ? (v_in - v_held_).norm() : 0.0;
+  // Hold when within tolerance (eps = 0: only a bitwise-equal V, whose G is unchanged anyway).
+  const bool hold = held_valid_ && deviation <= hold_tolerance_ * v_in_norm;
   problem_.n = kFlywheelVariables;
   problem_.me = 0;
   problem_.mi = kFlywheelAngleRows;
-  // Lower triangle suffices for the solver; fill it, then the diagonal R.
-  for (int j = 0; j < kFlywheelVariables; ++j) {
-    for (int i = j; i < kFlywheelVariables; ++i) problem_.G(i, j) = b_stack_.col(i).dot(vb.col(j));
+  if (!hold) {
+    deviation = 0.0;
+    v_held_ = v_in;
+    vb_held_ = v_held_ * b_stack_;
+    // Lower triangle suffices for the solver; fill it, then the diagonal R below.
+    for (int j = 0; j < kFlywheelVariables; ++j) {
+      for (int i = j; i < kFlywheelVariables; ++i) problem_.G(i, j) = b_stack_.col(i).dot(vb_held_.col(j));
+    }
+    for (int t = 0; t < kN; ++t) {
+      problem_.G(2 * t, 2 * t) += r_(0, 0);
+      problem_.G(2 * t + 1, 2 * t + 1) += r_(1, 1);
+      problem_.G(2 * t + 1, 2 * t) += r_(1, 0);
+    }
+    held_valid_ = true;
   }
-  problem_.g = vb.transpose() * e;
+  out.terminal_held = hold;
+  out.terminal_deviation = v_in_norm > 0.0 ? deviation / v_in_norm : 0.0;
+  const Vec4 e = a_pow_[kN] * in.x1 - in.x_terminal_ref;
+  problem_.g = vb_held_.transpose() * e;
   for (int t = 0; t < kN; ++t) {
     const Vec2& us = in.u_ref[static_cast<std::size_t>(t)];
     const Vec2 r_us = r_ * us;
-    problem_.G(2 * t, 2 * t) += r_(0, 0);
-    problem_.G(2 * t + 1, 2 * t + 1) += r_(1, 1);
-    problem_.G(2 * t + 1, 2 * t) += r_(1, 0);
     problem_.g(2 * t) -= r_us(0);
     problem_.g(2 * t + 1) -= r_us(1);
     problem_.lower(2 * t) = lim.cop_min_m;

@@ -40,6 +40,8 @@ struct FlywheelQpOutput {
   Vec4 x_terminal = Vec4::Zero();          // predicted X_{N+1}
   double max_abs_angle_rad = 0.0;          // over the predicted steps 2..N+1
   int qp_iterations = 0;
+  bool terminal_held = false;       // the QP used the held V, not in.v_terminal (see SetTerminalHold)
+  double terminal_deviation = 0.0;  // |V_in - V_used|_F / |V_in|_F of this solve [-]
 };
 
 // Cost (Eq. 5.7, 5.8 with w_state = w_reg = 1, as 0.5 |A U - b|^2 of Eq. 3.7):
@@ -48,6 +50,13 @@ struct FlywheelQpOutput {
 // Constraints: cop_min <= p_t <= cop_max and |tau_t| <= torque_max (bounds), and
 // |theta_{t+1}| <= angle_max for t = 1..N (120 rows, theta is linear in the taus).
 // Usage: SetModel once (precomputes A^k, A^k B and the angle rows), then Solve every tick.
+// Terminal hold (SetTerminalHold, default 0 = exact): the Hessian G depends only on V, so when
+// V changes every tick (a walking plan) G must be refactorised (about 10x slower than a hot
+// start). With a tolerance eps > 0 the QP keeps the V of an earlier solve while
+// |V_in - V_held|_F <= eps |V_in|_F, and otherwise takes V_in and holds that. The solved problem
+// is then exactly the QP with V_held (G bitwise unchanged, the solver hot-starts); its answer
+// is suboptimal for V_in by at most |V_in - V_held|_2 (|e_held|^2 + |e_opt|^2), e the terminal
+// errors of the two answers (tested).
 // Statuses: kOk; kNotReady (no model); kInvalidInput (non-finite input, reversed limits, the
 // current angle outside the limits is allowed but then the rows start infeasible ->
 // kInfeasible from the QP); the QP's statuses. Safe output: the CoP clamped reference control
@@ -59,12 +68,20 @@ class FlywheelQp {
   using ResultType = qp::Result<kFlywheelVariables, 0, kFlywheelAngleRows>;
 
   Status SetModel(const planner::LipFlywheelModel& model, const Mat2& r_weight);
+  // Relative Frobenius tolerance eps >= 0 of the terminal hold (above); kInvalidInput for a
+  // negative or non-finite eps (the setting is unchanged). Drops the held V.
+  Status SetTerminalHold(double relative_tolerance);
   Status Solve(const FlywheelQpInput& in, FlywheelQpOutput& out);
   const ResultType& last_result() const { return result_; }
   const ProblemType& last_problem() const { return problem_; }  // diagnostics and tests
+  const Mat4& held_terminal() const { return v_held_; }  // the V of the last assembled G
 
  private:
   bool ready_ = false;
+  bool held_valid_ = false;     // problem_.G (lower triangle) was assembled from v_held_
+  double hold_tolerance_ = 0.0;
+  Mat4 v_held_ = Mat4::Zero();  // symmetrised V that G was built from
+  Mat<4, kFlywheelVariables> vb_held_ = Mat<4, kFlywheelVariables>::Zero();  // v_held_ B
   planner::LipFlywheelModel model_{};
   Mat2 r_ = Mat2::Identity();
   std::array<Mat4, kFlywheelHorizon + 1> a_pow_{};       // A^k, k = 0..N

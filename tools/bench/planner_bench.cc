@@ -115,11 +115,14 @@ BENCHMARK(BM_StepTimingSearch)->Unit(benchmark::kMicrosecond);
 
 // Flywheel QP after a sideways push, a new state every call. Arg 0: constant terminal V (as in
 // the fixed-point balance of 5.3.2, where the sampled V_xx is bitwise constant): G is unchanged
-// and the solver hot-starts. Arg 1: V changes every call (a walking plan): G is refactorised.
+// and the solver hot-starts. Arg 1: V changes every call by up to 1e-4 relative (a walking
+// plan), exact: G is reassembled and refactorised. Arg 2: the same V changes with the terminal
+// hold at eps = 1e-3 (FlywheelQp::SetTerminalHold): V is held, G unchanged, hot start.
 void BM_FlywheelQp(benchmark::State& state) {
   static mid::FlywheelQp qp;
   pl::LipFlywheelModel model;
   (void)qp.SetModel(model, pl::LipFlywheelModel::DefaultR());
+  (void)qp.SetTerminalHold(state.range(0) == 2 ? 1e-3 : 0.0);
   mid::FlywheelQpInput in;
   for (auto& u : in.u_ref) u.setZero();
   Eigen::Matrix4d l;
@@ -129,13 +132,14 @@ void BM_FlywheelQp(benchmark::State& state) {
   int k = 0;
   for (auto _ : state) {
     in.x1 = Vec4(0.0, 0.0, 0.3 + 1e-4 * (k % 100), 0.0);
-    if (state.range(0) == 1) in.v_terminal(0, 0) = 900.0 + 1e-3 * (k % 100);
+    if (state.range(0) >= 1) in.v_terminal(0, 0) = 900.0 + 1e-3 * (k % 100);
     ++k;
     benchmark::DoNotOptimize(qp.Solve(in, out));
   }
   state.counters["qp_iterations"] = out.qp_iterations;
+  state.counters["held"] = out.terminal_held ? 1 : 0;
 }
-BENCHMARK(BM_FlywheelQp)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FlywheelQp)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

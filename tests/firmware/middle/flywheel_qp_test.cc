@@ -1,10 +1,17 @@
 // flywheel_qp_test.cc: the LIPFM QP data against a direct simulation of Eq. 5.5 (cost and
 // flywheel angle rows), KKT optimality of its answer in those simulated terms, limits and the
-// nominal fixed point.
+// nominal fixed point; the terminal hold (hot start) stays within its tolerance and within its
+// suboptimality bound of the exact answer.
 #include "firmware/middle/flywheel_qp.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <memory>
 
 #include "tests/support/alloc_counter.h"
@@ -177,10 +184,106 @@ TEST_F(Flywheel, FailuresAreReportedWithAClampedReference) {
   EXPECT_EQ(qp->Solve(in, out), Status::kInfeasible);
 }
 
+TEST_F(Flywheel, TerminalHoldRejectsBadTolerances) {
+  EXPECT_EQ(qp->SetTerminalHold(-1e-3), Status::kInvalidInput);
+  EXPECT_EQ(qp->SetTerminalHold(NAN), Status::kInvalidInput);
+  EXPECT_EQ(qp->SetTerminalHold(INFINITY), Status::kInvalidInput);
+  EXPECT_EQ(qp->SetTerminalHold(0.0), Status::kOk);
+}
+
+// V drifts by 1.5e-4 (relative, Frobenius) per tick, as a walking plan's sampled V_xx does;
+// pushed states keep CoP, torque and angle limits active. Three QPs: `qp` holds V with
+// eps = 1e-3, `exact` solves every tick with the true V, `replay` solves with the held V.
+TEST_F(Flywheel, TerminalHoldStaysWithinToleranceAndNearTheExactAnswer) {
+  constexpr double kEps = 1e-3;
+  ASSERT_EQ(qp->SetTerminalHold(kEps), Status::kOk);
+  auto exact = std::make_unique<FlywheelQp>();
+  auto replay = std::make_unique<FlywheelQp>();
+  ASSERT_EQ(exact->SetModel(model, r), Status::kOk);
+  ASSERT_EQ(replay->SetModel(model, r), Status::kOk);
+  const fw::Mat4 v0 = in.v_terminal;
+  fw::Mat4 drift;
+  drift << 1, 0.3, 0.2, 0, 0.3, -0.5, 0.1, 0.2, 0.2, 0.1, 0.8, -0.4, 0, 0.2, -0.4, 0.6;
+  drift *= v0.norm() / drift.norm();
+  FlywheelQpOutput ex, rep;
+  using GMat = fw::Mat<kFlywheelVariables, kFlywheelVariables>;
+  auto g_prev = std::make_unique<GMat>();
+  int held = 0, refreshed = 0;
+  double max_cop_diff_m = 0.0, max_tau_diff_Nm = 0.0, max_rel_subopt = 0.0;
+  constexpr int kTicks = 200;
+  for (int k = 0; k < kTicks; ++k) {
+    in.v_terminal = v0 + (1.5e-4 * k) * drift;
+    in.x1 = Vec4(0.01 * std::sin(0.07 * k), 0.2 * std::sin(0.05 * k), 0.35 * std::cos(0.03 * k),
+                 0.5 * std::sin(0.11 * k));
+    ASSERT_EQ(qp->Solve(in, out), Status::kOk) << k;
+    ASSERT_EQ(exact->Solve(in, ex), Status::kOk) << k;
+    EXPECT_FALSE(ex.terminal_held && k > 0) << "eps = 0 holds only a bitwise-equal V, tick " << k;
+    // The V actually used stays within eps of the true one (checked independently of the
+    // reported deviation, which must agree).
+    const fw::Mat4& vh = qp->held_terminal();
+    const double dev = (in.v_terminal - vh).norm() / in.v_terminal.norm();
+    ASSERT_LE(dev, kEps * (1.0 + 1e-12)) << k;
+    EXPECT_NEAR(out.terminal_deviation, dev, 1e-15) << k;
+    const auto& g = qp->last_problem().G;
+    if (out.terminal_held) {
+      ++held;
+      for (int j = 0; j < kFlywheelVariables; ++j) {  // the hot start's condition: G bitwise unchanged
+        ASSERT_EQ(std::memcmp(&g(j, j), &(*g_prev)(j, j), sizeof(double) * (kFlywheelVariables - j)), 0)
+            << k;
+      }
+    } else {
+      if (k > 0) ++refreshed;
+      EXPECT_EQ(dev, 0.0) << k;  // refreshed: the new V is taken as it is
+    }
+    *g_prev = g;
+    // The held solve is exactly the QP with V_held (hot start gives the true optimum).
+    FlywheelQpInput in_held = in;
+    in_held.v_terminal = vh;
+    ASSERT_EQ(replay->Solve(in_held, rep), Status::kOk) << k;
+    UVec uh, ue, ur;
+    for (int t = 0; t < kN; ++t) {
+      uh.segment<2>(2 * t) = out.u[t];
+      ue.segment<2>(2 * t) = ex.u[t];
+      ur.segment<2>(2 * t) = rep.u[t];
+    }
+    EXPECT_LT((uh - ur).cwiseAbs().maxCoeff(), 1e-9) << k;
+    // Suboptimality for the true V within the bound |dV|_2 (|e_h|^2 + |e_opt|^2).
+    const double j_h = SimulatedCost(model, r, in, uh, nullptr);
+    const double j_e = SimulatedCost(model, r, in, ue, nullptr);
+    const Vec4 eh = out.x_terminal - in.x_terminal_ref;
+    const Vec4 ee = ex.x_terminal - in.x_terminal_ref;
+    const fw::Mat4 dv = in.v_terminal - vh;  // symmetric
+    const double dv2 = Eigen::SelfAdjointEigenSolver<fw::Mat4>(dv).eigenvalues().cwiseAbs().maxCoeff();
+    const double slack = 1e-9 * (1.0 + j_e);
+    EXPECT_GE(j_h, j_e - slack) << k;
+    EXPECT_LE(j_h - j_e, dv2 * (eh.squaredNorm() + ee.squaredNorm()) + slack) << k;
+    max_rel_subopt = std::max(max_rel_subopt, (j_h - j_e) / (1.0 + j_e));
+    max_cop_diff_m = std::max(max_cop_diff_m, std::fabs(out.u_now(0) - ex.u_now(0)));
+    max_tau_diff_Nm = std::max(max_tau_diff_Nm, std::fabs(out.u_now(1) - ex.u_now(1)));
+  }
+  // The hold is exercised both ways: mostly held (hot), refreshed as V drifts past eps.
+  EXPECT_GT(held, kTicks * 3 / 4);
+  EXPECT_GE(refreshed, 10);
+  // The control applied now stays close to the exact one: 1 mm CoP, 1 N m flywheel torque
+  // (against a 0.08 m polygon and 100 N m limit).
+  EXPECT_LT(max_cop_diff_m, 1e-3);
+  EXPECT_LT(max_tau_diff_Nm, 1.0);
+  RecordProperty("held_ticks", held);
+  RecordProperty("refreshed_ticks", refreshed);
+  std::printf("terminal hold eps=%.0e: held %d/%d, refreshed %d, max |dCoP| %.2e m, "
+              "max |dtau| %.2e N m, max rel. suboptimality %.2e\n",
+              kEps, held, kTicks, refreshed, max_cop_diff_m, max_tau_diff_Nm, max_rel_subopt);
+}
+
 TEST_F(Flywheel, RepeatedSolvesDoNotAllocate) {
   test_support::AllocationCounter counter;
   for (int i = 0; i < 50; ++i) {
     in.x1 = Vec4(0.0, 0.0, 0.006 * i, 0.0);
+    ASSERT_EQ(qp->Solve(in, out), Status::kOk);
+  }
+  ASSERT_EQ(qp->SetTerminalHold(1e-3), Status::kOk);  // held and refreshed V alike
+  for (int i = 0; i < 50; ++i) {
+    in.v_terminal(0, 0) += 0.3;
     ASSERT_EQ(qp->Solve(in, out), Status::kOk);
   }
   EXPECT_EQ(counter.allocations(), 0);
