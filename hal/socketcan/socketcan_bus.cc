@@ -7,6 +7,7 @@
 #include <net/if.h>
 #include <sys/ioctl.h>
 
+#include <cstdint>
 #include <cstring>
 
 #include "hal/socketcan/frame_codec.h"
@@ -177,11 +178,23 @@ void SocketCanBus::HandleErrorFrame(const canfd_frame& wire) {
 
 std::int64_t SocketCanBus::MonoMinusRealNs() {
   if (!offset_valid_ || ++receives_since_offset_ >= kOffsetRefreshReceives) {
-    timespec mono{};
-    timespec real{};
-    api_->clock_gettime(CLOCK_MONOTONIC, &mono);
-    api_->clock_gettime(CLOCK_REALTIME, &real);
-    mono_minus_real_ns_ = ToNs(mono) - ToNs(real);
+    // Bracket the realtime read between two monotonic reads and keep the tightest of a few
+    // tries: a preemption between the reads (milliseconds on a loaded machine) would otherwise
+    // shift every converted timestamp by its length.
+    std::int64_t best_gap_ns = INT64_MAX;
+    for (int attempt = 0; attempt < kOffsetReadAttempts; ++attempt) {
+      timespec mono_before{};
+      timespec real{};
+      timespec mono_after{};
+      api_->clock_gettime(CLOCK_MONOTONIC, &mono_before);
+      api_->clock_gettime(CLOCK_REALTIME, &real);
+      api_->clock_gettime(CLOCK_MONOTONIC, &mono_after);
+      const std::int64_t gap_ns = ToNs(mono_after) - ToNs(mono_before);
+      if (gap_ns < best_gap_ns) {
+        best_gap_ns = gap_ns;
+        mono_minus_real_ns_ = ToNs(mono_before) + gap_ns / 2 - ToNs(real);
+      }
+    }
     receives_since_offset_ = 0;
     offset_valid_ = true;
   }

@@ -27,6 +27,8 @@ inline constexpr std::size_t kSocketBatch = 32;
 // at most kMaxReceiveRounds * kSocketBatch frames are read per call.
 inline constexpr std::size_t kMaxReceiveRounds = 16;
 inline constexpr std::uint32_t kOffsetRefreshReceives = 64;
+// Tries per offset read; the one with the shortest monotonic bracket is kept.
+inline constexpr int kOffsetReadAttempts = 3;
 
 // Receive filter: a frame passes when (frame id & mask) == (id & mask) and its format
 // (11/29-bit) matches `extended`. Remote requests do not pass.
