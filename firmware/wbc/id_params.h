@@ -29,7 +29,7 @@ struct IdWeights {
   double d_force = 1e-2;        // w_dF: change in contact wrench (Eq. 3.28)
   double d_torque = 3e-2;       // w_dtau: change in joint torque (Eq. 3.28)
   double value_function = 0.0;  // w_V: DDP value function of the CoM (Eq. 3.21-3.23), off
-  // ---- not in Table 3.1 (chosen here; see the README section "Whole-body ID QP") ----
+  // ---- not in Table 3.1 (chosen here; listed in firmware/wbc/README.md) ----
   // Angular rows of Eq. 3.20 (Ldot towards -K_L L): low, so the hip strategy stays available.
   double angular_momentum = 0.05;
   // 3.5.1: weight of the contact blend term, scaled by (1 - support): it pulls a contact's wrench
