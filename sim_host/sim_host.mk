@@ -8,7 +8,9 @@ $(BUILD)/obj/sim_host/lockstep_runner.o: EXTRA_CXXFLAGS += -DFW_SIM_DEFAULT_URDF
 
 SIM_BIN := $(HOST_BUILD)/bin/sim
 SIM_LOG_DIR := $(HOST_BUILD)/sim
-SIM_ARGS ?=
+# Default: the full stack (estimator -> balance -> ID QP -> joint law -> CAN -> ODE) standing
+# 10 s with a 40 N s forward push at the pelvis at t = 5 s.
+SIM_ARGS ?= --scenario stand --duration 10 --push t=5,body=pelvis,fx=400,fy=0,fz=0,dur=0.1
 
 ifeq ($(IS_HOST),1)
 $(SIM_BIN): $(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(STACK_LIBS)
@@ -22,7 +24,7 @@ ifeq ($(IS_HOST),1)
 sim: $(SETUP_STAMP) $(SIM_BIN)
 	$(Q)mkdir -p $(SIM_LOG_DIR)
 	$(Q)$(SIM_BIN) --log $(SIM_LOG_DIR)/default.csv $(SIM_ARGS)
-	$(Q)echo "  plots: $(PYTHON) tools/plot/plot_sim.py $(SIM_LOG_DIR)/default.csv"
+	$(Q)$(PYTHON) tools/plot/plot_sim.py $(SIM_LOG_DIR)/default.csv
 else
 sim:
 	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2

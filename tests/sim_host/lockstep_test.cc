@@ -28,7 +28,7 @@ void RunToEnd(LockstepRunner* r) {
 // The acceptance run: the default scenario (flat ground, 10 s) with the firmware's
 // hold-posture mode. Run once; the other checks below reuse its end state.
 TEST(Lockstep, HoldPostureStandsTenSecondsOnFlatGround) {
-  SimOptions o;  // defaults = the default scenario of `make sim`
+  SimOptions o;  // the sim binary's defaults: flat ground, hold posture
   LockstepRunner r;
   std::string error;
   ASSERT_TRUE(r.Init(o, &error)) << error;

@@ -14,7 +14,7 @@ void BM_SimDefaultScenario10s(benchmark::State& state) {
   double simulated_s = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    fw::sim::SimOptions options;  // the default scenario of `make sim`
+    fw::sim::SimOptions options;  // the sim binary's defaults: flat ground, hold posture
     fw::sim::LockstepRunner runner;
     std::string error;
     if (!runner.Init(options, &error)) {
