@@ -2,6 +2,7 @@
 #include "sim_host/lockstep_runner.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 
@@ -197,6 +198,23 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     row_.assign(log_.num_columns(), 0.0);
     LogRow();
   }
+  if (!options.record_path.empty() && !OpenRecording(error)) return false;
+  return true;
+}
+
+bool LockstepRunner::OpenRecording(std::string* error) {
+  app::TickFileHeader h;
+  h.contents = app::kTickHasSensors | app::kTickHasCommands;
+  h.num_joints = static_cast<std::uint32_t>(joint_names_.size());
+  h.period_ns = dt_ns_;
+  std::snprintf(h.source.data(), h.source.size(), "sim %s seed %llu", options_.scenario.c_str(),
+                static_cast<unsigned long long>(options_.seed));
+  recorder_ = std::make_unique<app::TickWriter>();
+  record_ = std::make_unique<app::TickRecord>();
+  if (recorder_->Open(options_.record_path.c_str(), h) != Status::kOk) {
+    *error = "--record: cannot write " + options_.record_path;
+    return false;
+  }
   return true;
 }
 
@@ -237,6 +255,14 @@ void LockstepRunner::Tick() {
   const Status st = behaviour_.Step(sensors_, static_cast<double>(t_ns) * 1e-9, &commands_);
   const hal::HalStatus tx = io_->Send(commands_);
   if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
+  if (recorder_) {
+    record_->tick = static_cast<std::uint64_t>(tick_);
+    record_->t_ns = t_ns;
+    record_->sensors = sensors_;
+    record_->status = st;
+    record_->commands = commands_;
+    recorder_->Write(*record_);
+  }
   for (std::size_t i = 0; i < sensors_.num_joints; ++i) stats_.stale_joint_samples += sensors_.joints[i].freshness.stale;
 
   // 2. Devices take their command frames.
@@ -361,6 +387,10 @@ void LockstepRunner::LogRow() {
 bool LockstepRunner::Finish(std::string* error) {
   if (!log_.Close()) {
     *error = "writing the log " + options_.log_path + " failed";
+    return false;
+  }
+  if (recorder_ && recorder_->Close() != Status::kOk) {
+    *error = "writing the recording " + options_.record_path + " failed";
     return false;
   }
   return true;

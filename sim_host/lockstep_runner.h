@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "drivers/robot_io.h"
+#include "firmware/app/tick_record.h"
 #include "firmware/behaviour/hold_posture.h"
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
@@ -71,6 +72,7 @@ class LockstepRunner {
 
  private:
   void ApplyPushes(double t_start_s, double h);
+  bool OpenRecording(std::string* error);
   void UpdateStats();
   void LogRow();
   std::vector<std::string> LogColumns() const;
@@ -105,6 +107,8 @@ class LockstepRunner {
   int log_every_ = 1;
   CsvLog log_;
   std::vector<double> row_;
+  std::unique_ptr<app::TickWriter> recorder_;  // --record
+  std::unique_ptr<app::TickRecord> record_;
   RunStats stats_;
 };
 

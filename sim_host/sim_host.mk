@@ -27,3 +27,7 @@ else
 sim:
 	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2
 endif
+
+# --record writes tick files with the robot side's codec (firmware/app/tick_record.cc); it goes
+# into libsim_host.a so that every program and test linking the simulation has it.
+$(LIB_SIM_HOST): $(call obj_of,firmware/app/tick_record.cc)

@@ -69,6 +69,8 @@ run:
                         sole poses, q/qd/tau of every joint)
   --log-rate HZ         log rows per simulated second (default 200; at most --rate)
   --log-precision N     significant digits in the log (default 9, up to 17)
+  --record FILE         record every tick's decoded sensor frame, controller time and the
+                        firmware's commands (binary tick file for tools/replay, fw-robot --bench)
   --urdf FILE           robot description (default: the robot the firmware was built for)
   --realtime            pace the run to the wall clock (default: as fast as possible)
   --quiet               no progress line
@@ -231,6 +233,11 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
          }
          opt.log_path = v;
          return true;
+       }},
+      {"--record",
+       [&](const std::string& v) {
+         opt.record_path = v;
+         return !v.empty() || (*error = "needs a file name", false);
        }},
       {"--log-rate", real(&opt.log_rate_Hz, 1e-3, 1e6, "rows per second")},
       {"--log-precision", integer(&opt.log_precision, 3, 17, "digits")},

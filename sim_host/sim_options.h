@@ -32,6 +32,7 @@ struct SimOptions {
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
+  std::string record_path;        // empty: no tick recording (firmware/app/tick_record.h)
   double log_rate_Hz = 200.0;     // rows per second of sim time (<= control rate)
   int log_precision = 9;          // significant digits in the CSV
   std::string urdf;               // robot description; empty: the built-in default
