@@ -3,21 +3,34 @@
 //
 //   fw-robot --config FILE [--free-run] [--cycles N] [--fault-free-cycles N] [--report FILE]
 //            [--no-rt]
+//   fw-robot --bench RECORDING [--config FILE] [--bench-repeat N] [--no-rt]
 // Exit status: 0 after the requested cycles (or SIGINT/SIGTERM), 2 for a bad command line or
-// configuration (nothing is opened), 3 when a bus cannot be opened, 4 when start-up fails.
+// configuration (nothing is opened), 3 when a bus cannot be opened, 4 when start-up fails,
+// 5 when the benchmark recording cannot be read.
+//
+// The controller's static state (configuration, buses, controller, runtime) lives in the link
+// section .fw_state (firmware/app/static_state.h, ld/fw_state.ld); after the real-time set-up
+// the program prefaults and mlock()s exactly that region (step "lock_state").
+//
+// --bench: no buses; the robot's controller replays the recording's sensor frames back to back
+// under the configuration's real-time set-up (defaults when no --config: SCHED_FIFO 80, locked
+// memory) and prints per-component wall time per tick (firmware/app/bench_mode.h).
 #include <signal.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-#include "firmware/app/hold_posture_controller.h"
+#include "firmware/app/bench_mode.h"
 #include "firmware/app/monotonic_clock.h"
 #include "firmware/app/realtime_setup.h"
 #include "firmware/app/robot_config.h"
+#include "firmware/app/robot_controller.h"
 #include "firmware/app/robot_runtime.h"
 #include "firmware/app/run_report.h"
 #include "firmware/app/socketcan_waiter.h"
+#include "firmware/app/state_region.h"
+#include "firmware/app/static_state.h"
 #include "gen/robot_model.h"
 #include "hal/socketcan/socketcan_bus.h"
 
@@ -28,18 +41,27 @@ using fw::app::RobotConfig;
 volatile sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
 
-// Everything lives in static storage (no heap, no large stack objects).
-RobotConfig g_config;
-std::array<fw::hal::socketcan::SocketCanBus, fw::hal::kMaxBuses> g_buses;
+// Everything lives in static storage (no heap, no large stack objects); the controller's state
+// in the .fw_state section, constructed in place before main.
+using fw::app::StaticSlot;
+using BusArray = std::array<fw::hal::socketcan::SocketCanBus, fw::hal::kMaxBuses>;
+FW_STATE_SECTION("config") StaticSlot<RobotConfig> g_config_slot;
+FW_STATE_SECTION("buffers") StaticSlot<BusArray> g_buses_slot;
+FW_STATE_SECTION("controller") StaticSlot<fw::app::RobotController> g_controller_slot;
+FW_STATE_SECTION("buffers") StaticSlot<fw::app::RobotRuntime> g_runtime_slot;
+RobotConfig& g_config = g_config_slot.Construct();
+BusArray& g_buses = g_buses_slot.Construct();
+fw::app::RobotController& g_controller = g_controller_slot.Construct();
+fw::app::RobotRuntime& g_runtime = g_runtime_slot.Construct();
 fw::app::MonotonicClock g_clock;
 fw::app::SocketCanWaiter g_waiter;
-fw::app::HoldPostureController g_controller;
-fw::app::RobotRuntime g_runtime;
 std::array<const char*, fw::RobotModel::kNumJoints> g_joint_names{};
 
 struct Args {
   const char* config = nullptr;
   const char* report = nullptr;
+  const char* bench = nullptr;  // recording for the benchmark mode
+  unsigned long long bench_repeat = 1;
   bool free_run = false;
   bool rt = true;
   unsigned long long cycles = 0;  // 0: until a signal
@@ -49,7 +71,8 @@ struct Args {
 void Usage() {
   std::fprintf(stderr,
                "usage: fw-robot --config FILE [--free-run] [--cycles N] [--fault-free-cycles N] [--report FILE] "
-               "[--no-rt]\n");
+               "[--no-rt]\n"
+               "       fw-robot --bench RECORDING [--config FILE] [--bench-repeat N] [--no-rt]\n");
 }
 
 bool ParseCount(const char* s, unsigned long long* out) {
@@ -66,6 +89,10 @@ bool ParseArgs(int argc, char** argv, Args* a) {
       a->config = argv[++i];
     } else if (std::strcmp(k, "--report") == 0 && has_value) {
       a->report = argv[++i];
+    } else if (std::strcmp(k, "--bench") == 0 && has_value) {
+      a->bench = argv[++i];
+    } else if (std::strcmp(k, "--bench-repeat") == 0 && has_value) {
+      if (!ParseCount(argv[++i], &a->bench_repeat) || a->bench_repeat == 0 || a->bench_repeat > 1000) return false;
     } else if (std::strcmp(k, "--cycles") == 0 && has_value) {
       if (!ParseCount(argv[++i], &a->cycles)) return false;
     } else if (std::strcmp(k, "--fault-free-cycles") == 0 && has_value) {
@@ -79,7 +106,38 @@ bool ParseArgs(int argc, char** argv, Args* a) {
       return false;
     }
   }
-  return a->config != nullptr;
+  return a->config != nullptr || a->bench != nullptr;
+}
+
+// Real-time set-up, then prefault and lock the controller's state region; prints each step.
+fw::app::RtReport SetUpRealtime(const fw::app::RtConfig& config) {
+  fw::app::RtReport rt = fw::app::ApplyRealtimeSetup(config);
+  fw::app::PrintRtReport(rt);
+  const fw::app::RtStepResult state = fw::app::PrefaultAndLockState(config.lock_memory);
+  fw::app::RtReport one;
+  one.count = 1;
+  one.steps[0] = state;
+  fw::app::PrintRtReport(one);
+  return rt;
+}
+
+// --bench: the controller alone over a recording, under the real-time set-up.
+int RunBenchMode(const Args& args) {
+  const fw::app::RtConfig rt_config = args.config != nullptr ? g_config.rt : fw::app::RtConfig{};
+  if (args.rt) SetUpRealtime(rt_config);
+  fw::app::BenchOptions options;
+  options.recording = args.bench;
+  options.repeat = static_cast<std::uint32_t>(args.bench_repeat);
+  std::fprintf(stderr, "fw-robot: benchmark of controller %s over %s (%llu pass%s)%s\n", fw::app::kRobotControllerName,
+               args.bench, args.bench_repeat, args.bench_repeat == 1 ? "" : "es",
+               args.rt ? "" : ", no real-time set-up (--no-rt)");
+  const fw::app::BenchResult r = fw::app::RunBench(&g_controller, options);
+  fw::app::PrintBenchResult(stdout, r);
+  if (r.status != fw::Status::kOk) {
+    std::fprintf(stderr, "fw-robot: %s: cannot read the recording (%s)\n", args.bench, fw::StatusName(r.status));
+    return 5;
+  }
+  return 0;
 }
 
 // Opens bus b with receive filters for the ids the drivers expect on it: the actuator reply id
@@ -125,6 +183,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   fw::app::ConfigError error;
+  if (args.config == nullptr) {  // the benchmark mode needs no configuration
+    if (g_controller.Configure() != fw::Status::kOk) {
+      std::fprintf(stderr, "fw-robot: the controller rejects the robot model\n");
+      return 4;
+    }
+    return RunBenchMode(args);
+  }
   if (fw::app::LoadRobotConfigFile(args.config, &g_config, &error) != fw::Status::kOk) {
     if (error.line > 0) {
       std::fprintf(stderr, "fw-robot: %s:%d: %s\n", args.config, error.line, error.message.data());
@@ -140,15 +205,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (g_controller.Configure() != fw::Status::kOk) {
-    std::fprintf(stderr, "fw-robot: the hold-posture controller rejects the robot model\n");
+    std::fprintf(stderr, "fw-robot: the controller rejects the robot model\n");
     return 4;
   }
+  if (args.bench != nullptr) return RunBenchMode(args);
 
   fw::app::RtReport rt;
-  if (args.rt) {
-    rt = fw::app::ApplyRealtimeSetup(g_config.rt);
-    fw::app::PrintRtReport(rt);
-  }
+  if (args.rt) rt = SetUpRealtime(g_config.rt);
 
   for (std::size_t b = 0; b < g_config.num_buses; ++b) {
     const int rc = OpenBus(b);

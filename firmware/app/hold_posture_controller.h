@@ -4,6 +4,7 @@
 
 #include "firmware/app/robot_runtime.h"
 #include "firmware/behaviour/hold_posture.h"
+#include "firmware/probe/tick_probe.h"
 
 namespace fw::app {
 
@@ -13,6 +14,7 @@ class HoldPostureController final : public Controller {
   // HoldPosture::Configure.
   Status Configure();
   Status Step(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out) override {
+    const probe::Scope mark(probe::Component::kBehaviour);
     return hold_.Step(sensors, t_s, out);
   }
   void Reset() override { hold_.Reset(); }
