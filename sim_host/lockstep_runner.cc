@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "drivers/wiring.h"
+#include "firmware/app/robot_controller.h"
 #include "firmware/behaviour/standing_posture.h"
 #include "gen/robot_model.h"
 #include "sim_host/terrain.h"
@@ -228,6 +229,13 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   h.period_ns = dt_ns_;
   std::snprintf(h.source.data(), h.source.size(), "sim %s seed %llu", options_.scenario.c_str(),
                 static_cast<unsigned long long>(options_.seed));
+  // The controller variant as configured in Init, so that a replay configures it the same way.
+  app::ControllerVariant v;
+  v.task = BalanceTaskOf(options_.scenario);
+  v.balance_enabled = IsBalanceScenario(options_.scenario);
+  v.force_compensation = options_.force_compensation;
+  v.gravity_mps2 = options_.gravity_mps2 > 0.0 ? options_.gravity_mps2 : 0.0;
+  app::FormatControllerVariant(v, h.controller.data(), h.controller.size());
   recorder_ = std::make_unique<app::TickWriter>();
   record_ = std::make_unique<app::TickRecord>();
   if (recorder_->Open(options_.record_path.c_str(), h) != Status::kOk) {

@@ -28,6 +28,7 @@ sim:
 	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2
 endif
 
-# --record writes tick files with the robot side's codec (firmware/app/tick_record.cc); it goes
-# into libsim_host.a so that every program and test linking the simulation has it.
-$(LIB_SIM_HOST): $(call obj_of,firmware/app/tick_record.cc)
+# --record writes tick files with the robot side's codec and controller-variant text
+# (firmware/app/tick_record.cc, robot_controller.cc); they go into libsim_host.a so that every
+# program and test linking the simulation has them.
+$(LIB_SIM_HOST): $(call obj_of,firmware/app/tick_record.cc firmware/app/robot_controller.cc)

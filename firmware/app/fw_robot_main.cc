@@ -125,11 +125,18 @@ fw::app::RtReport SetUpRealtime(const fw::app::RtConfig& config) {
 int RunBenchMode(const Args& args) {
   const fw::app::RtConfig rt_config = args.config != nullptr ? g_config.rt : fw::app::RtConfig{};
   if (args.rt) SetUpRealtime(rt_config);
+  const fw::Status cs = fw::app::ConfigureFromRecording(args.bench, &g_controller);
+  if (cs != fw::Status::kOk) {
+    std::fprintf(stderr, "fw-robot: %s: cannot configure the controller from the recording (%s)\n", args.bench,
+                 fw::StatusName(cs));
+    return 5;
+  }
+  char variant[96];
+  fw::app::FormatControllerVariant(g_controller.variant(), variant, sizeof(variant));
   fw::app::BenchOptions options;
   options.recording = args.bench;
   options.repeat = static_cast<std::uint32_t>(args.bench_repeat);
-  std::fprintf(stderr, "fw-robot: benchmark of controller %s over %s (%llu pass%s)%s\n", fw::app::kRobotControllerName,
-               args.bench, args.bench_repeat, args.bench_repeat == 1 ? "" : "es",
+  std::fprintf(stderr, "fw-robot: benchmark of the controller (%s) over %s (%llu pass%s)%s\n", variant, args.bench, args.bench_repeat, args.bench_repeat == 1 ? "" : "es",
                args.rt ? "" : ", no real-time set-up (--no-rt)");
   const fw::app::BenchResult r = fw::app::RunBench(&g_controller, options);
   fw::app::PrintBenchResult(stdout, r);

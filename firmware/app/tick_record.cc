@@ -114,8 +114,11 @@ Status TickWriter::Open(const char* path, const TickFileHeader& header) {
   o.U32(0);
   o.I64(header.period_ns);
   for (char c : header.source) o.U8(static_cast<std::uint8_t>(c));
+  for (char c : header.controller) o.U8(static_cast<std::uint8_t>(c));
   header_.source.back() = '\0';
-  buffer_[8 + 4 * 4 + 8 + 31] = 0;  // the source text is always NUL-terminated in the file
+  header_.controller.back() = '\0';
+  buffer_[8 + 4 * 4 + 8 + 31] = 0;  // both texts are always NUL-terminated in the file
+  buffer_[kTickHeaderBytes - 1] = 0;
   if (std::fwrite(buffer_.data(), 1, kTickHeaderBytes, file_) != kTickHeaderBytes) failed_ = true;
   return failed_ ? Status::kUnavailable : Status::kOk;
 }
@@ -197,7 +200,9 @@ Status TickReader::Open(const char* path) {
   const std::uint32_t reserved = in.U32();
   h.period_ns = in.I64();
   for (char& c : h.source) c = static_cast<char>(in.U8());
+  for (char& c : h.controller) c = static_cast<char>(in.U8());
   h.source.back() = '\0';
+  h.controller.back() = '\0';
   if (version != kTickRecordVersion || reserved != 0 || !HeaderValid(h)) {
     Close();
     return Status::kParseError;

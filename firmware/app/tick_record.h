@@ -2,9 +2,10 @@
 // from the simulation or the robot, command streams from the replay runner).
 //
 // Layout (all integers and IEEE-754 doubles little-endian, no padding, fixed record size):
-//   header, 64 bytes: magic "FWTICK\0\1" | u32 version (1) | u32 contents (bit 0 sensors,
+//   header, 128 bytes: magic "FWTICK\0\1" | u32 version (1) | u32 contents (bit 0 sensors,
 //     bit 1 commands) | u32 num_joints | u32 reserved (0) | i64 period_ns | char source[32]
-//     (NUL-padded free text: who wrote it) | 0 padding to 64 bytes
+//     (NUL-padded free text: who wrote it) | char controller[64] (NUL-padded: the controller
+//     variant the commands came from, firmware/app/robot_controller.h)
 //   record per tick: u64 tick | i64 t_ns (controller time) | sensors? | commands?
 //     sensors: i64 t_ns | u16 num_joints | num_joints x (q, qd, tau doubles, freshness) |
 //              imu (quat_wxyz[4], gyro[3], accel[3] doubles, freshness) |
@@ -32,13 +33,14 @@ namespace fw::app {
 inline constexpr std::uint32_t kTickRecordVersion = 1;
 inline constexpr std::uint32_t kTickHasSensors = 1u << 0;
 inline constexpr std::uint32_t kTickHasCommands = 1u << 1;
-inline constexpr std::size_t kTickHeaderBytes = 64;
+inline constexpr std::size_t kTickHeaderBytes = 128;
 
 struct TickFileHeader {
   std::uint32_t contents = kTickHasSensors;
   std::uint32_t num_joints = 0;  // <= hal::kMaxJoints
   hal::TimeNs period_ns = 0;     // nominal tick period
   std::array<char, 32> source{};
+  std::array<char, 64> controller{};  // e.g. "task=stand balance=on fcomp=on gravity=9.81"
 };
 
 // One tick: what the controller read, at which controller time, and what it answered.

@@ -64,7 +64,8 @@ bool Replay(app::Controller* controller, const std::string& recording_path, cons
     h.contents = app::kTickHasCommands;
     h.num_joints = reader.header().num_joints;
     h.period_ns = reader.header().period_ns;
-    std::snprintf(h.source.data(), h.source.size(), "fw-replay %s", app::kRobotControllerName);
+    std::snprintf(h.source.data(), h.source.size(), "fw-replay");
+    h.controller = reader.header().controller;
     if (writer.Open(output_path.c_str(), h) != Status::kOk) {
       *error = output_path + ": cannot write";
       return false;

@@ -7,7 +7,8 @@
 // The first form writes the command stream (a tick file with commands) and prints
 //   replay: ticks=N non_ok=N recorded_compared=N recorded_mismatches=N digest=HEX
 // and exits 1 when the outputs differ from the commands stored in the recording (the run that
-// recorded it used the same controller, so a faithful replay reproduces them bit for bit).
+// recorded it used the same controller, so a faithful replay reproduces them bit for bit). The
+// controller is configured with the variant stored in the recording's header.
 // The second compares two command streams and prints
 //   compare: ticks=N identical=yes|no differing_ticks=N differing_values=N max_abs=X max_ulp=N
 // exiting 0 when identical (or within --tolerance-ulp), 1 otherwise. Status 2: bad usage/files.
@@ -94,8 +95,10 @@ int main(int argc, char** argv) {
   }
   if (!cmp_a.empty()) return Compare(cmp_a, cmp_b, tolerance_ulp);
   if (in.empty()) return Usage();
-  if (g_controller.Configure() != fw::Status::kOk) {
-    std::fprintf(stderr, "fw-replay: the controller rejects the robot model\n");
+  const fw::Status cs = fw::app::ConfigureFromRecording(in.c_str(), &g_controller);
+  if (cs != fw::Status::kOk) {
+    std::fprintf(stderr, "fw-replay: %s: cannot configure the controller from its header (%s)\n", in.c_str(),
+                 fw::StatusName(cs));
     return 2;
   }
   fw::replay::ReplayStats stats;
@@ -104,9 +107,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fw-replay: %s\n", error.c_str());
     return 2;
   }
-  std::printf("replay: controller=%s ticks=%llu non_ok=%llu recorded_compared=%llu recorded_mismatches=%llu "
+  char variant[96];
+  fw::app::FormatControllerVariant(g_controller.variant(), variant, sizeof(variant));
+  std::printf("replay: controller=\"%s\" ticks=%llu non_ok=%llu recorded_compared=%llu recorded_mismatches=%llu "
               "first_mismatch_tick=%llu digest=%016llx\n",
-              fw::app::kRobotControllerName, static_cast<unsigned long long>(stats.ticks),
+              variant, static_cast<unsigned long long>(stats.ticks),
               static_cast<unsigned long long>(stats.non_ok_steps), static_cast<unsigned long long>(stats.recorded_compared),
               static_cast<unsigned long long>(stats.recorded_mismatches),
               static_cast<unsigned long long>(stats.first_mismatch_tick), static_cast<unsigned long long>(stats.digest));

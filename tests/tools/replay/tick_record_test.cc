@@ -127,6 +127,7 @@ TEST(TickRecord, RoundTripIsBitExactForEveryField) {
   h.num_joints = 30;
   h.period_ns = 1000000;
   std::snprintf(h.source.data(), h.source.size(), "unit test");
+  std::snprintf(h.controller.data(), h.controller.size(), "task=squat balance=on");
   const std::string path = TempPath("roundtrip");
   std::vector<std::unique_ptr<TickRecord>> written;
   TickWriter w;
@@ -144,6 +145,7 @@ TEST(TickRecord, RoundTripIsBitExactForEveryField) {
   EXPECT_EQ(r.header().num_joints, 30u);
   EXPECT_EQ(r.header().period_ns, 1000000);
   EXPECT_STREQ(r.header().source.data(), "unit test");
+  EXPECT_STREQ(r.header().controller.data(), "task=squat balance=on");
   auto back = std::make_unique<TickRecord>();
   for (int i = 0; i < 50; ++i) {
     ASSERT_EQ(r.Next(back.get()), Status::kOk) << i;
@@ -173,14 +175,14 @@ TEST(TickRecord, ByteLayoutIsLittleEndianAsDocumented) {
   ASSERT_EQ(w.Write(*rec), Status::kOk);
   ASSERT_EQ(w.Close(), Status::kOk);
   const std::vector<unsigned char> b = ReadAll(path);
-  ASSERT_EQ(b.size(), 64 + fw::app::TickRecordBytes(h));
+  ASSERT_EQ(b.size(), 128 + fw::app::TickRecordBytes(h));
   EXPECT_EQ(std::string(b.begin(), b.begin() + 6), "FWTICK");
   EXPECT_EQ(b[8], 1);   // version, u32 LE
   EXPECT_EQ(b[12], 1);  // contents: sensors
   EXPECT_EQ(b[16], 1);  // num_joints
   EXPECT_EQ(b[24], 0x08);  // period_ns LE
   EXPECT_EQ(b[31], 0x01);
-  const unsigned char* rec0 = b.data() + 64;
+  const unsigned char* rec0 = b.data() + 128;
   EXPECT_EQ(rec0[0], 0x88);  // tick LE
   EXPECT_EQ(rec0[7], 0x11);
   EXPECT_EQ(rec0[8], 5);     // t_ns
@@ -239,7 +241,7 @@ TEST(TickRecord, RejectsBadHeadersFramesAndFiles) {
   std::ofstream(v, std::ios::binary).write(reinterpret_cast<const char*>(ver.data()), static_cast<long>(ver.size()));
   EXPECT_EQ(r.Open(v.c_str()), Status::kParseError);
   std::vector<unsigned char> flag = ReadAll(path);
-  flag[64 + 16 + 10 + 24] = 2;  // joint 0's valid byte
+  flag[128 + 16 + 10 + 24] = 2;  // joint 0's valid byte
   const std::string f = TempPath("flag");
   std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(flag.data()), static_cast<long>(flag.size()));
   ASSERT_EQ(r.Open(f.c_str()), Status::kOk);
