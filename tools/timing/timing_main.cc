@@ -83,7 +83,6 @@ int main(int argc, char** argv) {
     std::string error;
     if (!f || !fw::timing::ParseBudget(text.str(), &budget, &error)) return Fail(budget_path + ": " + error);
   }
-  if (g_controller.Configure() != fw::Status::kOk) return Fail("the controller rejects the robot model");
 
   fw::timing::CallgrindSink sink(cg_out);
   fw::timing::CallgrindSink::StartInstrumentation();
@@ -97,7 +96,11 @@ int main(int argc, char** argv) {
     std::string error;
     if (!fw::timing::CoverageOf(recordings[r].second, max_ticks, &c.coverage, &error)) return Fail(error);
     fw::app::TickReader header;
-    if (header.Open(recordings[r].second.c_str()) == fw::Status::kOk) c.source = header.header().source.data();
+    if (header.Open(recordings[r].second.c_str()) == fw::Status::kOk) {
+      c.source = std::string(header.header().source.data()) + ", " + header.header().controller.data();
+    }
+    const fw::Status cs = fw::app::ConfigureFromRecording(recordings[r].second.c_str(), &g_controller);
+    if (cs != fw::Status::kOk) return Fail(recordings[r].second + ": cannot configure the controller: " + fw::StatusName(cs));
     fw::replay::ReplayOptions options;
     options.max_ticks = max_ticks;
     options.check_recorded = true;
@@ -114,9 +117,9 @@ int main(int argc, char** argv) {
 
   char title[256];
   std::snprintf(title, sizeof(title),
-                "fw-timing: controller %s, instructions counted by callgrind at the tick probe marks "
-                "(marking overhead %llu instructions per segment removed)",
-                fw::app::kRobotControllerName, static_cast<unsigned long long>(sink.overhead_per_segment()));
+                "fw-timing: the robot controller (firmware/app/robot_controller.h), instructions counted by "
+                "callgrind at the tick probe marks (marking overhead %llu instructions per segment removed)",
+                static_cast<unsigned long long>(sink.overhead_per_segment()));
   fw::timing::WriteReport(stdout, title, costs);
   if (!report_path.empty()) {
     std::FILE* f = std::fopen(report_path.c_str(), "w");
