@@ -9,7 +9,7 @@
 #include "firmware/app/robot_controller.h"
 #include "firmware/app/robot_runtime.h"
 #include "firmware/controller/controller.h"
-#include "firmware/controller/interim_joint_law.h"
+#include "firmware/controller/joint_stage.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/id_sizes.h"
@@ -32,7 +32,7 @@ FW_SIZE(controller, model_terms_dynamics, fw::RobotDynamics)
 FW_SIZE(controller, whole_body_id, fw::wbc::InverseDynamicsQp)
 FW_SIZE(controller, balance_behaviour, fw::behaviour::StandingBalance)
 FW_SIZE(controller, hold_posture, fw::behaviour::HoldPosture)
-FW_SIZE(controller, joint_law, fw::controller::InterimJointLaw)
+FW_SIZE(controller, joint_stage, fw::controller::JointStage)
 // QP workspaces (inside the whole-body ID above).
 FW_SIZE(qp, id_qp_solver, fw::wbc::IdSolver)
 FW_SIZE(qp, id_qp_problem, fw::wbc::IdProblem)
