@@ -16,6 +16,8 @@ bool CallgrindSink::UnderValgrind() { return RUNNING_ON_VALGRIND != 0; }
 
 void CallgrindSink::StartInstrumentation() { CALLGRIND_START_INSTRUMENTATION; }
 
+void CallgrindSink::StopInstrumentation() { CALLGRIND_STOP_INSTRUMENTATION; }
+
 void CallgrindSink::BeginTick() {
   tick_ = TickCost{};
   depth_ = 0;

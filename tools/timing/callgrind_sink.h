@@ -36,6 +36,8 @@ class CallgrindSink final : public probe::Sink {
   // Starts callgrind's instrumentation (once, before the first tick; it flushes its code
   // cache, so it is not done per tick).
   static void StartInstrumentation();
+  // Stops it (code then runs uninstrumented, much faster; nothing is counted).
+  static void StopInstrumentation();
 
   // Measures the per-segment marking overhead with an empty kTick mark (median of 16).
   bool Calibrate();

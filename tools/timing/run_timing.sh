@@ -4,13 +4,17 @@
 # counts per tick and checks them against tools/timing/budget.txt (exit 1 naming the component
 # over budget).
 #
-#   tools/timing/run_timing.sh [--ticks N] [--out DIR] [--budget FILE]
-# Recordings (sim --record, seed 1, default options), written to DIR (default build/host/timing):
-#   stand  3 s standing on flat ground (double support throughout)
-#   push   3 s, a lateral push of 1000 N for 0.1 s at t = 1 s on the pelvis: about 1 s on one
-#          foot and back, four contact switches (the robot recovers)
-#   fall   4 s, 1200 N for 0.1 s: single support, flight phases and many contact switches while
-#          the hold-posture robot falls (the extreme inputs)
+#   tools/timing/run_timing.sh [--ticks N] [--out DIR] [--budget FILE] [--extra FW_TIMING_ARG]...
+# Recordings (sim --record, seed 1, whole-body scenarios), written to DIR (default
+# build/host/timing). Each is replayed from tick 0 and counted from the tick after "@":
+#   stand     2.0 s standing balance; counted 1.40-2.00 s: the end of the hold-posture start-up,
+#             the hand-over (t = 1.5 s) and double-support balance
+#   push      2.6 s standing balance, a lateral push of 800 N for 0.1 s at t = 2.0 s on the
+#             pelvis; counted 1.95-2.60 s: about 0.2 s on one foot, six contact switches, recovery
+#   one_foot  5.9 s of the one_foot scenario (CoM over the left foot, the right foot lifts);
+#             counted 4.60-5.90 s: the unloading of the right foot, the contact switch, single
+#             support
+# --planner adds the high and middle levels per call (tools/timing/planner_cases.h).
 # The coverage table of the report counts double/single support and switches from the recorded
 # foot force/torque frames (normal force > 100 N).
 set -euo pipefail
@@ -19,11 +23,13 @@ BUILD=${BUILD:-build/host}
 out=$BUILD/timing
 budget=tools/timing/budget.txt
 ticks=0
+extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --ticks) ticks=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --budget) budget=$2; shift 2 ;;
+    --extra) extra+=("$2"); shift 2 ;;
     *) echo "run_timing: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -40,14 +46,16 @@ record() {
   local name=$1; shift
   "$sim" --quiet --seed 1 --record "$out/$name.rec" "$@" > "$out/$name.sim.txt"
 }
-record stand --duration 3
-record push --duration 3 --push t=1.0,body=pelvis,fx=0,fy=1000,fz=0,dur=0.1
-record fall --duration 4 --push t=1.0,body=pelvis,fx=0,fy=1200,fz=0,dur=0.1
+record stand --scenario stand --duration 2.0
+record push --scenario stand --duration 2.6 --push t=2.0,body=pelvis,fx=0,fy=800,fz=0,dur=0.1
+record one_foot --scenario one_foot --duration 5.9
 
 args=(--callgrind-out "$out/cg/cg.out" --report "$out/report.txt" --per-tick "$out/per_tick.txt"
-      --recording "stand=$out/stand.rec" --recording "push=$out/push.rec" --recording "fall=$out/fall.rec")
+      --recording "stand=$out/stand.rec@1400" --recording "push=$out/push.rec@1950"
+      --recording "one_foot=$out/one_foot.rec@4600" --planner)
 [[ $ticks != 0 ]] && args+=(--ticks "$ticks")
 [[ -n $budget ]] && args+=(--budget "$budget")
+args+=(${extra[@]+"${extra[@]}"})
 set +e
 valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no --log-file="$out/valgrind.log" \
   --callgrind-out-file="$out/cg/cg.out" "$timing" "${args[@]}"

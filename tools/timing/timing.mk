@@ -1,7 +1,7 @@
 # timing.mk: fw-timing (per-tick instruction counts under callgrind, host only), `make timing`
 # and `make size` (static footprint of the controller's state, host and aarch64).
 TIMING_BIN := $(BUILD)/bin/fw-timing
-TIMING_LIB_OBJS := $(call obj_of,tools/timing/callgrind_dump.cc tools/timing/callgrind_sink.cc \
+TIMING_LIB_OBJS := $(call obj_of,tools/timing/callgrind_dump.cc tools/timing/callgrind_sink.cc tools/timing/planner_cases.cc \
   tools/timing/timing_report.cc)
 LIB_TIMING := $(BUILD)/lib/libtiming.a
 $(LIB_TIMING): $(TIMING_LIB_OBJS)

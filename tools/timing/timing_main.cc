@@ -2,9 +2,15 @@
 // recordings under callgrind, per component (tick probe marks), with a budget check.
 //
 //   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no --callgrind-out-file=CG
-//       fw-timing --callgrind-out CG --recording NAME=FILE [...] [--report FILE] [--per-tick FILE]
-//               [--budget FILE] [--ticks N]
-// tools/timing/run_timing.sh (make timing) runs it like that. Prints the report (also to
+//       fw-timing --callgrind-out CG --recording NAME=FILE[@FROM] [...] [--planner]
+//               [--report FILE] [--per-tick FILE] [--budget FILE] [--ticks N]
+//               [--max-qp-iterations N] [--max-ddp-iterations N]
+// tools/timing/run_timing.sh (make timing) runs it like that. A recording is replayed from its
+// first tick (the controller's state depends on every tick) but counted from tick FROM on (the
+// ticks before run with callgrind's instrumentation off, about 50 times faster); --ticks N
+// counts at most N ticks per recording. --planner adds the per-call cases of
+// tools/timing/planner_cases.h (DDP replans, flywheel QP solves) as pseudo-recordings "ddp" and
+// "flywheel". --max-*-iterations force the iteration caps (tests). Prints the report (also to
 // --report), then the budget lines. Exit status: 0; 1 when a budget is exceeded (naming the
 // component); 2 for bad usage, unreadable files or when not run under callgrind.
 #include <cstdio>
@@ -17,6 +23,7 @@
 #include "firmware/app/robot_controller.h"
 #include "firmware/app/tick_record.h"
 #include "tools/replay/replay_loop.h"
+#include "tools/timing/planner_cases.h"
 #include "tools/timing/callgrind_sink.h"
 #include "tools/timing/timing_report.h"
 
@@ -24,18 +31,39 @@ namespace {
 
 fw::app::RobotController g_controller;
 
-class CostHooks final : public fw::replay::TickHooks {
+// Counts the ticks from `from` on: before that no sink is installed and callgrind does not
+// instrument (so the warm-up ticks run fast and are not counted).
+class CostHooks final : public fw::replay::TickHooks, public fw::timing::CaseHooks {
  public:
-  CostHooks(fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs) : sink_(sink), costs_(costs) {}
-  void BeforeTick(std::uint64_t) override { sink_->BeginTick(); }
-  void AfterTick(std::uint64_t tick, fw::Status) override {
+  CostHooks(fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs, std::uint64_t from)
+      : sink_(sink), costs_(costs), from_(from) {
+    fw::probe::SetSink(nullptr);
+    fw::timing::CallgrindSink::StopInstrumentation();
+  }
+  ~CostHooks() { fw::probe::SetSink(nullptr); }
+  void BeforeTick(std::uint64_t tick) override {
+    if (tick < from_) return;
+    if (!counting_) {
+      fw::timing::CallgrindSink::StartInstrumentation();
+      fw::probe::SetSink(sink_);
+      counting_ = true;
+    }
+    sink_->BeginTick();
+  }
+  void AfterTick(std::uint64_t tick, fw::Status status) override {
+    if (tick < from_) return;
     costs_->tick_index.push_back(tick);
     costs_->ticks.push_back(sink_->tick());
+    if (status != fw::Status::kOk) ++costs_->non_ok;
   }
+  void Before(std::uint64_t index) override { BeforeTick(index); }
+  void After(std::uint64_t index, fw::Status status) override { AfterTick(index, status); }
 
  private:
   fw::timing::CallgrindSink* sink_;
   fw::timing::RecordingCosts* costs_;
+  std::uint64_t from_;
+  bool counting_ = false;
 };
 
 int Fail(const std::string& message) {
@@ -48,7 +76,10 @@ int Fail(const std::string& message) {
 int main(int argc, char** argv) {
   std::string cg_out, report_path, per_tick_path, budget_path;
   std::vector<std::pair<std::string, std::string>> recordings;
+  std::vector<std::uint64_t> from;
   std::uint64_t max_ticks = 0;
+  bool planner = false;
+  int max_qp_iterations = -1, max_ddp_iterations = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     const bool v = i + 1 < argc;
@@ -57,8 +88,24 @@ int main(int argc, char** argv) {
     } else if (k == "--recording" && v) {
       const std::string spec = argv[++i];
       const std::size_t eq = spec.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) return Fail("--recording needs NAME=FILE");
-      recordings.emplace_back(spec.substr(0, eq), spec.substr(eq + 1));
+      if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) return Fail("--recording needs NAME=FILE[@FROM]");
+      std::string file = spec.substr(eq + 1);
+      const std::size_t at = file.rfind('@');
+      std::uint64_t f = 0;
+      if (at != std::string::npos) {
+        char* end = nullptr;
+        f = std::strtoull(file.c_str() + at + 1, &end, 10);
+        if (end == file.c_str() + at + 1 || *end != '\0') return Fail("--recording NAME=FILE@FROM: bad FROM");
+        file.resize(at);
+      }
+      recordings.emplace_back(spec.substr(0, eq), file);
+      from.push_back(f);
+    } else if (k == "--planner") {
+      planner = true;
+    } else if (k == "--max-qp-iterations" && v) {
+      max_qp_iterations = std::atoi(argv[++i]);
+    } else if (k == "--max-ddp-iterations" && v) {
+      max_ddp_iterations = std::atoi(argv[++i]);
     } else if (k == "--report" && v) {
       report_path = argv[++i];
     } else if (k == "--per-tick" && v) {
@@ -71,7 +118,7 @@ int main(int argc, char** argv) {
       return Fail("unknown or incomplete option " + k);
     }
   }
-  if (cg_out.empty() || recordings.empty()) return Fail("usage: see tools/timing/timing_main.cc");
+  if (cg_out.empty() || (recordings.empty() && !planner)) return Fail("usage: see tools/timing/timing_main.cc");
   if (!fw::timing::CallgrindSink::UnderValgrind()) {
     return Fail("not running under valgrind --tool=callgrind (use make timing or tools/timing/run_timing.sh)");
   }
@@ -89,12 +136,15 @@ int main(int argc, char** argv) {
   fw::probe::SetSink(&sink);
   if (!sink.Calibrate()) return Fail(sink.error());
 
+  fw::probe::SetSink(nullptr);
+  if (max_qp_iterations >= 0) g_controller.set_max_qp_iterations(max_qp_iterations);
+
   std::vector<fw::timing::RecordingCosts> costs(recordings.size());
   for (std::size_t r = 0; r < recordings.size(); ++r) {
     fw::timing::RecordingCosts& c = costs[r];
     c.name = recordings[r].first;
     std::string error;
-    if (!fw::timing::CoverageOf(recordings[r].second, max_ticks, &c.coverage, &error)) return Fail(error);
+    if (!fw::timing::CoverageOf(recordings[r].second, from[r], max_ticks, &c.coverage, &error)) return Fail(error);
     fw::app::TickReader header;
     if (header.Open(recordings[r].second.c_str()) == fw::Status::kOk) {
       c.source = std::string(header.header().source.data()) + ", " + header.header().controller.data();
@@ -102,15 +152,30 @@ int main(int argc, char** argv) {
     const fw::Status cs = fw::app::ConfigureFromRecording(recordings[r].second.c_str(), &g_controller);
     if (cs != fw::Status::kOk) return Fail(recordings[r].second + ": cannot configure the controller: " + fw::StatusName(cs));
     fw::replay::ReplayOptions options;
-    options.max_ticks = max_ticks;
-    options.check_recorded = true;
-    CostHooks hooks(&sink, &c);
+    options.max_ticks = max_ticks > 0 ? from[r] + max_ticks : 0;
+    // The recorded commands came from the default caps; forced caps change them.
+    options.check_recorded = max_qp_iterations < 0;
+    CostHooks hooks(&sink, &c, from[r]);
     fw::replay::ReplayStats stats;
     if (!fw::replay::Replay(&g_controller, recordings[r].second, "", options, &hooks, &stats, &error)) return Fail(error);
     if (sink.failed()) return Fail(sink.error());
     if (stats.recorded_mismatches > 0) {
       return Fail(recordings[r].second + ": the replay differs from the recorded commands at tick " +
                   std::to_string(stats.first_mismatch_tick) + " (recording made by another controller build?)");
+    }
+  }
+  if (planner) {
+    for (int p = 0; p < 2; ++p) {
+      costs.emplace_back();
+      fw::timing::RecordingCosts& c = costs.back();
+      c.name = p == 0 ? "ddp" : "flywheel";
+      c.source = p == 0 ? "per call: DDP 3D three-footstep replan (tools/timing/planner_cases.h)"
+                        : "per call: flywheel QP solve, 120 variables (tools/timing/planner_cases.h)";
+      CostHooks hooks(&sink, &c, 0);
+      const int bad = p == 0 ? fw::timing::RunDdpCases(&hooks, max_ddp_iterations) : fw::timing::RunFlywheelCases(&hooks);
+      if (sink.failed()) return Fail(sink.error());
+      if (bad > 0) return Fail(c.name + ": " + std::to_string(bad) + " call(s) without a valid result");
+      c.coverage.ticks = c.ticks.size();
     }
   }
   fw::probe::SetSink(nullptr);

@@ -33,7 +33,7 @@ std::vector<const RecordingCosts*> All(const std::vector<RecordingCosts>& r) {
 
 }  // namespace
 
-bool CoverageOf(const std::string& path, std::uint64_t max_ticks, Coverage* c, std::string* error) {
+bool CoverageOf(const std::string& path, std::uint64_t from, std::uint64_t max_ticks, Coverage* c, std::string* error) {
   *c = Coverage{};
   app::TickReader reader;
   if (reader.Open(path.c_str()) != Status::kOk || (reader.header().contents & app::kTickHasSensors) == 0) {
@@ -43,6 +43,8 @@ bool CoverageOf(const std::string& path, std::uint64_t max_ticks, Coverage* c, s
   auto rec = std::make_unique<app::TickRecord>();
   int prev = -1;
   Status s = Status::kNotFound;
+  for (std::uint64_t skipped = 0; skipped < from && (s = reader.Next(rec.get())) == Status::kOk; ++skipped) {
+  }
   while ((max_ticks == 0 || c->ticks < max_ticks) && (s = reader.Next(rec.get())) == Status::kOk) {
     const bool l = rec->sensors.foot_wrench[hal::kLeftFoot].force_N[2] > kContactForce_N;
     const bool r = rec->sensors.foot_wrench[hal::kRightFoot].force_N[2] > kContactForce_N;
@@ -136,14 +138,15 @@ bool ParseBudget(const std::string& text, std::vector<BudgetEntry>* budget, std:
 
 void WriteReport(std::FILE* out, const std::string& title, const std::vector<RecordingCosts>& recordings) {
   std::fprintf(out, "%s\n\n", title.c_str());
-  std::fprintf(out, "%-10s %7s %7s %7s %7s %9s  %s\n", "recording", "ticks", "double", "single", "none", "switches",
-               "source");
+  std::fprintf(out, "%-10s %7s %7s %7s %7s %9s %7s  %s\n", "recording", "ticks", "double", "single", "none", "switches",
+               "non_ok", "source");
   for (const RecordingCosts& r : recordings) {
     const Coverage& c = r.coverage;
-    std::fprintf(out, "%-10s %7llu %7llu %7llu %7llu %9llu  %s\n", r.name.c_str(),
+    std::fprintf(out, "%-10s %7llu %7llu %7llu %7llu %9llu %7llu  %s\n", r.name.c_str(),
                  static_cast<unsigned long long>(c.ticks), static_cast<unsigned long long>(c.double_support),
                  static_cast<unsigned long long>(c.single_support), static_cast<unsigned long long>(c.no_contact),
-                 static_cast<unsigned long long>(c.contact_switches), r.source.c_str());
+                 static_cast<unsigned long long>(c.contact_switches), static_cast<unsigned long long>(r.non_ok),
+                 r.source.c_str());
   }
   std::fprintf(out, "\ninstructions per tick (median / max; max_tick = recording tick of the maximum)\n");
   std::fprintf(out, "%-14s %-10s %7s %12s %12s %9s\n", "component", "recording", "ticks", "median", "max", "max_tick");

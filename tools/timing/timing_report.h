@@ -19,9 +19,10 @@ inline constexpr double kContactForce_N = 100.0;
 struct Coverage {
   std::uint64_t ticks = 0, double_support = 0, single_support = 0, no_contact = 0, contact_switches = 0;
 };
-// Over the first max_ticks records (0: all); false with *error when the file is not a tick
-// recording with sensors.
-bool CoverageOf(const std::string& recording_path, std::uint64_t max_ticks, Coverage* coverage, std::string* error);
+// Over max_ticks records (0: all) from record `from` on; false with *error when the file is not
+// a tick recording with sensors.
+bool CoverageOf(const std::string& recording_path, std::uint64_t from, std::uint64_t max_ticks, Coverage* coverage,
+                std::string* error);
 
 struct RecordingCosts {
   std::string name;      // "stand", "push", ...
@@ -29,6 +30,7 @@ struct RecordingCosts {
   Coverage coverage;
   std::vector<std::uint64_t> tick_index;  // recording tick of each entry
   std::vector<TickCost> ticks;
+  std::uint64_t non_ok = 0;  // counted ticks (calls) whose status was not kOk
 };
 
 struct ComponentStats {
