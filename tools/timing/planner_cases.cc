@@ -37,11 +37,12 @@ pl::PlanRequest ThreeStepRequest() {
 
 }  // namespace
 
-int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations) {
-  if (ddp_max_iterations > 0) g_planner.config.max_iterations = ddp_max_iterations;
+int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations, int calls) {
+  g_planner.config.max_iterations = ddp_max_iterations > 0 ? ddp_max_iterations : pl::DdpConfig{}.max_iterations;
+  const int n = calls > 0 && calls < kDdpCases ? calls : kDdpCases;
   const pl::PlanRequest request = ThreeStepRequest();
   int bad = 0;
-  for (int i = 0; i < kDdpCases; ++i) {
+  for (int i = 0; i < n; ++i) {
     // CoM at 0.88 m over the stance region, pushed: lateral 0..0.5 m/s, forward 0..0.25 m/s.
     const double push = static_cast<double>(i) / static_cast<double>(kDdpCases - 1);
     pl::PointMassModel::State x0;
@@ -61,7 +62,8 @@ int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations) {
   return bad;
 }
 
-int RunFlywheelCases(CaseHooks* hooks) {
+int RunFlywheelCases(CaseHooks* hooks, int calls) {
+  const int n = calls > 0 && calls < kFlywheelCases ? calls : kFlywheelCases;
   const pl::LipFlywheelModel model;
   int bad = g_flywheel.SetModel(model, pl::LipFlywheelModel::DefaultR()) == Status::kOk ? 0 : 1;
   mid::FlywheelQpInput in;
@@ -71,7 +73,7 @@ int RunFlywheelCases(CaseHooks* hooks) {
   l << 30, 0, 0, 0, 1, 2, 0, 0, 8, 0.5, 6, 0, 0.2, 0.6, 0.1, 1.5;
   const Mat4 v = l * l.transpose();
   mid::FlywheelQpOutput out;
-  for (int i = 0; i < kFlywheelCases; ++i) {
+  for (int i = 0; i < n; ++i) {
     const double push = static_cast<double>(i) / static_cast<double>(kFlywheelCases - 1);
     in.x1 = Vec4(0.0, 0.0, 0.5 * push, 0.0);  // x [m], theta [rad], xd [m/s], thetad [rad/s]
     in.v_terminal = v * (1.0 + 1e-3 * i);

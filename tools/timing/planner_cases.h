@@ -34,10 +34,11 @@ class CaseHooks {
   ~CaseHooks() = default;
 };
 
-// ddp_max_iterations: DdpConfig::max_iterations for the replans (<= 0: the default). Returns
-// the number of calls whose status was neither kOk nor kIterationLimit (a valid plan).
-int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations = 0);
+// ddp_max_iterations: DdpConfig::max_iterations for the replans (<= 0: the default); calls:
+// run only the first `calls` cases (<= 0: all). Returns the number of calls whose status was
+// neither kOk nor kIterationLimit with a valid plan.
+int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations = 0, int calls = 0);
 // Returns the number of calls whose status was not kOk.
-int RunFlywheelCases(CaseHooks* hooks);
+int RunFlywheelCases(CaseHooks* hooks, int calls = 0);
 
 }  // namespace fw::timing

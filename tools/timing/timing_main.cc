@@ -4,13 +4,13 @@
 //   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no --callgrind-out-file=CG
 //       fw-timing --callgrind-out CG --recording NAME=FILE[@FROM] [...] [--planner]
 //               [--report FILE] [--per-tick FILE] [--budget FILE] [--ticks N]
-//               [--max-qp-iterations N] [--max-ddp-iterations N]
+//               [--planner-calls N] [--max-qp-iterations N] [--max-ddp-iterations N]
 // tools/timing/run_timing.sh (make timing) runs it like that. A recording is replayed from its
 // first tick (the controller's state depends on every tick) but counted from tick FROM on (the
 // ticks before run with callgrind's instrumentation off, about 50 times faster); --ticks N
 // counts at most N ticks per recording. --planner adds the per-call cases of
 // tools/timing/planner_cases.h (DDP replans, flywheel QP solves) as pseudo-recordings "ddp" and
-// "flywheel". --max-*-iterations force the iteration caps (tests). Prints the report (also to
+// "flywheel" (--planner-calls N: the first N of each). --max-*-iterations force the iteration caps (tests). Prints the report (also to
 // --report), then the budget lines. Exit status: 0; 1 when a budget is exceeded (naming the
 // component); 2 for bad usage, unreadable files or when not run under callgrind.
 #include <cstdio>
@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint64_t> from;
   std::uint64_t max_ticks = 0;
   bool planner = false;
+  int planner_calls = 0;
   int max_qp_iterations = -1, max_ddp_iterations = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
       from.push_back(f);
     } else if (k == "--planner") {
       planner = true;
+    } else if (k == "--planner-calls" && v) {
+      planner_calls = std::atoi(argv[++i]);
     } else if (k == "--max-qp-iterations" && v) {
       max_qp_iterations = std::atoi(argv[++i]);
     } else if (k == "--max-ddp-iterations" && v) {
@@ -172,7 +175,8 @@ int main(int argc, char** argv) {
       c.source = p == 0 ? "per call: DDP 3D three-footstep replan (tools/timing/planner_cases.h)"
                         : "per call: flywheel QP solve, 120 variables (tools/timing/planner_cases.h)";
       CostHooks hooks(&sink, &c, 0);
-      const int bad = p == 0 ? fw::timing::RunDdpCases(&hooks, max_ddp_iterations) : fw::timing::RunFlywheelCases(&hooks);
+      const int bad = p == 0 ? fw::timing::RunDdpCases(&hooks, max_ddp_iterations, planner_calls)
+                            : fw::timing::RunFlywheelCases(&hooks, planner_calls);
       if (sink.failed()) return Fail(sink.error());
       if (bad > 0) return Fail(c.name + ": " + std::to_string(bad) + " call(s) without a valid result");
       c.coverage.ticks = c.ticks.size();
