@@ -11,7 +11,11 @@
 #include "firmware/controller/controller.h"
 #include "firmware/controller/joint_stage.h"
 #include "firmware/estimation/state_estimator.h"
+#include "firmware/middle/flywheel_qp.h"
+#include "firmware/middle/foot_placement_qp.h"
+#include "firmware/middle/step_timing.h"
 #include "firmware/model/robot.h"
+#include "firmware/planner/com_planner.h"
 #include "firmware/wbc/id_sizes.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
@@ -19,8 +23,9 @@
 #include "hal/socketcan/socketcan_bus.h"
 
 #define FW_SIZE(component, part, ...) \
-  extern "C" __attribute__((used)) unsigned char fw_size__##component##__##part[sizeof(__VA_ARGS__)]; \
-  unsigned char fw_size__##component##__##part[sizeof(__VA_ARGS__)];
+  extern "C" {                          \
+  __attribute__((used)) unsigned char fw_size__##component##__##part[sizeof(__VA_ARGS__)]; \
+  }
 
 // The robot's controller object (what fw-robot puts in the "controller" part of .fw_state) and
 // what it is made of.
@@ -36,6 +41,14 @@ FW_SIZE(controller, joint_stage, fw::controller::JointStage)
 // QP workspaces (inside the whole-body ID above).
 FW_SIZE(qp, id_qp_solver, fw::wbc::IdSolver)
 FW_SIZE(qp, id_qp_problem, fw::wbc::IdProblem)
+// High and middle levels (not in fw-robot's tick yet: what they will add to .fw_state).
+FW_SIZE(planner, ddp_point_mass_planner, fw::planner::PointMassPlanner)
+FW_SIZE(planner, ddp_point_mass_plan, fw::planner::PointMassPlanner::Plan)
+FW_SIZE(planner, lipm_planner, fw::planner::LipmPlanner)
+FW_SIZE(planner, lipm_plan, fw::planner::LipmPlanner::Plan)
+FW_SIZE(middle, flywheel_qp, fw::middle::FlywheelQp)
+FW_SIZE(middle, foot_placement_qp, fw::middle::FootPlacementQp)
+FW_SIZE(middle, step_timing, fw::middle::StepTimingOptimizer)
 // Buffers: the robot loop, its drivers and frames, the bus back ends.
 FW_SIZE(buffers, robot_runtime, fw::app::RobotRuntime)
 FW_SIZE(buffers, robot_io_drivers, fw::drivers::RobotIo)

@@ -20,10 +20,13 @@ def nm(tool, path, sizes=False):
     rows = []
     for line in out.splitlines():
         f = line.split(None, 3 if sizes else 2)
-        if sizes and len(f) == 4:
-            rows.append((int(f[0], 16), int(f[1], 16), f[2], f[3]))
-        elif not sizes and len(f) == 3:
-            rows.append((int(f[0], 16), f[1], f[2]))
+        try:  # undefined symbols have no address (and no size): skipped
+            if sizes and len(f) == 4:
+                rows.append((int(f[0], 16), int(f[1], 16), f[2], f[3]))
+            elif not sizes and len(f) == 3:
+                rows.append((int(f[0], 16), f[1], f[2]))
+        except ValueError:
+            continue
     return rows
 
 
@@ -81,7 +84,8 @@ def main(argv):
         for k in t:
             if k not in keys:
                 keys.append(k)
-    print('== sizeof of the controller\'s parts (tools/timing/size_manifest.cc), bytes')
+    print('== sizeof of the controller\'s parts (tools/timing/size_manifest.cc), bytes; the qp rows are inside')
+    print('   whole_body_id (the controller slot of .fw_state); planner and middle are not in fw-robot yet')
     print('  %-10s %-26s' % ('component', 'part') + ''.join(' %12s' % n for n, _ in tables))
     for comp, part in keys:
         print('  %-10s %-26s' % (comp, part) + ''.join(' %12s' % t.get((comp, part), '-') for _, t in tables))
