@@ -5,6 +5,6 @@ $(PUSH_SWEEP_BIN): $(BUILD)/obj/tools/push_sweep/push_sweep_main.o $(LIB_SIM_HOS
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_SIM_HOST) $(STACK_LIBS) $(SIM_LIBS)
 PROGRAMS += $(PUSH_SWEEP_BIN)
+TEST_SCRIPT_DEPS += $(PUSH_SWEEP_BIN)
 endif
 SCRIPT_TESTS += tests/sim_host/balance/push_sweep_test.sh
-TEST_SCRIPT_DEPS += $(PUSH_SWEEP_BIN)
