@@ -235,7 +235,10 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   v.balance_enabled = IsBalanceScenario(options_.scenario);
   v.force_compensation = options_.force_compensation;
   v.gravity_mps2 = options_.gravity_mps2 > 0.0 ? options_.gravity_mps2 : 0.0;
-  app::FormatControllerVariant(v, h.controller.data(), h.controller.size());
+  if (!app::FormatControllerVariant(v, h.controller.data(), h.controller.size())) {
+    *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
+    return false;
+  }
   recorder_ = std::make_unique<app::TickWriter>();
   record_ = std::make_unique<app::TickRecord>();
   if (recorder_->Open(options_.record_path.c_str(), h) != Status::kOk) {

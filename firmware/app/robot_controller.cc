@@ -73,16 +73,17 @@ Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
   return Status::kParseError;
 }
 
-void FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t n) {
-  if (n == 0) return;
+bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t n) {
+  if (n == 0) return false;
   // The shortest of 15..17 significant digits that reads back as the same double.
   char g[40] = {};
   for (int digits = 15; digits <= 17; ++digits) {
     std::snprintf(g, sizeof(g), "%.*g", digits, v.gravity_mps2);
     if (std::strtod(g, nullptr) == v.gravity_mps2) break;
   }
-  std::snprintf(out, n, "task=%s balance=%s fcomp=%s gravity=%s", behaviour::BalanceTaskName(v.task),
-                v.balance_enabled ? "on" : "off", v.force_compensation ? "on" : "off", g);
+  const int len = std::snprintf(out, n, "task=%s balance=%s fcomp=%s gravity=%s", behaviour::BalanceTaskName(v.task),
+                                v.balance_enabled ? "on" : "off", v.force_compensation ? "on" : "off", g);
+  return len >= 0 && static_cast<std::size_t>(len) < n;
 }
 
 Status RobotController::Configure(const ControllerVariant& variant) {

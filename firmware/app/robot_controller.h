@@ -40,8 +40,10 @@ struct ControllerVariant {
 // gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double).
 // "" gives the defaults. kParseError for an unknown key or value.
 Status ParseControllerVariant(const char* text, ControllerVariant* variant);
-// Writes the text form (always NUL-terminated, truncated to n - 1 characters).
-void FormatControllerVariant(const ControllerVariant& variant, char* out, std::size_t n);
+// Writes the text form (always NUL-terminated, truncated to n - 1 characters). false when it
+// was truncated (e.g. a gravity of 17 significant digits does not fit a recording header's 64
+// bytes together with the longest task name).
+bool FormatControllerVariant(const ControllerVariant& variant, char* out, std::size_t n);
 
 class RobotController;
 // Configures `controller` with the variant stored in a tick recording's header (the defaults

@@ -11,7 +11,9 @@ ok() { pass=$((pass + 1)); echo "ok   $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL $1"; [[ -n ${2:-} ]] && echo "$2"; }
 field() { grep -oE "(^| )$1=[^ ]+" <<<"$2" | head -1 | cut -d= -f2; }
 
-"$host/sim" --quiet --duration 2 --push t=0.5,body=pelvis,fx=0,fy=1000,fz=0,dur=0.1 --record "$out/push.rec" > /dev/null \
+# The whole-body controller: standing balance (hand-over at 1.5 s), a lateral push of 800 N for
+# 0.1 s at 1.7 s (single support, contact switches).
+"$host/sim" --quiet --scenario stand --duration 2 --push t=1.7,body=pelvis,fx=0,fy=800,fz=0,dur=0.1 --record "$out/push.rec" > /dev/null \
   || { bad "host sim --record"; echo "$pass passed, $fail failed"; exit 1; }
 "$host/fw-replay" --in "$out/push.rec" --out "$out/host.cmd" > /dev/null || bad "host replay"
 # shellcheck disable=SC2086

@@ -11,16 +11,17 @@ ok() { pass=$((pass + 1)); echo "ok   $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL $1"; [[ -n ${2:-} ]] && echo "$2"; }
 field() { grep -oE "(^| )$1=[^ ]+" <<<"$2" | head -1 | cut -d= -f2; }
 
-push="t=0.5,body=pelvis,fx=0,fy=1000,fz=0,dur=0.1"
-"$sim" --quiet --duration 1.5 --push "$push" --record "$out/push.rec" > /dev/null || bad "sim --record"
-"$sim" --quiet --duration 1.5 --push "$push" --record "$out/push2.rec" > /dev/null || bad "sim --record again"
+# Whole-body standing balance (hand-over at 1.5 s) and a lateral push of 800 N for 0.1 s at 1.7 s.
+push="t=1.7,body=pelvis,fx=0,fy=800,fz=0,dur=0.1"
+"$sim" --quiet --scenario stand --duration 2 --push "$push" --record "$out/push.rec" > /dev/null || bad "sim --record"
+"$sim" --quiet --scenario stand --duration 2 --push "$push" --record "$out/push2.rec" > /dev/null || bad "sim --record again"
 if cmp -s "$out/push.rec" "$out/push2.rec"; then ok "sim --record twice: identical recordings"; else bad "sim recordings differ"; fi
 size=$(stat -c %s "$out/push.rec")
-if (( size > 1500 * 1000 )); then ok "recording holds 1500 ticks ($size bytes)"; else bad "recording size $size"; fi
+if (( size > 2000 * 1000 )); then ok "recording holds 2000 ticks ($size bytes)"; else bad "recording size $size"; fi
 
 text=$("$replay" --in "$out/push.rec" --out "$out/a.cmd"); rc=$?
-if [[ $rc -eq 0 && $(field ticks "$text") == 1500 && $(field recorded_compared "$text") == 1500 && $(field recorded_mismatches "$text") == 0 ]]; then
-  ok "replay reproduces all 1500 recorded commands bit for bit"
+if [[ $rc -eq 0 && $(field ticks "$text") == 2000 && $(field recorded_compared "$text") == 2000 && $(field recorded_mismatches "$text") == 0 ]]; then
+  ok "replay reproduces all 2000 recorded commands bit for bit"
 else bad "replay vs recorded commands" "$text"; fi
 text2=$("$replay" --in "$out/push.rec" --out "$out/b.cmd")
 if cmp -s "$out/a.cmd" "$out/b.cmd" && [[ $(field digest "$text") == $(field digest "$text2") ]]; then ok "same binary, same recording: identical command bytes"
@@ -35,9 +36,9 @@ cmp_text=$("$replay" --compare "$out/a.cmd" "$out/fast.cmd"); rc=$?
 if [[ $rc -ne 0 && $(field same_length "$cmp_text") == no ]]; then ok "--compare: a shorter stream is not identical"; else bad "--compare length" "$cmp_text"; fi
 
 bench=$("$robot" --bench "$out/push.rec" --no-rt 2>&1); rc=$?
-if [[ $rc -eq 0 ]] && grep -qE '^bench: tick +[0-9.]+ +[0-9.]+ +[0-9.]+' <<<"$bench" && grep -qE '^bench: behaviour ' <<<"$bench" \
-   && grep -q 'ticks=1400 non_ok_steps=0 status=ok' <<<"$bench"; then
-  ok "fw-robot --bench: per-component p50/p99/max over 1400 ticks (100 warm-up)"
+if [[ $rc -eq 0 ]] && grep -qE '^bench: tick +[0-9.]+ +[0-9.]+ +[0-9.]+' <<<"$bench" && grep -qE '^bench: behaviour ' <<<"$bench" && grep -qE '^bench: qp_solve ' <<<"$bench" \
+   && grep -q 'ticks=1900 non_ok_steps=0 status=ok' <<<"$bench"; then
+  ok "fw-robot --bench: per-component p50/p99/max over 1900 ticks (100 warm-up)"
 else bad "fw-robot --bench" "$bench"; fi
 if "$robot" --bench "$out/missing.rec" --no-rt > /dev/null 2>&1; then bad "--bench with a missing recording should fail"
 else ok "--bench with a missing recording exits non-zero"; fi
