@@ -3,7 +3,7 @@
 //
 //   fw-replay --in RECORDING [--out COMMANDS] [--pace-us N] [--jitter-us N] [--seed N]
 //             [--ticks N] [--no-check]
-//   fw-replay --compare A B [--tolerance-ulp N]
+//   fw-replay --compare A B [--tolerance-ulp N] [--tolerance-abs X]
 // The first form writes the command stream (a tick file with commands) and prints
 //   replay: ticks=N non_ok=N recorded_compared=N recorded_mismatches=N digest=HEX
 // and exits 1 when the outputs differ from the commands stored in the recording (the run that
@@ -11,7 +11,8 @@
 // controller is configured with the variant stored in the recording's header.
 // The second compares two command streams and prints
 //   compare: ticks=N identical=yes|no differing_ticks=N differing_values=N max_abs=X max_ulp=N
-// exiting 0 when identical (or within --tolerance-ulp), 1 otherwise. Status 2: bad usage/files.
+// exiting 0 when identical (or when every value is within --tolerance-ulp ULPs, or within
+// --tolerance-abs X in the command's own units: rad, rad/s, Nm, Nm/rad, Nms/rad), 1 otherwise. Status 2: bad usage/files.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -36,11 +37,11 @@ bool ToU64(const char* s, std::uint64_t* out) {
 int Usage() {
   std::fprintf(stderr,
                "usage: fw-replay --in RECORDING [--out COMMANDS] [--pace-us N] [--jitter-us N] [--seed N] [--ticks N] "
-               "[--no-check]\n       fw-replay --compare A B [--tolerance-ulp N]\n");
+               "[--no-check]\n       fw-replay --compare A B [--tolerance-ulp N] [--tolerance-abs X]\n");
   return 2;
 }
 
-int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_ulp) {
+int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_ulp, double tolerance_abs) {
   fw::replay::StreamDiff d;
   std::string error;
   if (!fw::replay::CompareStreams(a, b, &d, &error)) {
@@ -55,7 +56,8 @@ int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_
       static_cast<unsigned long long>(d.status_mismatches), static_cast<unsigned long long>(d.differing_values),
       d.max_abs_diff, static_cast<unsigned long long>(d.max_ulp_diff), d.max_field.empty() ? "" : " at=",
       d.max_field.c_str());
-  const bool within = d.same_length && d.status_mismatches == 0 && d.max_ulp_diff <= tolerance_ulp;
+  const bool within = d.same_length && d.status_mismatches == 0 &&
+                      (d.max_ulp_diff <= tolerance_ulp || d.max_abs_diff <= tolerance_abs);
   return d.identical() || within ? 0 : 1;
 }
 
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   std::string in, out, cmp_a, cmp_b;
   fw::replay::ReplayOptions options;
   std::uint64_t tolerance_ulp = 0;
+  double tolerance_abs = -1.0;  // < 0: not used
   for (int i = 1; i < argc; ++i) {
     const char* k = argv[i];
     const bool v = i + 1 < argc;
@@ -78,6 +81,8 @@ int main(int argc, char** argv) {
       cmp_b = argv[++i];
     } else if (std::strcmp(k, "--tolerance-ulp") == 0 && v && ToU64(argv[++i], &x)) {
       tolerance_ulp = x;
+    } else if (std::strcmp(k, "--tolerance-abs") == 0 && v) {
+      tolerance_abs = std::strtod(argv[++i], nullptr);
     } else if (std::strcmp(k, "--pace-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
       options.pace_us = static_cast<std::uint32_t>(x);
     } else if (std::strcmp(k, "--jitter-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
@@ -93,7 +98,7 @@ int main(int argc, char** argv) {
       return Usage();
     }
   }
-  if (!cmp_a.empty()) return Compare(cmp_a, cmp_b, tolerance_ulp);
+  if (!cmp_a.empty()) return Compare(cmp_a, cmp_b, tolerance_ulp, tolerance_abs);
   if (in.empty()) return Usage();
   const fw::Status cs = fw::app::ConfigureFromRecording(in.c_str(), &g_controller);
   if (cs != fw::Status::kOk) {
