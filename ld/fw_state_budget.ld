@@ -2,11 +2,12 @@
  * ld/fw_state.ld. PROVIDE lets a test override one with --defsym. Raising a budget is a
  * deliberate change: give the reason in the commit message. `make size` prints the figures.
  *
- * The current figures (hold-posture controller, `make size`, x86-64 / aarch64) are about
- * 3 KiB controller, 0 qp, 0 planner, 270 KiB buffers, 14 KiB config. The budgets leave room for
- * the controllers on their way: the whole-body QP workspaces (fw::qp::Solver<48, 6, 90> and its
- * problem, a few hundred KiB), the DDP planner (about 0.5 MB at 512 knots, firmware/planner
- * ddp_planner.h), and a factor of two of margin on the buffers. */
+ * The current figures (`make size`, x86-64 and aarch64 alike): 323 KiB controller (the
+ * whole-body controller: estimator, dynamics, ID QP with its workspaces 170 KiB, behaviours),
+ * 0 qp and 0 planner (not separate slots yet), 293 KiB buffers, 7 KiB config. Room is left for
+ * what is on its way: the flywheel QP (938 KiB, firmware/middle/flywheel_qp.h) under qp, the
+ * DDP planner and its plan (583 KiB, firmware/planner/ddp_planner.h) under planner, and a factor
+ * of two of margin on the buffers. */
 PROVIDE(__fw_state_budget = 8M);
 PROVIDE(__fw_state_budget_controller = 2M);
 PROVIDE(__fw_state_budget_qp = 1M);
