@@ -30,7 +30,8 @@
 
 namespace fw::app {
 
-inline constexpr std::uint32_t kTickRecordVersion = 1;
+// 2: 128-byte header with the controller variant text (version 1 had a 64-byte header).
+inline constexpr std::uint32_t kTickRecordVersion = 2;
 inline constexpr std::uint32_t kTickHasSensors = 1u << 0;
 inline constexpr std::uint32_t kTickHasCommands = 1u << 1;
 inline constexpr std::size_t kTickHeaderBytes = 128;

@@ -177,7 +177,7 @@ TEST(TickRecord, ByteLayoutIsLittleEndianAsDocumented) {
   const std::vector<unsigned char> b = ReadAll(path);
   ASSERT_EQ(b.size(), 128 + fw::app::TickRecordBytes(h));
   EXPECT_EQ(std::string(b.begin(), b.begin() + 6), "FWTICK");
-  EXPECT_EQ(b[8], 1);   // version, u32 LE
+  EXPECT_EQ(b[8], 2);   // version, u32 LE
   EXPECT_EQ(b[12], 1);  // contents: sensors
   EXPECT_EQ(b[16], 1);  // num_joints
   EXPECT_EQ(b[24], 0x08);  // period_ns LE
