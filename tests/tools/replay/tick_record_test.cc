@@ -236,7 +236,7 @@ TEST(TickRecord, RejectsBadHeadersFramesAndFiles) {
   std::ofstream(m, std::ios::binary).write(reinterpret_cast<const char*>(magic.data()), static_cast<long>(magic.size()));
   EXPECT_EQ(r.Open(m.c_str()), Status::kParseError);
   std::vector<unsigned char> ver = ReadAll(path);
-  ver[8] = 2;
+  ver[8] = 1;  // the old 64-byte-header format
   const std::string v = TempPath("version");
   std::ofstream(v, std::ios::binary).write(reinterpret_cast<const char*>(ver.data()), static_cast<long>(ver.size()));
   EXPECT_EQ(r.Open(v.c_str()), Status::kParseError);
