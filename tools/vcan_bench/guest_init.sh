@@ -3,7 +3,8 @@
 #
 # Booted by uml_run.sh with the host filesystem as a read-only root. Its parameters come from
 # the kernel command line, which the kernel hands to init as environment variables:
-#   fwroot=DIR   the checkout (binaries are run from there; /tmp is not usable)
+#   fwroot=DIR   the checkout (binaries are run from there; /tmp is a tmpfs, a checkout below
+#                /tmp is mounted again at its path)
 #   fwout=DIR    host folder mounted read-write at /mnt/out: the only way results get back
 #   fwvcan=LIST  buses to create, e.g. vcan0:72,vcan1:16 (name:MTU; 72 = CAN FD, 16 = classic)
 #   fwjob=FILE   shell script to run with /mnt/out as its output folder (FW_OUT)
@@ -14,6 +15,10 @@ mount -t proc proc /proc
 mount -t sysfs sysfs /sys
 mount -t tmpfs tmpfs /mnt
 mount -t tmpfs tmpfs /tmp
+# A checkout below /tmp would be hidden by that tmpfs: mount it again, read-only, at its path.
+case "$fwroot" in
+  /tmp/*) mkdir -p "$fwroot" && mount -t hostfs none "$fwroot" -o "$fwroot" && mount -o remount,ro "$fwroot" ;;
+esac
 mkdir -p /mnt/out
 if ! mount -t hostfs none /mnt/out -o "$fwout"; then
   echo "guest: cannot mount $fwout" >&2
