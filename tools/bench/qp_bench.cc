@@ -20,6 +20,7 @@
 #include <time.h>
 
 #include "firmware/qp/qp_solver.h"
+#include "tools/bench/baseline_cholesky48.h"
 #include "tools/qp_bench/qp_families.h"
 
 namespace {
@@ -123,19 +124,7 @@ BENCHMARK(BM_QpTsid60x36x40_Cold);
 BENCHMARK(BM_QpTsid60x36x40_Warm);
 BENCHMARK(BM_QpTsid60x36x40_Hot);
 
-// The project's reference workload (same code as tools/bench/baseline_bench.cc), so the ratio
-// can be read from one run.
-void BM_BaselineCholesky48(benchmark::State& state) {
-  using M = fw::Mat<48, 48>;
-  M a = M::Random();
-  const M spd = a * a.transpose() + 48.0 * M::Identity();
-  const fw::Vec<48> b = fw::Vec<48>::Random();
-  for (auto _ : state) {
-    Eigen::LLT<M> llt(spd);
-    fw::Vec<48> x = llt.solve(b);
-    benchmark::DoNotOptimize(x.data());
-  }
-}
+// The project's reference workload, so the ratio can be read from one run.
 BENCHMARK(BM_BaselineCholesky48);
 
 bool WriteAll(const std::string& dir) {
