@@ -32,11 +32,14 @@ IS_HOST := $(if $(CROSS),,1)
 BUILD := build/$(TRIPLE)
 HOST_BUILD := build/host
 
-CXX := $(CROSS)g++
+# CCACHE=ccache puts a compiler cache in front of every compile (developer machines; CI builds
+# without it).
+CCACHE ?=
+CXX := $(CCACHE) $(CROSS)g++
 AR := $(CROSS)ar
 LD := $(CROSS)ld
 NM := $(CROSS)nm
-HOST_CXX := g++
+HOST_CXX := $(CCACHE) g++
 PYTHON := /usr/bin/python3
 
 ifeq ($(V),1)
