@@ -1,4 +1,5 @@
-// lockstep_runner.cc: the deterministic lockstep loop of the host simulation.
+// lockstep_runner.cc: the deterministic lockstep simulation: the robot runtime over the ODE
+// plant.
 #include "sim_host/lockstep_runner.h"
 
 #include <cmath>
@@ -6,8 +7,6 @@
 #include <fstream>
 #include <limits>
 
-#include "drivers/wiring.h"
-#include "firmware/app/robot_controller.h"
 #include "firmware/behaviour/standing_posture.h"
 #include "gen/robot_model.h"
 #include "sim_host/terrain.h"
@@ -15,13 +14,12 @@
 #ifndef FW_SIM_DEFAULT_URDF
 #define FW_SIM_DEFAULT_URDF "firmware/robot/atlas_v5.urdf"
 #endif
+#ifndef FW_SIM_DEFAULT_CONFIG
+#define FW_SIM_DEFAULT_CONFIG "firmware/app/config/atlas_v5.conf"
+#endif
 
 namespace fw::sim {
 namespace {
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
 
@@ -34,12 +32,29 @@ behaviour::BalanceTask BalanceTaskOf(const std::string& scenario) {
   return behaviour::BalanceTask::kStand;
 }
 
+// The controller variant of a run: the scenario's behaviour and the options that tune it (the
+// one place the simulation turns options into a controller configuration).
+controller::ControllerVariant VariantOf(const SimOptions& o) {
+  controller::ControllerVariant v;
+  v.task = BalanceTaskOf(o.scenario);
+  v.balance_enabled = IsBalanceScenario(o.scenario);
+  v.force_compensation = o.force_compensation;
+  v.gravity_mps2 = o.gravity_mps2 > 0.0 ? o.gravity_mps2 : 0.0;
+  return v;
+}
+
 }  // namespace
 
 std::string DefaultUrdfPath() {
   const std::string built = FW_SIM_DEFAULT_URDF;
   if (FileExists(built)) return built;
   return "firmware/robot/atlas_v5.urdf";
+}
+
+std::string DefaultConfigPath() {
+  const std::string built = FW_SIM_DEFAULT_CONFIG;
+  if (FileExists(built)) return built;
+  return "firmware/app/config/atlas_v5.conf";
 }
 
 LockstepRunner::LockstepRunner() = default;
@@ -102,96 +117,31 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (!world_->Build(robot_, wo, error)) return false;
   BuildTerrain(options, options.seed, world_.get());
 
-  // Firmware controller: hold posture only, or the whole-body controller for a balance task.
+  // Firmware controller, from the scenario's variant (hold posture only, or whole-body control).
   behaviour::HoldPostureConfig hold;
-  controller::ControllerConfig cc;
-  const behaviour::BalanceTask task = BalanceTaskOf(options.scenario);
-  if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk ||
-      controller::MakeDefaultControllerConfig(task, &cc) != Status::kOk) {
-    *error = "the standing hold / controller configuration is invalid";
+  if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk) {
+    *error = "the standing hold configuration is invalid";
     return false;
   }
-  cc.balance_enabled = IsBalanceScenario(options.scenario);
-  cc.force_compensation = cc.offset_com_target = options.force_compensation;
-  cc.estimator.gravity_mps2 = options.gravity_mps2 > 0.0 ? options.gravity_mps2 : cc.estimator.gravity_mps2;
+  variant_ = VariantOf(options);
+  controller_config_ = std::make_unique<controller::ControllerConfig>();
   controller_ = std::make_unique<controller::Controller>();
-  const Status cs = controller_->Configure(cc);
+  Status cs = controller::MakeControllerConfig(variant_, controller_config_.get());
+  if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);
     return false;
   }
-
-  // Initial state: nominal posture, soles on z = 0.
-  pelvis_link_ = robot_.root_link();
-  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
-    const std::string& n = robot_.links()[l].name;
-    if (!EndsWith(n, "_sole")) continue;
-    if (n.rfind("l_", 0) == 0 || n.rfind("left", 0) == 0) sole_link_[hal::kLeftFoot] = static_cast<int>(l);
-    if (n.rfind("r_", 0) == 0 || n.rfind("right", 0) == 0) sole_link_[hal::kRightFoot] = static_cast<int>(l);
-  }
-  if (sole_link_[0] < 0 || sole_link_[1] < 0) {
-    *error = urdf + ": needs left and right sole frames (links named l_sole / r_sole)";
+  if (!LoadConfig(error)) return false;
+  if (std::fabs(options.rate_Hz - config_->loop.rate_hz) > 1e-9 * config_->loop.rate_hz) {
+    *error = "--rate " + std::to_string(options.rate_Hz) + " Hz: the firmware runs at the --config loop rate, " +
+             std::to_string(config_->loop.rate_hz) + " Hz (use --substeps for a finer physics step)";
     return false;
   }
-  std::vector<double> q0(robot_.joints().size(), 0.0);
-  for (std::size_t i = 0; i < joint_names_.size(); ++i) q0[fw_to_plant_[i]] = hold.q_nominal_rad[i];
-  std::vector<Iso3> poses;
-  robot_.LinkPoses(Iso3::Identity(), q0, &poses);
-  double z_min = std::numeric_limits<double>::infinity();
-  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
-    if (robot_.links()[l].name.find("_sole") != std::string::npos) z_min = std::min(z_min, poses[l].translation().z());
-  }
-  Iso3 base = Iso3::Identity();
-  base.translation() = Vec3(0.0, 0.0, -z_min);
-  world_->SetRobotState(base, q0);
 
-  // Buses, drivers and devices.
-  const drivers::Wiring& wiring = drivers::DefaultWiring();
-  network_ = std::make_unique<hal::sim::SimCanNetwork>(wiring.buses.size(), &clock_);
-  std::vector<hal::CanBus*> ports;
-  for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
-    network_->SetBitRates(static_cast<hal::BusId>(b), wiring.buses[b].rates);
-    ports.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kController));
-  }
-  io_ = std::make_unique<drivers::RobotIo>();
-  const hal::HalStatus io_status = io_->Init(wiring, ports, joint_name_ptrs_);
-  if (io_status != hal::HalStatus::kOk) {
-    *error = std::string("drivers: ") + hal::HalStatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
-    return false;
-  }
-  actuators_.clear();
-  actuators_on_bus_.assign(wiring.buses.size(), {});
-  feet_.clear();
-  foot_bus_.clear();
-  const SensorNoise noise = SensorNoise{}.Scaled(options.sensor_noise);
-  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
-    const drivers::DeviceWiring& dw = wiring.devices[d];
-    const drivers::BusConfig& bus = wiring.buses[dw.bus];
-    const std::uint64_t device_seed = options.seed * 0x100000001B3ull + d + 1;
-    if (dw.kind == drivers::DeviceKind::kActuator) {
-      const int j = robot_.FindJoint(dw.name);
-      if (j < 0) continue;  // wired but not in this robot
-      const JointDesc& jd = robot_.joints()[j];
-      ActuatorModelOptions ao;
-      ao.implicit_law = options.actuator_law == "implicit";
-      ao.latency_ticks = options.latency_ticks;
-      ao.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
-      ao.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
-      ao.encoder_bits = options.encoder_bits;
-      const double effort = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
-      actuators_on_bus_[dw.bus].push_back(static_cast<int>(actuators_.size()));
-      actuators_.emplace_back(dw, bus, wiring.reply_id, j, effort, ao);
-      actuators_.back().ConfigureFriction(*world_);
-    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
-      imu_ = std::make_unique<ImuModel>(dw, bus, pelvis_link_, options.gravity_mps2, noise, device_seed);
-      imu_bus_ = dw.bus;
-    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
-      feet_.emplace_back(dw, bus, sole_link_[dw.foot], noise, device_seed);
-      foot_bus_.push_back(dw.bus);
-    }
-  }
-  outgoing_.assign(wiring.buses.size(), {});
-  rx_buffer_.assign(64, hal::CanFrame{});
+  if (!FindSoles(urdf, error)) return false;
+  PlaceRobot(hold);
+  if (!BuildDevices(error)) return false;
   push_links_.clear();
   for (const PushSpec& p : options.pushes) {
     push_links_.push_back(robot_.FindLink(p.body));
@@ -200,17 +150,11 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
       return false;
     }
   }
-  actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
-  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
-    for (std::size_t a = 0; a < actuators_.size(); ++a) {
-      if (actuators_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
-    }
-  }
 
   // Stats and log.
   tick_ = 0;
   stats_ = RunStats{};
-  stats_.num_buses = wiring.buses.size();
+  stats_.num_buses = config_->num_buses;
   stats_.pelvis_z_start_m = world_->LinkPose(pelvis_link_).translation().z();
   stats_.pelvis_z_min_m = stats_.pelvis_z_max_m = stats_.pelvis_z_start_m;
   if (!options.log_path.empty()) {
@@ -222,6 +166,113 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   return true;
 }
 
+bool LockstepRunner::LoadConfig(std::string* error) {
+  const std::string path = options_.config_path.empty() ? DefaultConfigPath() : options_.config_path;
+  config_ = std::make_unique<app::RobotConfig>();
+  app::ConfigError e;
+  if (app::LoadRobotConfigFile(path.c_str(), config_.get(), &e) != Status::kOk) {
+    *error = "--config " + path + (e.line > 0 ? ":" + std::to_string(e.line) : std::string()) + ": " + e.message.data();
+    return false;
+  }
+  if (app::CheckConfigCoversJoints(*config_, joint_name_ptrs_, &e) != Status::kOk) {
+    *error = "--config " + path + ": " + e.message.data();
+    return false;
+  }
+  return true;
+}
+
+bool LockstepRunner::FindSoles(const std::string& urdf, std::string* error) {
+  pelvis_link_ = robot_.root_link();
+  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
+    const std::string& n = robot_.links()[l].name;
+    if (!n.ends_with("_sole")) continue;
+    if (n.starts_with("l_") || n.starts_with("left")) sole_link_[hal::kLeftFoot] = static_cast<int>(l);
+    if (n.starts_with("r_") || n.starts_with("right")) sole_link_[hal::kRightFoot] = static_cast<int>(l);
+  }
+  if (sole_link_[0] < 0 || sole_link_[1] < 0) {
+    *error = urdf + ": needs left and right sole frames (links named l_sole / r_sole)";
+    return false;
+  }
+  return true;
+}
+
+// Nominal posture, soles on z = 0.
+void LockstepRunner::PlaceRobot(const behaviour::HoldPostureConfig& hold) {
+  std::vector<double> q0(robot_.joints().size(), 0.0);
+  for (std::size_t i = 0; i < joint_names_.size(); ++i) q0[fw_to_plant_[i]] = hold.q_nominal_rad[i];
+  std::vector<Iso3> poses;
+  robot_.LinkPoses(Iso3::Identity(), q0, &poses);
+  double z_min = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < robot_.links().size(); ++l) {
+    if (robot_.links()[l].name.find("_sole") != std::string::npos) z_min = std::min(z_min, poses[l].translation().z());
+  }
+  Iso3 base = Iso3::Identity();
+  base.translation() = Vec3(0.0, 0.0, -z_min);
+  world_->SetRobotState(base, q0);
+}
+
+// Buses, the robot runtime with its drivers, and the devices on the wire.
+bool LockstepRunner::BuildDevices(std::string* error) {
+  const drivers::Wiring wiring = config_->wiring();
+  network_ = std::make_unique<hal::sim::SimCanNetwork>(wiring.buses.size(), &clock_);
+  std::vector<hal::CanBus*> ports;
+  for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
+    if (network_->SetBitRates(static_cast<hal::BusId>(b), wiring.buses[b].rates) != Status::kOk) {
+      *error = std::string("bus ") + wiring.buses[b].name + ": invalid bit rates";
+      return false;
+    }
+    ports.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kController));
+  }
+  runtime_ = std::make_unique<app::RobotRuntime>();
+  const Status rs = runtime_->Init(*config_, joint_name_ptrs_, ports, &clock_, nullptr, controller_.get(),
+                                   app::RuntimeOptions{});
+  if (rs != Status::kOk) {
+    *error = std::string("robot runtime: ") + StatusName(rs) + " (every joint needs an actuator in the --config file)";
+    return false;
+  }
+  runtime_->set_observer(this);
+  actuators_.clear();
+  actuators_on_bus_.assign(wiring.buses.size(), {});
+  feet_.clear();
+  foot_bus_.clear();
+  const SensorNoise noise = SensorNoise{}.Scaled(options_.sensor_noise);
+  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
+    const drivers::DeviceWiring& dw = wiring.devices[d];
+    const drivers::BusConfig& bus = wiring.buses[dw.bus];
+    const std::uint64_t device_seed = options_.seed * 0x100000001B3ull + d + 1;
+    if (dw.kind == drivers::DeviceKind::kActuator) {
+      const int j = robot_.FindJoint(dw.name);
+      if (j < 0) continue;  // wired but not in this robot
+      const JointDesc& jd = robot_.joints()[j];
+      ActuatorModelOptions ao;
+      ao.implicit_law = options_.actuator_law == "implicit";
+      ao.latency_ticks = options_.latency_ticks;
+      ao.coulomb_Nm = options_.coulomb_Nm >= 0 ? options_.coulomb_Nm : jd.friction;
+      ao.viscous_Nms = options_.viscous_Nms >= 0 ? options_.viscous_Nms : jd.damping;
+      ao.encoder_bits = options_.encoder_bits;
+      const double effort = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
+      actuators_on_bus_[dw.bus].push_back(static_cast<int>(actuators_.size()));
+      actuators_.emplace_back(dw, bus, wiring.reply_id, j, effort, ao);
+      actuators_.back().ConfigureFriction(*world_);
+    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
+      imu_ = std::make_unique<ImuModel>(dw, bus, pelvis_link_, options_.gravity_mps2, noise, device_seed);
+      imu_bus_ = dw.bus;
+    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
+      feet_.emplace_back(dw, bus, sole_link_[dw.foot], noise, device_seed);
+      foot_bus_.push_back(dw.bus);
+    }
+  }
+  outgoing_.assign(wiring.buses.size(), {});
+  rx_buffer_.assign(64, hal::CanFrame{});
+  actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
+    for (std::size_t a = 0; a < actuators_.size(); ++a) {
+      if (actuators_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
+    }
+  }
+  return true;
+}
+
 bool LockstepRunner::OpenRecording(std::string* error) {
   app::TickFileHeader h;
   h.contents = app::kTickHasSensors | app::kTickHasCommands;
@@ -230,12 +281,7 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   std::snprintf(h.source.data(), h.source.size(), "sim %s seed %llu", options_.scenario.c_str(),
                 static_cast<unsigned long long>(options_.seed));
   // The controller variant as configured in Init, so that a replay configures it the same way.
-  app::ControllerVariant v;
-  v.task = BalanceTaskOf(options_.scenario);
-  v.balance_enabled = IsBalanceScenario(options_.scenario);
-  v.force_compensation = options_.force_compensation;
-  v.gravity_mps2 = options_.gravity_mps2 > 0.0 ? options_.gravity_mps2 : 0.0;
-  if (!app::FormatControllerVariant(v, h.controller.data(), h.controller.size())) {
+  if (!controller::FormatControllerVariant(variant_, h.controller.data(), h.controller.size())) {
     *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
     return false;
   }
@@ -330,26 +376,32 @@ void LockstepRunner::Tick() {
 }
 
 void LockstepRunner::FirmwareStep() {
-  // 1. Firmware side: last tick's frames -> SensorFrame -> controller -> commands -> frames.
-  const hal::TimeNs t_ns = clock_.Now();
-  const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
-  const Status st = controller_->Step(sensors_, t_ns, commands_);
-  const hal::HalStatus tx = io_->Send(commands_);
-  if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
-  if (recorder_) {
-    record_->tick = static_cast<std::uint64_t>(tick_);
-    record_->t_ns = t_ns;
-    record_->sensors = sensors_;
-    record_->status = st;
-    record_->commands = commands_;
-    recorder_->Write(*record_);
-  }
-  for (std::size_t i = 0; i < sensors_.num_joints; ++i) stats_.stale_joint_samples += sensors_.joints[i].freshness.stale;
+  IgnoreStatus(runtime_->Work(), "fails only before a successful Init");
+  const hal::SensorFrame& sensors = runtime_->sensors();
+  for (std::size_t i = 0; i < sensors.num_joints; ++i) stats_.stale_joint_samples += sensors.joints[i].freshness.stale;
 }
 
 void LockstepRunner::PlantStep() {
   if (finished()) return;
+  if (runtime_->Wait() != Status::kOk) ++stats_.clock_errors;
+}
 
+// The controller's inputs and outputs of every cycle since the start-up gate opened (when the
+// runtime Reset the controller): what a replay through the controller alone reproduces.
+void LockstepRunner::AfterController(std::uint64_t cycle, hal::TimeNs t_ns, const hal::SensorFrame& sensors,
+                                     Status status, const hal::CommandFrame& command) {
+  if (!recorder_ || !runtime_->stats().started) return;
+  record_->tick = cycle;
+  record_->t_ns = t_ns;
+  record_->sensors = sensors;
+  record_->status = status;
+  record_->commands = command;
+  if (recorder_->Write(*record_) != Status::kOk) ++stats_.record_errors;
+}
+
+// One plant tick (the runtime's sleep until the next cycle): the devices take the frames sent
+// in this cycle, physics runs, the clock advances, the devices answer.
+void LockstepRunner::StepTick() {
   // 2. Devices take their command frames.
   for (std::size_t b = 0; b < actuators_on_bus_.size(); ++b) {
     hal::sim::SimCanPort* port = network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
@@ -461,7 +513,8 @@ void LockstepRunner::LogRow() {
   }
   put(static_cast<double>(static_cast<int>(controller_->hold().phase())));
   double stale = 0;
-  for (std::size_t i = 0; i < sensors_.num_joints; ++i) stale += sensors_.joints[i].freshness.stale ? 1 : 0;
+  const hal::SensorFrame& sensors = runtime_->sensors();
+  for (std::size_t i = 0; i < sensors.num_joints; ++i) stale += sensors.joints[i].freshness.stale ? 1 : 0;
   put(stale);
   for (int j : fw_to_plant_) put(world_->JointPosition(j));
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));

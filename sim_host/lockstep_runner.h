@@ -1,6 +1,7 @@
-// lockstep_runner.h: the host composition root: firmware behaviour + drivers over the in-memory
-// CAN network, simulated devices, the ODE plant, the stepped clock, stats and the CSV log,
-// advanced one control tick at a time.
+// lockstep_runner.h: the host composition root: the robot's runtime loop (start-up gate, safety
+// monitor, controller, damping override; firmware/app/robot_runtime.h) over the in-memory CAN
+// network, the simulated devices and the ODE plant, whose clock it is (sim_host/plant_clock.h),
+// with stats, the CSV log and the tick recording, advanced one control tick at a time.
 #pragma once
 
 #include <array>
@@ -10,14 +11,17 @@
 #include <vector>
 
 #include "drivers/robot_io.h"
+#include "firmware/app/robot_config.h"
+#include "firmware/app/robot_runtime.h"
 #include "firmware/app/tick_record.h"
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "hal/sim/sim_can_network.h"
-#include "hal/sim/stepped_clock.h"
 #include "sim_host/csv_log.h"
 #include "sim_host/device_models.h"
 #include "sim_host/ode_world.h"
+#include "sim_host/plant_clock.h"
 #include "sim_host/robot_description.h"
 #include "sim_host/sim_options.h"
 
@@ -32,13 +36,14 @@ struct RunStats {
   std::string first_limit_joint;
   double first_limit_t_s = -1.0;
   std::int64_t stale_joint_samples = 0;  // sum over ticks of stale joints seen by the firmware
-  std::int64_t controller_errors = 0;    // ticks whose behaviour or bus status was not ok
+  std::int64_t record_errors = 0;        // ticks whose --record write failed
+  std::int64_t clock_errors = 0;         // runtime waits the plant clock refused (a bug if > 0)
   Vec3 push_impulse_Ns = Vec3::Zero();   // sum of F * applied time over all pushes
   std::array<double, hal::kMaxBuses> bus_load{};  // worst-case busy time / elapsed
   std::size_t num_buses = 0;
 };
 
-class LockstepRunner {
+class LockstepRunner final : private PlantClock::Plant, private app::CycleObserver {
  public:
   // A joint counts as at its limit when it is within this of it (rad or m).
   static constexpr double kLimitMargin_rad = 0.005;
@@ -46,39 +51,55 @@ class LockstepRunner {
   LockstepRunner();
   ~LockstepRunner();
 
-  // Loads the robot, builds the world and terrain, wires buses, devices and firmware, places the
-  // robot in the nominal posture with its soles on z = 0, opens the log and writes row t = 0.
-  // false with *error on any failure.
+  // Loads the robot and its configuration (--config: the file fw-robot reads), builds the world
+  // and terrain, wires buses, devices, runtime and controller, places the robot in the nominal
+  // posture with its soles on z = 0, opens the log and writes row t = 0. false with *error on
+  // any failure.
   bool Init(const SimOptions& options, std::string* error);
-  // One control tick: firmware Receive/Step/Send, devices read commands, physics substeps,
-  // clock advance, replies and sensor frames, stats and log. Tick() = FirmwareStep() +
-  // PlantStep() (tests measure the firmware half alone).
+  // One control tick: one cycle of the robot runtime (receive, start-up gate, safety, controller,
+  // damping, send), whose sleep until the next cycle runs the plant tick (devices take their
+  // commands, physics substeps, clock advance, replies and sensor frames, stats and log).
   void Tick();
+  // The two halves of Tick (tests and benchmarks measure the firmware's half alone): the
+  // runtime's work (receive .. send), then its wait, which runs the plant tick.
   void FirmwareStep();
   void PlantStep();
   bool finished() const { return tick_ >= total_ticks_; }
-  // Closes the log; false when writing it failed.
+  // Closes the log and the recording; false when writing either failed.
   bool Finish(std::string* error);
 
-  double time_s() const { return static_cast<double>(clock_.Now()) * 1e-9; }
+  double time_s() const { return hal::NsToSeconds(clock_.Now()); }
   double duration_s() const { return static_cast<double>(total_ticks_) * dt_s_; }
   const RunStats& stats() const { return stats_; }
   const OdeWorld& world() const { return *world_; }
   const RobotDescription& robot() const { return robot_; }
   const behaviour::HoldPosture& behaviour() const { return controller_->hold(); }
-  // The firmware's top-level controller (hold posture only unless the scenario is a balance one).
+  // The firmware's controller and the variant it was configured with.
   const controller::Controller& controller() const { return *controller_; }
-  // Installs the controller's stage hook (benchmarks time the stages of a tick with it).
-  void SetControllerStageHook(controller::StageHook hook, void* context) { controller_->SetStageHook(hook, context); }
-  const hal::SensorFrame& last_sensors() const { return sensors_; }
-  const hal::CommandFrame& last_commands() const { return commands_; }
+  const controller::ControllerVariant& variant() const { return variant_; }
+  // The controller's probe (benchmarks give it a sink to time the stages of a tick).
+  probe::Probe& controller_probe() { return controller_->probe(); }
+  // The robot runtime (start-up state, safety monitor, its counters) and its configuration.
+  const app::RobotRuntime& runtime() const { return *runtime_; }
+  const app::RobotConfig& config() const { return *config_; }
+  const hal::SensorFrame& last_sensors() const { return runtime_->sensors(); }
+  const hal::CommandFrame& last_commands() const { return runtime_->last_command(); }
   // Firmware joint i -> plant (description) joint index.
   int plant_joint(std::size_t i) const { return fw_to_plant_[i]; }
   std::size_t num_joints() const { return joint_names_.size(); }
-  const drivers::RobotIo& io() const { return *io_; }
+  const drivers::RobotIo& io() const { return runtime_->io(); }
   const std::vector<ActuatorModel>& actuators() const { return actuators_; }
+  // The in-memory network (fault injection: bus-off, dropped frames).
+  hal::sim::SimCanNetwork& network() { return *network_; }
 
  private:
+  void StepTick() override;
+  void AfterController(std::uint64_t cycle, hal::TimeNs t_ns, const hal::SensorFrame& sensors, Status status,
+                       const hal::CommandFrame& command) override;
+  bool LoadConfig(std::string* error);
+  bool FindSoles(const std::string& urdf, std::string* error);
+  bool BuildDevices(std::string* error);
+  void PlaceRobot(const behaviour::HoldPostureConfig& hold);
   void ApplyPushes(double t_start_s, double h);
   bool OpenRecording(std::string* error);
   void UpdateStats();
@@ -90,12 +111,13 @@ class LockstepRunner {
   SimOptions options_;
   RobotDescription robot_;
   std::unique_ptr<OdeWorld> world_;
-  hal::sim::SteppedClock clock_;
+  PlantClock clock_{this};
+  std::unique_ptr<app::RobotConfig> config_;  // large and not movable: on the heap (host side)
   std::unique_ptr<hal::sim::SimCanNetwork> network_;
-  std::unique_ptr<drivers::RobotIo> io_;
-  std::unique_ptr<controller::Controller> controller_;  // large: on the heap (host side)
-  hal::SensorFrame sensors_;
-  hal::CommandFrame commands_;
+  std::unique_ptr<controller::Controller> controller_;
+  std::unique_ptr<controller::ControllerConfig> controller_config_;
+  controller::ControllerVariant variant_;
+  std::unique_ptr<app::RobotRuntime> runtime_;
   std::vector<std::string> joint_names_;   // firmware order
   std::vector<const char*> joint_name_ptrs_;
   std::vector<int> fw_to_plant_;
@@ -122,7 +144,8 @@ class LockstepRunner {
   RunStats stats_;
 };
 
-// The robot description the firmware was built for (gen/robot_model.h), as a URDF path.
+// The robot description and the robot configuration the firmware was built for.
 std::string DefaultUrdfPath();
+std::string DefaultConfigPath();
 
 }  // namespace fw::sim

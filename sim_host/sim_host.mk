@@ -4,7 +4,8 @@
 #   make sim SIM_ARGS='--scenario stairs --duration 5'   other options (see sim --help)
 
 # The default robot description is the one the firmware model is generated from.
-$(BUILD)/obj/sim_host/lockstep_runner.o: EXTRA_CXXFLAGS += -DFW_SIM_DEFAULT_URDF='"$(abspath $(ROBOT))"'
+$(BUILD)/obj/sim_host/lockstep_runner.o: EXTRA_CXXFLAGS += -DFW_SIM_DEFAULT_URDF='"$(abspath $(ROBOT))"' \
+  -DFW_SIM_DEFAULT_CONFIG='"$(abspath firmware/app/config/atlas_v5.conf)"'
 
 SIM_BIN := $(HOST_BUILD)/bin/sim
 SIM_LOG_DIR := $(HOST_BUILD)/sim
@@ -13,9 +14,9 @@ SIM_LOG_DIR := $(HOST_BUILD)/sim
 SIM_ARGS ?= --scenario stand --duration 10 --push t=5,body=pelvis,fx=400,fy=0,fz=0,dur=0.1
 
 ifeq ($(IS_HOST),1)
-$(SIM_BIN): $(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(STACK_LIBS)
+$(SIM_BIN): $(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_SIM_HOST) $(STACK_LIBS) $(SIM_LIBS)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_SIM_HOST) $(LIB_FW_APP) $(STACK_LIBS) $(SIM_LIBS)
 PROGRAMS += $(SIM_BIN)
 endif
 
@@ -29,8 +30,3 @@ else
 sim:
 	$(Q)echo 'sim: the simulation runs on the host only (make sim without CROSS=)' >&2; exit 2
 endif
-
-# --record writes tick files with the robot side's codec and controller-variant text
-# (firmware/app/tick_record.cc, robot_controller.cc); they go into libsim_host.a so that every
-# program and test linking the simulation has them.
-$(LIB_SIM_HOST): $(call obj_of,firmware/app/tick_record.cc firmware/app/robot_controller.cc)

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "drivers/wiring.h"
+#include "firmware/app/robot_runtime.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/sim_options.h"
 
@@ -45,8 +46,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sim: %s\n", error.c_str());
     return 1;
   }
-  std::printf("sim: scenario %s, %.3g s, seed %llu, %zu joints, %.2f kg, %.0f Hz control, %d physics step%s/tick%s%s\n",
-              options.scenario.c_str(), runner.duration_s(), static_cast<unsigned long long>(options.seed),
+  std::printf("sim: scenario %s on %s, %.3g s, seed %llu, %zu joints, %.2f kg, %.0f Hz control, %d physics step%s/tick%s%s\n",
+              options.scenario.c_str(), options.terrain.c_str(), runner.duration_s(), static_cast<unsigned long long>(options.seed),
               runner.num_joints(), runner.robot().total_mass_kg(), options.rate_Hz, options.substeps,
               options.substeps > 1 ? "s" : "", options.realtime ? ", real time" : "",
               options.log_path.empty() ? "" : (", log " + options.log_path).c_str());
@@ -90,9 +91,23 @@ int main(int argc, char** argv) {
     std::printf("  joint limits: reached in %lld ticks, first %s at t = %.3f s\n",
                 static_cast<long long>(s.limit_hit_ticks), s.first_limit_joint.c_str(), s.first_limit_t_s);
   }
-  std::printf("  firmware: hold-posture phase %d, %lld stale joint samples, %lld ticks with a non-ok status\n",
+  const fw::app::RobotRuntime& rt = runner.runtime();
+  const fw::app::RuntimeStats& rs = rt.stats();
+  std::printf("  firmware: hold-posture phase %d, %lld stale joint samples; runtime %s, motors enabled at cycle %llu, "
+              "%llu controller / %llu receive / %llu send errors\n",
               static_cast<int>(runner.behaviour().phase()), static_cast<long long>(s.stale_joint_samples),
-              static_cast<long long>(s.controller_errors));
+              fw::app::StartupStateName(rt.startup_state()), static_cast<unsigned long long>(rs.start_cycle),
+              static_cast<unsigned long long>(rs.controller_errors), static_cast<unsigned long long>(rs.receive_errors),
+              static_cast<unsigned long long>(rs.send_errors));
+  const fw::app::TripInfo& trip = rt.safety().trip();
+  if (rt.safety().tripped()) {
+    std::printf("  safety: trips=1 first_trip_t=%.3f reason=%s index=%d, damping for %llu cycles from cycle %llu\n",
+                static_cast<double>(trip.cycle) / runner.config().loop.rate_hz, fw::app::TripReasonName(trip.reason),
+                trip.index, static_cast<unsigned long long>(rs.damping_cycles),
+                static_cast<unsigned long long>(rs.first_damping_cycle));
+  } else {
+    std::printf("  safety: trips=0\n");
+  }
   if (fw::sim::IsBalanceScenario(options.scenario)) {
     const fw::controller::Controller& c = runner.controller();
     const fw::controller::ControllerStats& cs = c.stats();
@@ -105,15 +120,15 @@ int main(int argc, char** argv) {
                 options.force_compensation ? "on" : "off");
   }
   std::printf("  bus load (worst-case frame times, measured):");
-  const fw::drivers::Wiring& w = fw::drivers::DefaultWiring();
+  const fw::drivers::Wiring w = runner.config().wiring();
   for (std::size_t b = 0; b < s.num_buses; ++b) std::printf(" %s %.1f%%", w.buses[b].name, 100.0 * s.bus_load[b]);
   std::printf("\n");
   if (!options.pushes.empty()) {
     std::printf("  pushes: total impulse (%.3f, %.3f, %.3f) N s\n", s.push_impulse_Ns.x(), s.push_impulse_Ns.y(),
                 s.push_impulse_Ns.z());
   }
-  const bool stood = s.pelvis_z_min_m > 0.5 * s.pelvis_z_start_m || options.scenario == "space";
-  std::printf("  result: %s\n", options.scenario == "space" ? "floating (no ground)" : (stood ? "standing" : "FELL"));
+  const bool stood = s.pelvis_z_min_m > 0.5 * s.pelvis_z_start_m || options.terrain == "space";
+  std::printf("  result: %s\n", options.terrain == "space" ? "floating (no ground)" : (stood ? "standing" : "FELL"));
   if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
   return 0;
 }

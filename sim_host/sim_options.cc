@@ -1,11 +1,15 @@
-// sim_options.cc: command-line parsing for the simulation.
+// sim_options.cc: command-line parsing for the simulation (CLI11), with the checks and messages
+// of every option in one table.
 #include "sim_host/sim_options.h"
+
+#include <CLI/CLI.hpp>
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <functional>
-#include <map>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 namespace fw::sim {
@@ -39,11 +43,219 @@ std::vector<std::string> Split(const std::string& s, char sep) {
   return parts;
 }
 
+std::string Join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+// CLI11 validators return "" for a good value, else the message shown after the option name.
+CLI::Validator RealIn(double lo, double hi, const char* what) {
+  return CLI::Validator(
+      [=](std::string& v) {
+        double x = 0.0;
+        if (ToDouble(v, &x) && x >= lo && x <= hi) return std::string();
+        std::ostringstream s;
+        s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
+        return s.str();
+      },
+      "", "");
+}
+
+CLI::Validator IntIn(long long lo, long long hi, const char* what) {
+  return CLI::Validator(
+      [=](std::string& v) {
+        long long x = 0;
+        if (ToInt(v, &x) && x >= lo && x <= hi) return std::string();
+        std::ostringstream s;
+        s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
+        return s.str();
+      },
+      "", "");
+}
+
+CLI::Validator OneOf(std::vector<std::string> names, const char* what) {
+  return CLI::Validator(
+      [=](std::string& v) {
+        for (const std::string& n : names) {
+          if (n == v) return std::string();
+        }
+        return "unknown " + std::string(what) + " '" + v + "' (" + Join(names) + ")";
+      },
+      "", "");
+}
+
+CLI::Validator NonEmpty(const char* what) {
+  return CLI::Validator([=](std::string& v) { return v.empty() ? std::string("needs ") + what : std::string(); }, "",
+                        "");
+}
+
+// The scenario names of earlier releases that named a terrain (the behaviour was the hold
+// posture); still accepted with a deprecation line.
+const std::vector<std::string>& OldTerrainScenarios() {
+  static const std::vector<std::string> names = {"flat", "slope", "stairs", "blocks", "space"};
+  return names;
+}
+
+const char* kScenarioHelp = R"(scenarios (--scenario, the behaviour; default hold):
+  hold     the hold posture (the controller's start-up mode) for ever
+  stand    double-support standing balance (use with --push, --mass-scale)
+  shift    CoM over the left foot and back (about 8 s)
+  squat    CoM 10 cm down and back up (about 8 s)
+  one_foot CoM over the left foot, right foot lifted 5 cm, 5 s on one foot, down and back
+           (about 15 s)
+  (all but hold run the whole-body controller: estimator -> behaviour -> ID QP -> joint law,
+  after a hold-posture start-up of about 1.5 s)
+terrains (--terrain, the world; default flat):
+  flat     flat ground
+  slope    flat ground, then a ramp ahead (--slope-deg, --slope-start, --slope-length)
+  stairs   flat ground, then steps up ahead (--stair-height, --stair-depth, --stair-count,
+           --stair-start)
+  blocks   flat ground with loose dynamic boxes ahead (--block-count, --block-size, --block-mass)
+  space    no ground and no gravity (the robot floats; use with --push)
+The robot runs the robot's own loop (start-up gate, safety monitor with damping, controller)
+over the simulated CAN buses; the plant steps when the loop sleeps until its next cycle.
+Exit status: 0 run finished, 1 the run could not start or its output failed, 2 bad usage.
+)";
+
+struct RawOptions {
+  std::vector<std::string> pushes, mass_scales;
+  std::string force_comp = "on";
+  std::string seed = "1";
+};
+
+// The options of `sim`, bound to *o (and to *raw for the ones parsed after CLI11).
+std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
+  auto app = std::make_unique<CLI::App>(
+      "Runs the firmware's controller on the simulated robot: the firmware's commands leave as CAN\n"
+      "frames through drivers/ and the in-memory bus (hal/sim), simulated actuators and sensors\n"
+      "answer with the ODE plant behind them, in deterministic lockstep.",
+      "sim");
+  app->footer(kScenarioHelp);
+  app->get_formatter()->column_width(30);
+  std::vector<std::string> scenarios = ScenarioNames();
+  for (const std::string& n : OldTerrainScenarios()) scenarios.push_back(n);
+  const double big = 1e9;
+
+  app->add_option("--scenario", o->scenario, "behaviour (see below)")->check(OneOf(scenarios, "scenario"))->group("run");
+  app->add_option("--terrain", o->terrain, "world (see below)")->check(OneOf(TerrainNames(), "terrain"))->group("run");
+  app->add_option("--duration", o->duration_s, "simulated time, s (default 10)")
+      ->check(RealIn(1e-3, 1e6, "seconds"))
+      ->group("run");
+  app->add_option("--seed", raw->seed, "seed for ODE and every sensor/terrain random number (default 1)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            char* end = nullptr;
+            errno = 0;
+            const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
+            static_cast<void>(x);
+            if (v.empty() || v[0] == '-' || v[0] == '+' || errno != 0 || *end != '\0') {
+              return "needs a non-negative integer, got '" + v + "'";
+            }
+            return std::string();
+          },
+          "", ""))
+      ->group("run");
+  app->add_option("--log", o->log_path, "write the CSV log (t, base pose, com, cop, foot forces, sole poses, q/qd/tau)")
+      ->check(NonEmpty("a file name"))
+      ->group("run");
+  app->add_option("--log-rate", o->log_rate_Hz, "log rows per simulated second (default 200; at most --rate)")
+      ->check(RealIn(1e-3, 1e6, "rows per second"))
+      ->group("run");
+  app->add_option("--log-precision", o->log_precision, "significant digits in the log (default 9, up to 17)")
+      ->check(IntIn(3, 17, "digits"))
+      ->group("run");
+  app->add_option("--record", o->record_path,
+                  "record every cycle's sensor frame, controller time and commands (tick file for fw-replay, "
+                  "fw-robot --bench)")
+      ->check(NonEmpty("a file name"))
+      ->group("run");
+  app->add_option("--urdf", o->urdf, "robot description (default: the robot the firmware was built for)")
+      ->check(NonEmpty("a file name"))
+      ->group("run");
+  app->add_option("--config", o->config_path,
+                  "robot configuration (buses, devices, loop, safety): the file fw-robot reads (default: the "
+                  "robot's, firmware/app/config/<robot>.conf)")
+      ->check(NonEmpty("a file name"))
+      ->group("run");
+  app->add_flag("--realtime", o->realtime, "pace the run to the wall clock (default: as fast as possible)")->group("run");
+  app->add_flag("--quiet", o->quiet, "no progress line")->group("run");
+
+  app->add_option("--slope-deg", o->slope_deg, "ramp angle, degrees (10)")->check(RealIn(-45, 45, "degrees"))->group("terrain");
+  app->add_option("--slope-start", o->slope_start_m, "ramp start, m (1.0)")->check(RealIn(0.3, 100, "metres"))->group("terrain");
+  app->add_option("--slope-length", o->slope_length_m, "ramp length, m (4.0)")->check(RealIn(0.1, 100, "metres"))->group("terrain");
+  app->add_option("--stair-height", o->stair_height_m, "step height, m (0.15)")->check(RealIn(0.005, 0.5, "metres"))->group("terrain");
+  app->add_option("--stair-depth", o->stair_depth_m, "step depth, m (0.30)")->check(RealIn(0.05, 5, "metres"))->group("terrain");
+  app->add_option("--stair-count", o->stair_count, "steps (5)")->check(IntIn(1, 100, "steps"))->group("terrain");
+  app->add_option("--stair-start", o->stair_start_m, "first step, m (1.0)")->check(RealIn(0.3, 100, "metres"))->group("terrain");
+  app->add_option("--block-count", o->block_count, "loose blocks (20)")->check(IntIn(0, 500, "blocks"))->group("terrain");
+  app->add_option("--block-size", o->block_size_m, "block edge, m (0.20)")->check(RealIn(0.02, 1.0, "metres"))->group("terrain");
+  app->add_option("--block-mass", o->block_mass_kg, "block mass, kg (3.0)")->check(RealIn(0.01, 1000, "kg"))->group("terrain");
+  app->add_option("--mu", o->mu, "ground friction coefficient (default 1.0)")->check(RealIn(0, 10, "a friction coefficient"))->group("terrain");
+  app->add_option("--gravity", o->gravity_mps2, "m/s^2 along -z (default 9.81; 0 for terrain space)")
+      ->check(RealIn(-100, 100, "m/s^2"))
+      ->group("terrain");
+
+  app->add_option("--push", raw->pushes, "t=T,body=LINK,fx=FX,fy=FY,fz=FZ,dur=D: force in world axes (N) on LINK's body during [T, T+D) s (repeatable)")
+      ->group("disturbances and model mismatch");
+  app->add_option("--mass-scale", raw->mass_scales, "LINK=F: scale LINK's mass and inertia in the plant by F; the firmware keeps the nominal model (repeatable)")
+      ->group("disturbances and model mismatch");
+  app->add_option("--force-comp", raw->force_comp, "on|off: CoM offset / external force compensation (thesis 3.7, Eq. 3.45; default on)")
+      ->check(CLI::Validator(
+          [](std::string& v) { return v == "on" || v == "off" ? std::string() : "needs on or off, got '" + v + "'"; }, "",
+          ""))
+      ->group("disturbances and model mismatch");
+
+  app->add_option("--rate", o->rate_Hz, "control and bus-cycle rate, Hz (default 1000: the --config loop rate)")
+      ->check(RealIn(10, 100000, "Hz"))
+      ->group("timing and solver");
+  app->add_option("--substeps", o->substeps, "physics steps per control tick (default 1)")->check(IntIn(1, 100, "steps"))->group("timing and solver");
+  app->add_option("--ode-iterations", o->ode_iterations, "QuickStep iterations (default 20)")
+      ->check(IntIn(1, 10000, "iterations"))
+      ->group("timing and solver");
+  app->add_option("--ode-sor", o->ode_sor, "QuickStep over-relaxation (default 1.3)")->check(RealIn(0.1, 2.0, "a factor"))->group("timing and solver");
+  app->add_option("--min-inertia", o->min_inertia_kgm2, "smallest body inertia in the plant, kg m^2 (default 0.01; 0 = URDF)")
+      ->check(RealIn(0, 10, "kg m^2"))
+      ->group("timing and solver");
+  app->add_flag("--exact-solver", o->exact_solver, "dWorldStep instead of QuickStep (about 10x slower)")->group("timing and solver");
+
+  app->add_option("--actuator-law", o->actuator_law, "implicit (default: the impedance law with the joint state at the end of each physics step) or explicit")
+      ->check(OneOf({"implicit", "explicit"}, "actuator law"))
+      ->group("devices");
+  app->add_option("--latency-ticks", o->latency_ticks, "0 (default) or 1: actuators apply a command one tick late")
+      ->check(IntIn(0, 1, "ticks"))
+      ->group("devices");
+  app->add_option("--coulomb", o->coulomb_Nm, "joint Coulomb friction for every joint, N m (default: URDF friction)")
+      ->check(RealIn(0, big, "N m"))
+      ->group("devices");
+  app->add_option("--viscous", o->viscous_Nms, "joint viscous friction for every joint, N m s/rad (default: URDF damping)")
+      ->check(RealIn(0, big, "N m s/rad"))
+      ->group("devices");
+  app->add_option("--encoder-bits", o->encoder_bits, "encoder counts per revolution = 2^N (default 18)")
+      ->check(IntIn(8, 32, "bits"))
+      ->group("devices");
+  app->add_option("--sensor-noise", o->sensor_noise, "scale of IMU/F-T noise and bias (default 1; 0 = ideal)")
+      ->check(RealIn(0, 1000, "a scale"))
+      ->group("devices");
+  return app;
+}
+
+// CLI11's message, as "OPTION: what is wrong" where it names one.
+std::string Message(const CLI::ParseError& e) {
+  std::string m = e.what();
+  if (m.find("were not expected") != std::string::npos) m += " (see sim --help)";
+  return m;
+}
+
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",  "space",
-                                                 "stand", "shift", "squat",  "one_foot"};
+  static const std::vector<std::string> names = {"hold", "stand", "shift", "squat", "one_foot"};
+  return names;
+}
+
+const std::vector<std::string>& TerrainNames() {
+  static const std::vector<std::string> names = {"flat", "slope", "stairs", "blocks", "space"};
   return names;
 }
 
@@ -52,71 +264,9 @@ bool IsBalanceScenario(const std::string& scenario) {
 }
 
 std::string SimHelpText() {
-  return R"(usage: sim [--scenario NAME] [--duration S] [--seed N] [--log FILE.csv] [options]
-
-Runs the firmware's controller on the simulated robot: the firmware's commands leave as CAN
-frames through drivers/ and the in-memory bus (hal/sim), simulated actuators and sensors answer
-as CAN frames, ODE is the plant. Same options and seed -> identical log bytes.
-
-scenarios (--scenario, default flat):
-  flat     flat ground
-  slope    flat ground, then a ramp ahead (--slope-deg, --slope-start, --slope-length)
-  stairs   flat ground, then steps up ahead (--stair-height, --stair-depth, --stair-count,
-           --stair-start)
-  blocks   flat ground with loose dynamic boxes ahead (--block-count, --block-size,
-           --block-mass)
-  space    no ground and no gravity (the robot floats; use with --push)
-  (the five above run the hold-posture behaviour; the four below the whole-body controller:
-  estimator -> balance behaviour -> ID QP -> joint law, after a hold-posture start-up of about
-  1.5 s; flat ground)
-  stand    double-support standing balance (use with --push, --mass-scale)
-  shift    CoM over the left foot and back (about 8 s)
-  squat    CoM 10 cm down and back up (about 8 s)
-  one_foot CoM over the left foot, right foot lifted 5 cm, 5 s on one foot, down and back
-           (about 15 s)
-
-run:
-  --duration S          simulated time, s (default 10)
-  --seed N              seed for ODE and every sensor/terrain random number (default 1)
-  --log FILE.csv        write the CSV log (header row; t, base pose, com, cop, foot forces,
-                        sole poses, q/qd/tau of every joint)
-  --log-rate HZ         log rows per simulated second (default 200; at most --rate)
-  --log-precision N     significant digits in the log (default 9, up to 17)
-  --record FILE         record every tick's decoded sensor frame, controller time and the
-                        firmware's commands (binary tick file for tools/replay, fw-robot --bench)
-  --urdf FILE           robot description (default: the robot the firmware was built for)
-  --realtime            pace the run to the wall clock (default: as fast as possible)
-  --quiet               no progress line
-terrain:
-  --slope-deg A (10)  --slope-start X m (1.0)  --slope-length L m (4.0)
-  --stair-height H m (0.15)  --stair-depth D m (0.30)  --stair-count N (5)  --stair-start X m (1.0)
-  --block-count N (20)  --block-size S m (0.20)  --block-mass M kg (3.0)
-  --mu MU               ground friction coefficient (default 1.0)
-  --gravity G           m/s^2 along -z (default 9.81; 0 for scenario space)
-disturbances and model mismatch (repeatable):
-  --push t=T,body=LINK,fx=FX,fy=FY,fz=FZ,dur=D
-                        force in world axes (N) on LINK's body during [T, T+D) s
-  --mass-scale LINK=F   scale LINK's mass and inertia in the plant by F (the firmware keeps
-                        the nominal model)
-  --force-comp on|off   whole-body controller: CoM offset / external force compensation
-                        (thesis 3.7, Eq. 3.45; default on)
-timing and solver:
-  --rate HZ             control and bus-cycle rate (default 1000)
-  --substeps N          physics steps per control tick (default 1)
-  --ode-iterations N    QuickStep iterations (default 20)
-  --ode-sor W           QuickStep over-relaxation (default 1.3)
-  --min-inertia I       smallest body inertia in the plant, kg m^2 (default 0.01; 0 = URDF)
-  --exact-solver        dWorldStep instead of QuickStep (about 10x slower)
-devices:
-  --actuator-law L      implicit (default: the impedance law with the joint state at the end
-                        of each physics step) or explicit (state at its start)
-  --latency-ticks N     0 (default) or 1: actuators apply a command one tick late
-  --coulomb NM          joint Coulomb friction for every joint (default: URDF friction)
-  --viscous NMS         joint viscous friction for every joint (default: URDF damping)
-  --encoder-bits N      encoder counts per revolution = 2^N (default 18)
-  --sensor-noise S      scale of IMU/F-T noise and bias (default 1; 0 = ideal)
-  --help                this text
-)";
+  SimOptions o;
+  RawOptions raw;
+  return MakeApp(&o, &raw)->help();
 }
 
 bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error) {
@@ -188,180 +338,46 @@ bool ParseMassScale(const std::string& text, MassScale* scale, std::string* erro
 
 int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* error, std::string* help) {
   SimOptions opt;
-  bool gravity_given = false;
-  using Handler = std::function<bool(const std::string&)>;
-  auto real = [&](double* dst, double lo, double hi, const char* what) -> Handler {
-    return [=](const std::string& v) {
-      double x = 0.0;
-      if (!ToDouble(v, &x) || x < lo || x > hi) {
-        std::ostringstream s;
-        s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
-        *error = s.str();
-        return false;
-      }
-      *dst = x;
-      return true;
-    };
-  };
-  auto integer = [&](int* dst, long long lo, long long hi, const char* what) -> Handler {
-    return [=](const std::string& v) {
-      long long x = 0;
-      if (!ToInt(v, &x) || x < lo || x > hi) {
-        std::ostringstream s;
-        s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
-        *error = s.str();
-        return false;
-      }
-      *dst = static_cast<int>(x);
-      return true;
-    };
-  };
-  const double big = 1e9;
-  std::map<std::string, Handler> with_value = {
-      {"--scenario",
-       [&](const std::string& v) {
-         for (const std::string& n : ScenarioNames()) {
-           if (n == v) {
-             opt.scenario = v;
-             return true;
-           }
-         }
-         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot)";
-         return false;
-       }},
-      {"--duration", real(&opt.duration_s, 1e-3, 1e6, "seconds")},
-      {"--seed",
-       [&](const std::string& v) {
-         long long x = 0;
-         if (!ToInt(v, &x) || x < 0) {
-           *error = "needs a non-negative integer, got '" + v + "'";
-           return false;
-         }
-         opt.seed = static_cast<std::uint64_t>(x);
-         return true;
-       }},
-      {"--log",
-       [&](const std::string& v) {
-         if (v.empty()) {
-           *error = "needs a file name";
-           return false;
-         }
-         opt.log_path = v;
-         return true;
-       }},
-      {"--record",
-       [&](const std::string& v) {
-         opt.record_path = v;
-         return !v.empty() || (*error = "needs a file name", false);
-       }},
-      {"--log-rate", real(&opt.log_rate_Hz, 1e-3, 1e6, "rows per second")},
-      {"--log-precision", integer(&opt.log_precision, 3, 17, "digits")},
-      {"--urdf",
-       [&](const std::string& v) {
-         opt.urdf = v;
-         return !v.empty() || (*error = "needs a file name", false);
-       }},
-      {"--slope-deg", real(&opt.slope_deg, -45, 45, "degrees")},
-      {"--slope-start", real(&opt.slope_start_m, 0.3, 100, "metres")},
-      {"--slope-length", real(&opt.slope_length_m, 0.1, 100, "metres")},
-      {"--stair-height", real(&opt.stair_height_m, 0.005, 0.5, "metres")},
-      {"--stair-depth", real(&opt.stair_depth_m, 0.05, 5, "metres")},
-      {"--stair-count", integer(&opt.stair_count, 1, 100, "steps")},
-      {"--stair-start", real(&opt.stair_start_m, 0.3, 100, "metres")},
-      {"--block-count", integer(&opt.block_count, 0, 500, "blocks")},
-      {"--block-size", real(&opt.block_size_m, 0.02, 1.0, "metres")},
-      {"--block-mass", real(&opt.block_mass_kg, 0.01, 1000, "kg")},
-      {"--mu", real(&opt.mu, 0, 10, "a friction coefficient")},
-      {"--gravity",
-       [&](const std::string& v) {
-         gravity_given = true;
-         return real(&opt.gravity_mps2, -100, 100, "m/s^2")(v);
-       }},
-      {"--push",
-       [&](const std::string& v) {
-         PushSpec p;
-         if (!ParsePushSpec(v, &p, error)) return false;
-         opt.pushes.push_back(p);
-         return true;
-       }},
-      {"--mass-scale",
-       [&](const std::string& v) {
-         MassScale m;
-         if (!ParseMassScale(v, &m, error)) return false;
-         opt.mass_scales.push_back(m);
-         return true;
-       }},
-      {"--rate", real(&opt.rate_Hz, 10, 100000, "Hz")},
-      {"--substeps", integer(&opt.substeps, 1, 100, "steps")},
-      {"--ode-iterations", integer(&opt.ode_iterations, 1, 10000, "iterations")},
-      {"--ode-sor", real(&opt.ode_sor, 0.1, 2.0, "a factor")},
-      {"--min-inertia", real(&opt.min_inertia_kgm2, 0, 10, "kg m^2")},
-      {"--actuator-law",
-       [&](const std::string& v) {
-         if (v != "implicit" && v != "explicit") {
-           *error = "needs implicit or explicit, got '" + v + "'";
-           return false;
-         }
-         opt.actuator_law = v;
-         return true;
-       }},
-      {"--latency-ticks", integer(&opt.latency_ticks, 0, 1, "ticks")},
-      {"--force-comp",
-       [&](const std::string& v) {
-         if (v != "on" && v != "off") {
-           *error = "needs on or off, got '" + v + "'";
-           return false;
-         }
-         opt.force_compensation = v == "on";
-         return true;
-       }},
-      {"--coulomb", real(&opt.coulomb_Nm, 0, big, "N m")},
-      {"--viscous", real(&opt.viscous_Nms, 0, big, "N m s/rad")},
-      {"--encoder-bits", integer(&opt.encoder_bits, 8, 32, "bits")},
-      {"--sensor-noise", real(&opt.sensor_noise, 0, 1000, "a scale")},
-  };
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string value;
-    bool inline_value = false;
-    const auto eq = arg.find('=');
-    if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-      value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-      inline_value = true;
-    }
-    if (arg == "--help" || arg == "-h") {
-      *help = SimHelpText();
-      return 1;
-    }
-    if (arg == "--realtime" || arg == "--quiet" || arg == "--exact-solver") {
-      if (inline_value) {
-        *error = arg + " takes no value";
-        return -1;
-      }
-      if (arg == "--realtime") opt.realtime = true;
-      if (arg == "--quiet") opt.quiet = true;
-      if (arg == "--exact-solver") opt.exact_solver = true;
-      continue;
-    }
-    const auto it = with_value.find(arg);
-    if (it == with_value.end()) {
-      *error = "unknown option '" + arg + "' (see sim --help)";
-      return -1;
-    }
-    if (!inline_value) {
-      if (i + 1 >= argc) {
-        *error = arg + " needs a value";
-        return -1;
-      }
-      value = argv[++i];
-    }
-    if (!it->second(value)) {
-      *error = arg + ": " + *error;
-      return -1;
-    }
+  RawOptions raw;
+  std::unique_ptr<CLI::App> app = MakeApp(&opt, &raw);
+  try {
+    app->parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    *help = app->help();
+    return 1;
+  } catch (const CLI::ParseError& e) {
+    *error = Message(e);
+    return -1;
   }
-  if (opt.scenario == "space" && !gravity_given) opt.gravity_mps2 = 0.0;
+  opt.seed = std::strtoull(raw.seed.c_str(), nullptr, 10);
+  opt.force_compensation = raw.force_comp == "on";
+  for (const std::string& v : raw.pushes) {
+    PushSpec p;
+    if (!ParsePushSpec(v, &p, error)) {
+      *error = "--push: " + *error;
+      return -1;
+    }
+    opt.pushes.push_back(p);
+  }
+  for (const std::string& v : raw.mass_scales) {
+    MassScale m;
+    if (!ParseMassScale(v, &m, error)) {
+      *error = "--mass-scale: " + *error;
+      return -1;
+    }
+    opt.mass_scales.push_back(m);
+  }
+  for (const std::string& t : OldTerrainScenarios()) {
+    if (opt.scenario != t) continue;
+    if (app->count("--terrain") > 0) {
+      *error = "--scenario " + t + " is a terrain: use --scenario hold --terrain " + t;
+      return -1;
+    }
+    std::fprintf(stderr, "sim: --scenario %s is deprecated: use --scenario hold --terrain %s\n", t.c_str(), t.c_str());
+    opt.scenario = "hold";
+    opt.terrain = t;
+  }
+  if (opt.terrain == "space" && app->count("--gravity") == 0) opt.gravity_mps2 = 0.0;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;
   *o = opt;
   return 0;

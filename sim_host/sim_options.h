@@ -1,5 +1,5 @@
 // sim_options.h: everything a simulation run is configured with, and the command-line parser
-// (scenarios, pushes, model mismatch, device and solver options).
+// (behaviour scenarios, terrains, pushes, model mismatch, device and solver options).
 #pragma once
 
 #include <cstdint>
@@ -28,8 +28,9 @@ struct MassScale {
 
 struct SimOptions {
   // Scenario and run.
-  std::string scenario = "flat";  // flat | slope | stairs | blocks | space (hold posture);
-                                  // stand | shift | squat | one_foot (whole-body controller)
+  std::string scenario = "hold";  // the behaviour: hold (hold posture); stand | shift | squat |
+                                  // one_foot (whole-body controller)
+  std::string terrain = "flat";   // the world: flat | slope | stairs | blocks | space
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
@@ -37,6 +38,7 @@ struct SimOptions {
   double log_rate_Hz = 200.0;     // rows per second of sim time (<= control rate)
   int log_precision = 9;          // significant digits in the CSV
   std::string urdf;               // robot description; empty: the built-in default
+  std::string config_path;        // robot configuration (fw-robot's file); empty: the default
   bool realtime = false;          // pace to the wall clock
   bool quiet = false;             // no progress line
 
@@ -73,8 +75,11 @@ struct SimOptions {
   double sensor_noise = 1.0;      // scale of IMU and F/T noise and bias (0: ideal sensors)
 };
 
-// Parses argv[1..argc). Returns 0 to run, 1 when --help was printed to *help_text (no run),
-// -1 on an error with a one-line message in *error naming the option and the bad value.
+// Parses argv[1..argc) (CLI11). Returns 0 to run, 1 when --help was put in *help_text (no run),
+// -1 on an error with a one-line message in *error naming the option and the bad value. The
+// scenario names of earlier releases that were terrains (flat, slope, stairs, blocks, space)
+// still work for one release: they mean --scenario hold --terrain NAME, with a deprecation
+// line on stderr.
 int ParseSimArgs(int argc, const char* const* argv, SimOptions* options, std::string* error,
                  std::string* help_text);
 // Parses one --push value; false with *error on a malformed spec.
@@ -82,9 +87,10 @@ bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error);
 // Parses one --mass-scale value.
 bool ParseMassScale(const std::string& text, MassScale* scale, std::string* error);
 std::string SimHelpText();
-// The scenario names --scenario accepts.
+// The behaviours --scenario names, and the worlds --terrain names.
 const std::vector<std::string>& ScenarioNames();
-// True for the scenarios run by the whole-body controller (flat ground).
+const std::vector<std::string>& TerrainNames();
+// True for the scenarios run by the whole-body controller.
 bool IsBalanceScenario(const std::string& scenario);
 
 }  // namespace fw::sim

@@ -6,7 +6,7 @@
 
 namespace fw::sim {
 
-// Adds the terrain of options.scenario to the world; the robot stands at the origin facing +x
+// Adds the terrain of options.terrain to the world; the robot stands at the origin facing +x
 // on flat ground, features start ahead of it. Blocks are placed from `seed`.
 //   flat:   the plane z = 0
 //   slope:  the plane, and a ramp rising at slope_deg from x = slope_start over slope_length

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "firmware/app/tick_record.h"
+#include "firmware/app/replay_loop.h"
 
 namespace fw::app {
 namespace {
@@ -68,8 +68,8 @@ struct Samples {
   std::array<std::size_t, probe::kNumComponents> count;
 };
 Samples g_samples;
-TickRecord g_record;
 WallTimeSink g_sink;
+ReplayLoop g_loop;
 
 // Nearest-rank percentile of the first n sorted values.
 std::uint32_t Percentile(const std::uint32_t* sorted, std::size_t n, double p) {
@@ -81,59 +81,57 @@ std::uint32_t Percentile(const std::uint32_t* sorted, std::size_t n, double p) {
 
 }  // namespace
 
-BenchResult RunBench(Controller* controller, const BenchOptions& options) {
+// Collects each counted tick's component times into g_samples and the result.
+class BenchHooks final : public ReplayHooks {
+ public:
+  BenchHooks(BenchResult* result, std::uint64_t* seen, std::uint32_t warmup) : r_(result), seen_(seen), warmup_(warmup) {}
+  void BeforeTick(const TickRecord&) override { g_sink.BeginTick(); }
+  void AfterTick(const TickRecord& in, Status step, const hal::CommandFrame&) override {
+    ++*seen_;
+    if (*seen_ <= warmup_ || r_->ticks >= kMaxBenchTicks) return;
+    ++r_->ticks;
+    if (step != Status::kOk) ++r_->non_ok_steps;
+    for (int k = 0; k < probe::kNumComponents; ++k) {
+      if (!g_sink.marked()[k]) continue;
+      const std::size_t i = g_samples.count[k]++;
+      const std::uint64_t ns = g_sink.tick_ns()[k];
+      g_samples.ns[k][i] = static_cast<std::uint32_t>(std::min<std::uint64_t>(ns, 0xFFFFFFFFu));
+      BenchComponentStats& c = r_->components[k];
+      if (i == 0 || ns > c.max_ns) {
+        c.max_ns = ns;
+        c.max_tick = in.tick;
+      }
+    }
+    for (int k = 0; k < probe::kNumCounters; ++k) r_->counter_max[k] = std::max(r_->counter_max[k], g_sink.counters()[k]);
+  }
+
+ private:
+  BenchResult* r_;
+  std::uint64_t* seen_;
+  std::uint32_t warmup_;
+};
+
+BenchResult RunBench(controller::Controller* controller, const BenchOptions& options) {
   BenchResult result;
   g_samples.count.fill(0);
-  TickReader reader;
-  probe::Sink* const previous = probe::CurrentSink();
-  probe::SetSink(&g_sink);
+  probe::Sink* const previous = controller->probe().sink();
+  controller->probe().set_sink(&g_sink);
   std::uint64_t seen = 0;
+  BenchHooks hooks(&result, &seen, options.warmup_ticks);
+  ReplayOptions replay;
+  replay.check_recorded = false;
   for (std::uint32_t pass = 0; pass < std::max<std::uint32_t>(1, options.repeat); ++pass) {
-    Status s = reader.Open(options.recording);
-    if (s == Status::kOk && (reader.header().contents & kTickHasSensors) == 0) s = Status::kInvalidInput;
+    // Each pass stops early once the sample store is full (max_ticks counts this pass's ticks).
+    const std::uint64_t room = kMaxBenchTicks - result.ticks + (seen < options.warmup_ticks ? options.warmup_ticks - seen : 0);
+    replay.max_ticks = room;
+    const Status s = g_loop.Run(options.recording, nullptr, controller, replay, &hooks);
     if (s != Status::kOk) {
       result.status = s;
       break;
     }
-    controller->Reset();
-    for (;;) {
-      s = reader.Next(&g_record);
-      if (s == Status::kNotFound) break;
-      if (s != Status::kOk) {
-        result.status = s;
-        break;
-      }
-      g_sink.BeginTick();
-      Status step;
-      {
-        const probe::Scope tick(probe::Component::kTick);
-        step = controller->Step(g_record.sensors, static_cast<double>(g_record.t_ns) * 1e-9, &g_record.commands);
-      }
-      ++seen;
-      if (seen <= options.warmup_ticks) continue;
-      if (result.ticks >= kMaxBenchTicks) break;
-      ++result.ticks;
-      if (step != Status::kOk) ++result.non_ok_steps;
-      for (int k = 0; k < probe::kNumComponents; ++k) {
-        if (!g_sink.marked()[k]) continue;
-        const std::size_t i = g_samples.count[k]++;
-        const std::uint64_t ns = g_sink.tick_ns()[k];
-        g_samples.ns[k][i] = static_cast<std::uint32_t>(std::min<std::uint64_t>(ns, 0xFFFFFFFFu));
-        BenchComponentStats& c = result.components[k];
-        if (i == 0 || ns > c.max_ns) {
-          c.max_ns = ns;
-          c.max_tick = g_record.tick;
-        }
-      }
-      for (int k = 0; k < probe::kNumCounters; ++k) {
-        result.counter_max[k] = std::max(result.counter_max[k], g_sink.counters()[k]);
-      }
-    }
-    reader.Close();
-    if (result.status != Status::kNotReady && result.status != Status::kOk) break;
     if (result.ticks >= kMaxBenchTicks) break;
   }
-  probe::SetSink(previous);
+  controller->probe().set_sink(previous);
   if (result.status == Status::kNotReady) result.status = Status::kOk;
   for (int k = 0; k < probe::kNumComponents; ++k) {
     BenchComponentStats& c = result.components[k];

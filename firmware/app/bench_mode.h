@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "firmware/app/robot_runtime.h"
-#include "firmware/core/status.h"
+#include "firmware/controller/controller.h"
+#include "hal/status.h"
 #include "firmware/probe/tick_probe.h"
 
 namespace fw::app {
@@ -39,10 +39,11 @@ struct BenchResult {
   std::array<int, probe::kNumCounters> counter_max{};  // worst iteration counts seen
 };
 
-// Runs the benchmark with `controller` (configured by the caller). Wall time comes from
-// CLOCK_MONOTONIC at every probe mark; the kTick mark is put around Step here. The storage for
-// the samples is static (kMaxBenchTicks x components x 4 bytes, 720 KB). Not reentrant.
-BenchResult RunBench(Controller* controller, const BenchOptions& options);
+// Runs the benchmark with `controller` (configured by the caller) through the replay loop
+// (firmware/app/replay_loop.h). Wall time comes from CLOCK_MONOTONIC at every mark of the
+// controller's probe (its sink is set for the run and restored after). The storage for the
+// samples is static (kMaxBenchTicks x components x 4 bytes, 720 KB). Not reentrant.
+BenchResult RunBench(controller::Controller* controller, const BenchOptions& options);
 
 // One line per component: "bench: <name> p50_us= p99_us= max_us= max_tick= ticks=", then the
 // worst iteration counts.

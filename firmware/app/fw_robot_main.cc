@@ -25,12 +25,14 @@
 #include "firmware/app/monotonic_clock.h"
 #include "firmware/app/realtime_setup.h"
 #include "firmware/app/robot_config.h"
-#include "firmware/app/robot_controller.h"
+#include "firmware/app/replay_loop.h"
 #include "firmware/app/robot_runtime.h"
 #include "firmware/app/run_report.h"
 #include "firmware/app/socketcan_waiter.h"
 #include "firmware/app/state_region.h"
 #include "firmware/app/static_state.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "gen/robot_model.h"
 #include "hal/socketcan/socketcan_bus.h"
 
@@ -47,11 +49,13 @@ using fw::app::StaticSlot;
 using BusArray = std::array<fw::hal::socketcan::SocketCanBus, fw::hal::kMaxBuses>;
 FW_STATE_SECTION("config") StaticSlot<RobotConfig> g_config_slot;
 FW_STATE_SECTION("buffers") StaticSlot<BusArray> g_buses_slot;
-FW_STATE_SECTION("controller") StaticSlot<fw::app::RobotController> g_controller_slot;
+FW_STATE_SECTION("controller") StaticSlot<fw::controller::Controller> g_controller_slot;
+FW_STATE_SECTION("controller") StaticSlot<fw::controller::ControllerConfig> g_controller_config_slot;
 FW_STATE_SECTION("buffers") StaticSlot<fw::app::RobotRuntime> g_runtime_slot;
 RobotConfig& g_config = g_config_slot.Construct();
 BusArray& g_buses = g_buses_slot.Construct();
-fw::app::RobotController& g_controller = g_controller_slot.Construct();
+fw::controller::Controller& g_controller = g_controller_slot.Construct();
+fw::controller::ControllerConfig& g_controller_config = g_controller_config_slot.Construct();
 fw::app::RobotRuntime& g_runtime = g_runtime_slot.Construct();
 fw::app::MonotonicClock g_clock;
 fw::app::SocketCanWaiter g_waiter;
@@ -109,6 +113,14 @@ bool ParseArgs(int argc, char** argv, Args* a) {
   return a->config != nullptr || a->bench != nullptr;
 }
 
+// The robot's controller: the default variant (the hold posture; whole-body control is chosen
+// with a variant, as the simulation's scenarios do).
+fw::Status ConfigureController() {
+  fw::Status s = fw::controller::MakeControllerConfig(fw::controller::ControllerVariant{}, &g_controller_config);
+  if (s == fw::Status::kOk) s = g_controller.Configure(g_controller_config);
+  return s;
+}
+
 // Real-time set-up, then prefault and lock the controller's state region; prints each step.
 fw::app::RtReport SetUpRealtime(const fw::app::RtConfig& config) {
   fw::app::RtReport rt = fw::app::ApplyRealtimeSetup(config);
@@ -125,14 +137,17 @@ fw::app::RtReport SetUpRealtime(const fw::app::RtConfig& config) {
 int RunBenchMode(const Args& args) {
   const fw::app::RtConfig rt_config = args.config != nullptr ? g_config.rt : fw::app::RtConfig{};
   if (args.rt) SetUpRealtime(rt_config);
-  const fw::Status cs = fw::app::ConfigureFromRecording(args.bench, &g_controller);
+  fw::controller::ControllerVariant v;
+  fw::Status cs = fw::app::ReadRecordingVariant(args.bench, &v);
+  if (cs == fw::Status::kOk) cs = fw::controller::MakeControllerConfig(v, &g_controller_config);
+  if (cs == fw::Status::kOk) cs = g_controller.Configure(g_controller_config);
   if (cs != fw::Status::kOk) {
     std::fprintf(stderr, "fw-robot: %s: cannot configure the controller from the recording (%s)\n", args.bench,
                  fw::StatusName(cs));
     return 5;
   }
   char variant[96];
-  fw::app::FormatControllerVariant(g_controller.variant(), variant, sizeof(variant));
+  if (!fw::controller::FormatControllerVariant(v, variant, sizeof(variant))) variant[sizeof(variant) - 1] = '\0';
   fw::app::BenchOptions options;
   options.recording = args.bench;
   options.repeat = static_cast<std::uint32_t>(args.bench_repeat);
@@ -191,7 +206,7 @@ int main(int argc, char** argv) {
   }
   fw::app::ConfigError error;
   if (args.config == nullptr) {  // the benchmark mode needs no configuration
-    if (g_controller.Configure() != fw::Status::kOk) {
+    if (ConfigureController() != fw::Status::kOk) {
       std::fprintf(stderr, "fw-robot: the controller rejects the robot model\n");
       return 4;
     }
@@ -211,7 +226,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fw-robot: %s: %s\nfw-robot: not starting\n", args.config, error.message.data());
     return 2;
   }
-  if (g_controller.Configure() != fw::Status::kOk) {
+  if (ConfigureController() != fw::Status::kOk) {
     std::fprintf(stderr, "fw-robot: the controller rejects the robot model\n");
     return 4;
   }

@@ -14,7 +14,7 @@ const char* StartupStateName(StartupState state) {
 
 Status RobotRuntime::Init(const RobotConfig& config, std::span<const char* const> joint_names,
                           std::span<hal::CanBus* const> buses, hal::Clock* clock, ActivityWaiter* waiter,
-                          Controller* controller, const RuntimeOptions& options) {
+                          controller::Controller* controller, const RuntimeOptions& options) {
   ready_ = false;
   if (clock == nullptr || controller == nullptr || (options.free_run && waiter == nullptr)) {
     return Status::kInvalidInput;
@@ -121,6 +121,12 @@ void RobotRuntime::Settle(hal::TimeNs quiet_ns) {
 }
 
 Status RobotRuntime::Cycle() {
+  const Status work = Work();
+  if (work != Status::kOk) return work;
+  return Wait();
+}
+
+Status RobotRuntime::Work() {
   if (!ready_) return Status::kNotReady;
   const hal::TimeNs start = clock_->Now();
   if (cycle_ > 0) {
@@ -175,9 +181,13 @@ Status RobotRuntime::Cycle() {
   if (!was_tripped && safety_.trip().reason == TripReason::kStaleActuator) {
     stats_.trip_onset_cycle = stale_since_[static_cast<std::size_t>(safety_.trip().index)];
   }
-  const double t_s = options_.free_run ? static_cast<double>(cycle_) * hal::NsToSeconds(period_ns_)
-                                       : hal::NsToSeconds(start - t0_ns_);
-  if (controller_->Step(sensors_, t_s, &cmd_) != Status::kOk) ++stats_.controller_errors;
+  const hal::TimeNs t_ns = options_.free_run ? static_cast<hal::TimeNs>(cycle_) * period_ns_ : start - t0_ns_;
+  const Status controller_status = controller_->Step(sensors_, t_ns, &cmd_);
+  if (controller_status != Status::kOk) ++stats_.controller_errors;
+  if (controller_->mode() == controller::ControllerMode::kStopped && state_ == StartupState::kRunning) {
+    safety_.ControllerStopped(static_cast<int>(controller_->stats().stop_reason), cycle_);
+  }
+  if (observer_ != nullptr) observer_->AfterController(cycle_, t_ns, sensors_, controller_status, cmd_);
   cmd_.num_joints = static_cast<std::uint16_t>(num_joints_);
   if (safety_.tripped() && state_ == StartupState::kWaitingForActuators) state_ = StartupState::kRefused;
   cmd_.motors_enabled = state_ == StartupState::kRunning;
@@ -194,6 +204,11 @@ Status RobotRuntime::Cycle() {
   if (work > stats_.max_work_ns) stats_.max_work_ns = work;
   ++stats_.cycles;
   ++cycle_;
+  return Status::kOk;
+}
+
+Status RobotRuntime::Wait() {
+  if (!ready_) return Status::kNotReady;
   if (options_.free_run) {
     SetExpectations();
     WaitForReplies();

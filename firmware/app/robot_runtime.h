@@ -1,5 +1,8 @@
-// robot_runtime.h: the robot-side loop: buses -> drivers -> safety -> controller -> drivers ->
-// buses, with start-up gating, absolute-time or free-running cycles and run statistics.
+// robot_runtime.h: the one robot loop: buses -> drivers -> start-up gate -> safety monitor ->
+// controller -> damping override -> drivers -> buses -> wait, with absolute-time or free-running
+// cycles and run statistics. The same code runs on the robot (SocketCAN, monotonic clock), on the
+// vcan bench and in the simulation, where the clock is the plant: sleeping until the next cycle
+// steps the physics and lets the simulated devices answer (sim_host/plant_clock.h).
 #pragma once
 
 #include <array>
@@ -12,28 +15,13 @@
 #include "firmware/app/robot_config.h"
 #include "firmware/app/safety_monitor.h"
 #include "firmware/app/staging_bus.h"
-#include "firmware/core/status.h"
+#include "firmware/controller/controller.h"
 #include "hal/can_bus.h"
 #include "hal/clock.h"
 #include "hal/command_frame.h"
 #include "hal/sensor_frame.h"
 
 namespace fw::app {
-
-// What the loop runs between receiving and sending (the hold-posture behaviour on the robot).
-class Controller {
- public:
-  // One tick at controller time t_s. The output is used whatever the status (it must be safe).
-  virtual Status Step(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out) = 0;
-  // Starts over; called when the motors are enabled after start-up.
-  virtual void Reset() = 0;
-
- protected:
-  Controller() = default;
-  Controller(const Controller&) = default;
-  Controller& operator=(const Controller&) = default;
-  ~Controller() = default;
-};
 
 // Blocks until some bus has received something or the deadline passes (free-run mode).
 class ActivityWaiter {
@@ -47,6 +35,21 @@ class ActivityWaiter {
   ActivityWaiter(const ActivityWaiter&) = default;
   ActivityWaiter& operator=(const ActivityWaiter&) = default;
   ~ActivityWaiter() = default;
+};
+
+// Sees each cycle's controller step: its inputs and its output exactly as the controller wrote
+// them (before the runtime sets the joint count and motors flag or applies the damping override).
+// The simulation's tick recorder uses it, so a recording replays through the controller alone.
+class CycleObserver {
+ public:
+  virtual void AfterController(std::uint64_t cycle, hal::TimeNs t_ns, const hal::SensorFrame& sensors, Status status,
+                               const hal::CommandFrame& command) = 0;
+
+ protected:
+  CycleObserver() = default;
+  CycleObserver(const CycleObserver&) = default;
+  CycleObserver& operator=(const CycleObserver&) = default;
+  ~CycleObserver() = default;
 };
 
 struct RuntimeOptions {
@@ -98,17 +101,24 @@ class RobotRuntime {
   // joint has no actuator. The config, buses, clock, waiter and controller must outlive this.
   Status Init(const RobotConfig& config, std::span<const char* const> joint_names,
               std::span<hal::CanBus* const> buses, hal::Clock* clock, ActivityWaiter* waiter,
-              Controller* controller, const RuntimeOptions& options);
+              controller::Controller* controller, const RuntimeOptions& options);
 
   // One cycle: receive and decode, start-up gate, safety check, controller, damping override,
   // send, then wait (free-run: for the replies; else: until the next grid point). kNotReady
   // before Init; otherwise kOk (bus and controller trouble is counted, not returned).
+  // Cycle() = Work() then Wait(); the halves are public so that the simulation can measure the
+  // firmware's work apart from the plant, which runs inside Wait().
   Status Cycle();
+  Status Work();
+  Status Wait();
 
   // After the last cycle: pulls what is still arriving (the last replies) into the staging
   // buffers so the bus counters include it, until no frame came for quiet_ns (bounded by
   // kMaxWaitRounds waits). Needs the waiter.
   void Settle(hal::TimeNs quiet_ns);
+
+  // Installs (or with nullptr removes) the observer of every later cycle.
+  void set_observer(CycleObserver* observer) { observer_ = observer; }
 
   const RuntimeStats& stats() const { return stats_; }
   const ScheduleStats& schedule_stats() const { return schedule_.stats(); }
@@ -131,7 +141,8 @@ class RobotRuntime {
   const RobotConfig* config_ = nullptr;
   hal::Clock* clock_ = nullptr;
   ActivityWaiter* waiter_ = nullptr;
-  Controller* controller_ = nullptr;
+  controller::Controller* controller_ = nullptr;
+  CycleObserver* observer_ = nullptr;
   RuntimeOptions options_;
   std::size_t num_buses_ = 0;
   std::size_t num_joints_ = 0;

@@ -22,6 +22,7 @@ const char* TripReasonName(TripReason reason) {
     case TripReason::kStaleActuator: return "stale_actuator";
     case TripReason::kBusOff: return "bus_off";
     case TripReason::kNonFiniteSensor: return "non_finite_sensor";
+    case TripReason::kControllerStop: return "controller_stop";
   }
   return "unknown";
 }

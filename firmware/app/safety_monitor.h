@@ -1,5 +1,6 @@
-// safety_monitor.h: trips on a stale actuator, a bus in bus-off or a non-finite sensor value and
-// then commands every actuator into damping (zero stiffness, positive damping, no feed-forward).
+// safety_monitor.h: trips on a stale actuator, a bus in bus-off, a non-finite sensor value or a
+// controller that stopped (a detected fall) and then commands every actuator into damping (zero
+// stiffness, positive damping, no feed-forward).
 #pragma once
 
 #include <array>
@@ -14,7 +15,7 @@
 
 namespace fw::app {
 
-enum class TripReason : std::uint8_t { kNone = 0, kStaleActuator, kBusOff, kNonFiniteSensor };
+enum class TripReason : std::uint8_t { kNone = 0, kStaleActuator, kBusOff, kNonFiniteSensor, kControllerStop };
 
 // Short lower-case name ("stale_actuator", ...); never null.
 const char* TripReasonName(TripReason reason);
@@ -29,7 +30,9 @@ struct SafetyConfig {
 // What tripped, first cause only (the trip latches until Reset).
 struct TripInfo {
   TripReason reason = TripReason::kNone;
-  int index = -1;  // joint (stale, non-finite joint value), bus (bus-off); -1 IMU, -2/-3 left/right foot
+  // joint (stale, non-finite joint value), bus (bus-off); -1 IMU, -2/-3 left/right foot; the
+  // controller's stop reason (controller::FallReason) for kControllerStop.
+  int index = -1;
   std::uint64_t cycle = 0;   // cycle in which the trip was detected
 };
 
@@ -52,6 +55,9 @@ class SafetyMonitor {
   // Overwrites *cmd with the damping command for every configured joint:
   // kp = 0, kd = damping gain, tau_ff = 0, q_d = 0, qd_d = 0 (motors stay enabled).
   void ApplyDamping(hal::CommandFrame* cmd) const;
+
+  // The controller stopped itself (reason: its code): trips at once (latched like the others).
+  void ControllerStopped(int reason, std::uint64_t cycle) { Trip(TripReason::kControllerStop, reason, cycle); }
 
   bool tripped() const { return trip_.reason != TripReason::kNone; }
   const TripInfo& trip() const { return trip_; }

@@ -113,20 +113,23 @@ Status StandingBalance::Configure(const BalanceConfig& config, const wbc::IdPara
   return Status::kOk;
 }
 
-void StandingBalance::Start(const RobotDynamics& dyn, double t_s) {
-  if (!configured_) return;
+Status StandingBalance::Start(const BehaviourContext& ctx) {
+  if (!configured_) return Status::kNotReady;
+  const RobotDynamics& dyn = ctx.dyn;
   started_ = true;
   keyframe_ = 0;
-  t_start_s_ = t_s;
+  t_start_s_ = ctx.t_s;
   com_start_ = dyn.CoM();
-  for (int c = 0; c < 2; ++c) {
-    (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &sole_rot_[static_cast<std::size_t>(c)],
-                             &sole_pos_[static_cast<std::size_t>(c)]);
+  // The frames were validated with the ID parameters in Configure: placements cannot fail.
+  Status s = Status::kOk;
+  for (std::size_t c = 0; c < 2; ++c) {
+    if (Ok(s)) s = dyn.FramePlacement(id_params_.contacts[c].frame, &sole_rot_[c], &sole_pos_[c]);
   }
   Vec3 p;
-  (void)dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot_, &p);
-  if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &torso_rot_, &p);
+  if (Ok(s)) s = dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot_, &p);
+  if (Ok(s) && id_params_.torso_frame >= 0) s = dyn.FramePlacement(id_params_.torso_frame, &torso_rot_, &p);
   com_target_ = com_start_;
+  return s;
 }
 
 Vec3 StandingBalance::AnchorPoint(ComAnchor a) const {
@@ -138,20 +141,23 @@ Vec3 StandingBalance::AnchorPoint(ComAnchor a) const {
   return 0.5 * (sole_pos_[0] + sole_pos_[1]);
 }
 
-void StandingBalance::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, double t_s, wbc::IdTargets* t) {
+Status StandingBalance::Step(const BehaviourContext& ctx, wbc::IdTargets* t) {
+  const RobotDynamics& dyn = ctx.dyn;
+  const wbc::ConfigVec& q = ctx.est.q;
+  const double t_s = ctx.t_s;
   *t = wbc::IdTargets{};
   if (!started_) {
     t->com_pos_m = dyn.CoM();
     Vec3 p;
-    (void)dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p);
-    if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p);
-    for (int c = 0; c < 2; ++c) {
-      wbc::FrameTarget& f = t->foot[static_cast<std::size_t>(c)];
-      (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &f.rot, &f.pos_m);
+    Status s = dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p);
+    if (Ok(s) && id_params_.torso_frame >= 0) s = dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p);
+    for (std::size_t c = 0; c < 2; ++c) {
+      wbc::FrameTarget& f = t->foot[c];
+      if (Ok(s)) s = dyn.FramePlacement(id_params_.contacts[c].frame, &f.rot, &f.pos_m);
     }
     t->joint_q_ref_rad = q.tail<wbc::kNumJoints>();
     com_target_ = t->com_pos_m;
-    return;
+    return Ok(s) ? Status::kNotReady : s;
   }
   // The keyframe playing and the state the previous one ended in.
   const int n = static_cast<int>(config_.script.size());
@@ -209,6 +215,7 @@ void StandingBalance::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, do
   for (int j = 0; j < wbc::kNumJoints; ++j) {
     t->joint_q_ref_rad[j] = config_.posture_joint[static_cast<std::size_t>(j)] ? config_.joint_posture_rad[j] : q(7 + j);
   }
+  return Status::kOk;
 }
 
 }  // namespace fw::behaviour

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/behaviour/behaviour.h"
 #include "firmware/core/fixed_vector.h"
 #include "firmware/core/status.h"
 #include "firmware/core/types.h"
@@ -56,15 +57,17 @@ struct BalanceConfig {
   std::array<bool, wbc::kNumJoints> posture_joint{};  // true: held at joint_posture_rad
 };
 
-class StandingBalance {
+class StandingBalance final : public WholeBodyBehaviour {
  public:
+  const char* name() const override { return "stand"; }
   // kOk; kInvalidInput for non-finite values or non-positive durations.
   Status Configure(const BalanceConfig& config, const wbc::IdParams& id_params);
-  // Captures the references from dyn (updated at the estimated state) at time t_s.
-  void Start(const RobotDynamics& dyn, double t_s);
-  // Targets for time t_s (after Start): dyn updated at the estimated state, q its
-  // configuration. Before Start: holds dyn's current CoM and frames.
-  void Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, double t_s, wbc::IdTargets* targets);
+  // Captures the references from ctx.dyn (updated at the estimated state) at ctx.t_s. kOk;
+  // kNotReady before a successful Configure.
+  Status Start(const BehaviourContext& ctx) override;
+  // Targets for ctx.t_s (after Start). Before Start: holds the current CoM and frames and
+  // returns kNotReady.
+  Status Step(const BehaviourContext& ctx, wbc::IdTargets* targets) override;
 
   bool started() const { return started_; }
   // Index of the keyframe playing (script size when finished), -1 before Start.

@@ -18,8 +18,16 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
+  c.fall.gravity_mps2 = c.estimator.gravity_mps2;
   *config = c;
   return Status::kOk;
+}
+
+const char* BehaviourKindName(BehaviourKind kind) {
+  switch (kind) {
+    case BehaviourKind::kStand: return "stand";
+  }
+  return "unknown";
 }
 
 const char* ControllerModeName(ControllerMode mode) {
@@ -29,6 +37,7 @@ const char* ControllerModeName(ControllerMode mode) {
     case ControllerMode::kHandover: return "handover";
     case ControllerMode::kBalance: return "balance";
     case ControllerMode::kFallback: return "fallback";
+    case ControllerMode::kStopped: return "stopped";
   }
   return "unknown";
 }
@@ -44,10 +53,15 @@ Status Controller::Configure(const ControllerConfig& config) {
       !Ok(ValidateJointStageConfig(config.joint))) {
     return Status::kInvalidInput;
   }
+  switch (config.behaviour) {
+    case BehaviourKind::kStand: active_ = &balance_; break;
+    default: return Status::kInvalidInput;
+  }
   Status s = estimator_.Configure(config.estimator);
   if (Ok(s)) s = id_.Configure(config.id);
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
+  if (Ok(s)) s = fall_.Configure(config.fall, config.id);
   if (!Ok(s)) return s;
   config_ = config;
   joint_stage_.Configure(config.joint);
@@ -69,13 +83,14 @@ void Controller::Reset() {
   id_.Reset();
   id_out_ = wbc::IdOutput{};
   hold_.Reset();
-  (void)balance_.Configure(config_.balance, config_.id);
+  fall_.Reset();
+  IgnoreStatus(balance_.Configure(config_.balance, config_.id), "the same configuration was accepted in Configure");
   applied_force_.setZero();
   applied_offset_.setZero();
 }
 
-void Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
-  (void)dyn_.Update(est_.q, est_.v);
+Status Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
+  Status s = dyn_.Update(est_.q, est_.v);
   // Eq. 3.28 references from the measurements, so the first QP starts from what the joints and
   // feet carry now; both soles supporting.
   wbc::JointVec tau = wbc::JointVec::Zero();
@@ -83,18 +98,32 @@ void Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   wbc::WrenchVec wrench = wbc::WrenchVec::Zero();
   for (int c = 0; c < wbc::kNumContacts; ++c) {
     const hal::WrenchMeasurement& m = sensors.foot_wrench[static_cast<std::size_t>(c)];
-    Mat3 r;
-    Vec3 p;
-    (void)dyn_.FramePlacement(config_.id.contacts[static_cast<std::size_t>(c)].frame, &r, &p);
+    Mat3 r = Mat3::Identity();
+    Vec3 p = Vec3::Zero();
+    const Status fs = dyn_.FramePlacement(config_.id.contacts[static_cast<std::size_t>(c)].frame, &r, &p);
+    if (Ok(s)) s = fs;
     wrench.segment<3>(6 * c) = r * Vec3(m.force_N[0], m.force_N[1], m.force_N[2]);
     wrench.segment<3>(6 * c + 3) = r * Vec3(m.torque_Nm[0], m.torque_Nm[1], m.torque_Nm[2]);
   }
   id_.Reset();
   id_.Seed(tau, wrench, {1.0, 1.0});
+  fall_.Reset();  // the pelvis height of the first whole-body tick is the reference
   joint_stage_.Reset(est_.v.tail<wbc::kNumJoints>());
-  balance_.Start(dyn_, t_s);
+  const Status bs = active_->Start(Context(t_s));
+  if (Ok(s)) s = bs;
   stats_.handover_t_s = t_s;
   mode_ = ControllerMode::kHandover;
+  return s;
+}
+
+// Damping on every joint: the hold posture's damping gains, no stiffness, no torque.
+void Controller::StopCommand(hal::CommandFrame* out) const {
+  *out = hal::CommandFrame{};
+  out->num_joints = static_cast<std::uint16_t>(wbc::kNumJoints);
+  out->motors_enabled = true;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(wbc::kNumJoints); ++j) {
+    out->joints[j].kd_Nms_per_rad = config_.hold.kd_Nms_per_rad[j];
+  }
 }
 
 void Controller::EnterFallback(FallbackReason reason, double t_s) {
@@ -105,11 +134,9 @@ void Controller::EnterFallback(FallbackReason reason, double t_s) {
   hold_.Reset();  // ramps from the measured posture to the standing posture
 }
 
-Status Controller::WholeBodyTick(double t_s) {
-  (void)dyn_.Update(est_.q, est_.v);
-  Hook(ControllerStage::kModelDone);
-  balance_.Step(dyn_, est_.q, t_s, &targets_);
-  // Thesis 3.7: treat the CoM offset as a force at the CoM (Eq. 3.45) and lean into it.
+// Thesis 3.7: treat the CoM offset as a force at the CoM (Eq. 3.45) and lean into it, ramped in
+// over comp_ramp_s once the estimate is valid.
+void Controller::ApplyCompensation(double t_s) {
   const estimation::ComOffsetOutput& co = est_.com_offset;
   if (co.valid && co.force_world_N.allFinite() && co.offset_world_m.allFinite()) {
     if (comp_valid_since_s_ < 0.0) comp_valid_since_s_ = t_s;
@@ -126,46 +153,51 @@ Status Controller::WholeBodyTick(double t_s) {
   applied_offset_.z() = 0.0;
   targets_.external_force_N = applied_force_;
   targets_.com_pos_m -= applied_offset_;
+}
 
-  (void)id_.Assemble(dyn_, est_.q, est_.v, targets_);
-  Hook(ControllerStage::kAssemblyDone);
-  const Status s = id_.SolveAssembled(&id_out_);
-  Hook(ControllerStage::kSolveDone);
+// Model terms, behaviour targets, ID QP (assembly and solve); the joint law follows in Step.
+Status Controller::WholeBodyTick(double t_s) {
+  Status model = Status::kOk;
+  {
+    const probe::Scope mark(probe_, probe::Component::kModelTerms);
+    model = dyn_.Update(est_.q, est_.v);
+  }
+  {
+    const probe::Scope mark(probe_, probe::Component::kBehaviour);
+    IgnoreStatus(active_->Step(Context(t_s), &targets_),
+                 "the targets are complete whatever the status; the QP status below decides the fallback");
+  }
+  {
+    const probe::Scope mark(probe_, probe::Component::kCostAssembly);
+    ApplyCompensation(t_s);
+    // Assemble's failure (non-finite targets or state) is returned again by SolveAssembled.
+    IgnoreStatus(id_.Assemble(dyn_, est_.q, est_.v, targets_), "SolveAssembled returns the assembly's failure");
+  }
+  Status s;
+  {
+    const probe::Scope mark(probe_, probe::Component::kQpSolve);
+    s = id_.SolveAssembled(&id_out_);
+  }
   ++stats_.wbc_ticks;
   stats_.last_qp_status = s;
+  probe_.Count(probe::Counter::kQpIterations, id_out_.qp_iterations);
   if (!Ok(s)) ++stats_.qp_failure_ticks;
   if (id_out_.consecutive_failures > stats_.max_consecutive_qp_failures) {
     stats_.max_consecutive_qp_failures = id_out_.consecutive_failures;
   }
-  const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,
-                                      est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),
-                                      est_.joint_tau_Nm, targets_.joint_q_ref_rad, &wbc_cmd_);
-  return Ok(s) ? js : s;
+  return Ok(model) ? s : model;
 }
 
-Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out) {
-  Hook(ControllerStage::kTickStart);
-  if (!configured_) {
-    out = hal::CommandFrame{};
-    Hook(ControllerStage::kTickEnd);
-    return Status::kNotReady;
-  }
-  const double t_s = static_cast<double>(t_ns) * 1e-9;
-  ++stats_.ticks;
-  (void)estimator_.Step(sensors, &est_);
-  Hook(ControllerStage::kEstimatorDone);
-  if (est_.health.valid) {
-    estimator_invalid_run_ = 0;
-  } else {
-    ++estimator_invalid_run_;
-    ++stats_.estimator_invalid_ticks;
-  }
-
+// The active mode's commands for this tick (after the estimator).
+Status Controller::ModeTick(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out) {
   Status status = Status::kOk;
   switch (mode_) {
     case ControllerMode::kStartup: {
-      status = hold_.Step(sensors, t_s, &hold_cmd_);
-      out = hold_cmd_;
+      {
+        const probe::Scope mark(probe_, probe::Component::kBehaviour);
+        status = hold_.Step(sensors, t_s, &hold_cmd_);
+      }
+      *out = hold_cmd_;
       if (hold_.phase() == behaviour::HoldPosture::Phase::kHolding) {
         if (holding_since_s_ < 0.0) holding_since_s_ = t_s;
       } else {
@@ -174,41 +206,86 @@ Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::
       const bool ready = config_.balance_enabled && holding_since_s_ >= 0.0 &&
                          t_s - holding_since_s_ >= config_.startup_hold_s && est_.health.valid &&
                          est_.contact == estimation::ContactState::kDouble;
-      if (ready) BeginHandover(sensors, t_s);
+      if (ready) {
+        // A failed start (an invalid frame in the ID parameters) shows in the first QP.
+        IgnoreStatus(BeginHandover(sensors, t_s), "the first whole-body tick reports the failure");
+      }
       break;
     }
     case ControllerMode::kHandover:
     case ControllerMode::kBalance: {
       status = WholeBodyTick(t_s);
+      const probe::Scope mark(probe_, probe::Component::kJointLaw);
+      const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,
+                                          est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),
+                                          est_.joint_tau_Nm, targets_.joint_q_ref_rad, &wbc_cmd_);
+      if (Ok(status)) status = js;
+      const bool support_planned = targets_.in_contact[0] || targets_.in_contact[1];
+      const FallReason fall = fall_.Update(est_, dyn_, support_planned);
+      if (fall != FallReason::kNone) {
+        mode_ = ControllerMode::kStopped;
+        stats_.stop_reason = fall;
+        stats_.stop_t_s = t_s;
+        StopCommand(out);
+        break;
+      }
       if (id_out_.consecutive_failures > config_.max_qp_failure_ticks) {
         EnterFallback(FallbackReason::kQpFailure, t_s);
       } else if (estimator_invalid_run_ > config_.max_estimator_invalid_ticks) {
         EnterFallback(FallbackReason::kEstimatorInvalid, t_s);
       }
+      // The hold posture runs in hand-over (to blend from) and from the first fallback tick; its
+      // status is the start-up's, already reported.
       if (mode_ == ControllerMode::kFallback) {
-        (void)hold_.Step(sensors, t_s, &hold_cmd_);
-        out = hold_cmd_;
+        IgnoreStatus(hold_.Step(sensors, t_s, &hold_cmd_), "the fallback's reason is the QP's or estimator's status");
+        *out = hold_cmd_;
       } else if (mode_ == ControllerMode::kHandover) {
-        (void)hold_.Step(sensors, t_s, &hold_cmd_);
+        IgnoreStatus(hold_.Step(sensors, t_s, &hold_cmd_), "the hold posture ran in start-up with the same inputs");
         const double beta = config_.handover_s > 0.0 ? (t_s - stats_.handover_t_s) / config_.handover_s : 1.0;
-        BlendCommands(hold_cmd_, wbc_cmd_, beta, &out);
+        BlendCommands(hold_cmd_, wbc_cmd_, beta, out);
         if (beta >= 1.0) mode_ = ControllerMode::kBalance;
       } else {
-        out = wbc_cmd_;
+        *out = wbc_cmd_;
       }
       break;
     }
-    case ControllerMode::kFallback:
+    case ControllerMode::kFallback: {
+      const probe::Scope mark(probe_, probe::Component::kBehaviour);
       status = hold_.Step(sensors, t_s, &hold_cmd_);
-      out = hold_cmd_;
+      *out = hold_cmd_;
+      break;
+    }
+    case ControllerMode::kStopped:
+      StopCommand(out);
       break;
     case ControllerMode::kUnconfigured:
-      out = hal::CommandFrame{};
+      *out = hal::CommandFrame{};
       status = Status::kNotReady;
       break;
   }
-  Hook(ControllerStage::kTickEnd);
   return status;
+}
+
+Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame* out) {
+  if (out == nullptr) return Status::kInvalidInput;
+  const probe::Scope tick(probe_, probe::Component::kTick);
+  if (!configured_) {
+    *out = hal::CommandFrame{};
+    return Status::kNotReady;
+  }
+  const double t_s = hal::NsToSeconds(t_ns);
+  ++stats_.ticks;
+  {
+    const probe::Scope mark(probe_, probe::Component::kEstimator);
+    IgnoreStatus(estimator_.Step(sensors, &est_), "its outcome is est_.health.valid, which the mode logic checks");
+  }
+  if (est_.health.valid) {
+    estimator_invalid_run_ = 0;
+  } else {
+    ++estimator_invalid_run_;
+    ++stats_.estimator_invalid_ticks;
+  }
+  return ModeTick(sensors, t_s, out);
 }
 
 }  // namespace fw::controller

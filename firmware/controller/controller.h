@@ -1,13 +1,19 @@
-// controller.h: the top-level controller: one call per tick turns a SensorFrame into a
-// CommandFrame (DESIGN.md section 2): estimator -> behaviour -> whole-body ID QP -> joint servo
-// law (Eq. 3.46 with Eq. 4.1),
-// with the hold posture as start-up mode and fallback.
+// controller.h: the top-level controller, the one tick of the robot, the vcan bench, the
+// simulation and replay: one call per tick turns a SensorFrame into a CommandFrame (DESIGN.md
+// section 2): estimator -> behaviour -> whole-body ID QP -> joint servo law (Eq. 3.46 with
+// Eq. 4.1), with the hold posture as start-up mode and fallback.
 //
 //   static fw::controller::Controller controller;        // ~1 MB of static state, no heap
 //   fw::controller::ControllerConfig config;
-//   fw::controller::MakeDefaultControllerConfig(behaviour::BalanceTask::kStand, &config);
+//   MakeControllerConfig(variant, &config);              // controller_variant.h
 //   controller.Configure(config);
-//   every tick: controller.Step(sensors, t_ns, commands);
+//   every tick: status = controller.Step(sensors, t_ns, &commands);
+//
+// Whole-body behaviours (stand today; walk and manipulate plug in at the same place) implement
+// behaviour::WholeBodyBehaviour; the controller holds one instance of each and runs the active
+// one (ControllerConfig::behaviour). Its probe (probe()) marks every stage of the tick when a
+// sink is set: tick, estimator, then model_terms, behaviour, cost_assembly, qp_solve, joint_law in
+// whole-body ticks or behaviour (the hold posture) in start-up and fallback ticks.
 //
 // A pure function of its inputs and its own state: it reads no clock and touches no device.
 // Modes: kStartup (hold posture ramps to the standing posture and holds) -> kHandover (once the
@@ -16,23 +22,33 @@
 // kBalance (whole-body control) -> kFallback (hold posture from the measured posture, entered
 // when the ID QP has failed more than max_qp_failure_ticks ticks in a row, or the estimate has
 // been invalid for more than max_estimator_invalid_ticks; left only by Configure/Reset). While
-// the QP fails for fewer ticks the ID keeps its previous torques.
+// the QP fails for fewer ticks the ID keeps its previous torques. kStopped (damping: zero
+// stiffness, the hold posture's damping, no torque; entered from whole-body control when the
+// fall detector (fall_detector.h) confirms a fall; left only by Configure/Reset): the robot
+// runtime sees it and trips its safety monitor, which latches the damping too.
 #pragma once
 
 #include <cstdint>
 
+#include "firmware/behaviour/behaviour.h"
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/behaviour/standing_balance.h"
+#include "firmware/controller/fall_detector.h"
 #include "firmware/controller/joint_stage.h"
-#include "firmware/core/status.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/model/robot.h"
+#include "firmware/probe/tick_probe.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
 #include "hal/sensor_frame.h"
+#include "hal/status.h"
 #include "hal/time.h"
 
 namespace fw::controller {
+
+// The whole-body behaviours the controller holds (the behaviour slot).
+enum class BehaviourKind : std::uint8_t { kStand = 0 };
+const char* BehaviourKindName(BehaviourKind kind);
 
 struct ControllerConfig {
   estimation::EstimatorConfig estimator;
@@ -40,6 +56,8 @@ struct ControllerConfig {
   behaviour::HoldPostureConfig hold;
   behaviour::BalanceConfig balance;
   JointStageConfig joint;
+  FallDetectorConfig fall;
+  BehaviourKind behaviour = BehaviourKind::kStand;  // active after the hand-over
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
   double handover_s = 0.3;          // command blend from hold posture to whole-body control, s
@@ -55,7 +73,7 @@ struct ControllerConfig {
 // Defaults of every part for fw::RobotModel and the given balance task.
 Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig* config);
 
-enum class ControllerMode : std::uint8_t { kUnconfigured = 0, kStartup, kHandover, kBalance, kFallback };
+enum class ControllerMode : std::uint8_t { kUnconfigured = 0, kStartup, kHandover, kBalance, kFallback, kStopped };
 const char* ControllerModeName(ControllerMode mode);
 
 enum class FallbackReason : std::uint8_t { kNone = 0, kQpFailure, kEstimatorInvalid };
@@ -70,15 +88,10 @@ struct ControllerStats {
   FallbackReason fallback_reason = FallbackReason::kNone;
   double handover_t_s = -1.0;              // time kHandover began
   double fallback_t_s = -1.0;              // time kFallback began
+  FallReason stop_reason = FallReason::kNone;  // why kStopped was entered
+  double stop_t_s = -1.0;                  // time kStopped began
   Status last_qp_status = Status::kNotReady;
 };
-
-// Points of a tick at which the stage hook (if set) is called: for benchmarks, which read a
-// clock there. The hook must not touch the controller.
-enum class ControllerStage : std::uint8_t {
-  kTickStart = 0, kEstimatorDone, kModelDone, kAssemblyDone, kSolveDone, kTickEnd,
-};
-using StageHook = void (*)(void* context, ControllerStage stage);
 
 class Controller {
  public:
@@ -90,23 +103,25 @@ class Controller {
   // Back to kStartup with the same configuration.
   void Reset();
 
-  // One tick at time t_ns. Always writes a complete command frame. Returns kOk, kNotReady
-  // (unconfigured: motors disabled), or the status of the active mode's part when it was not
-  // ok (hold posture status in kStartup/kFallback, the QP status in kHandover/kBalance).
-  Status Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out);
+  // One tick at controller time t_ns. Always writes a complete command frame to *out.
+  // Returns kOk, kInvalidInput (null out: nothing written), kNotReady (unconfigured: motors
+  // disabled), or the status of the active mode's part when it was not ok (hold posture
+  // status in kStartup/kFallback, the QP status in kHandover/kBalance).
+  Status Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame* out);
 
-  void SetStageHook(StageHook hook, void* context) {
-    hook_ = hook;
-    hook_context_ = context;
-  }
+  // The probe of this controller's stages (set a sink on it to measure; off by default).
+  probe::Probe& probe() { return probe_; }
 
   ControllerMode mode() const { return mode_; }
   const ControllerStats& stats() const { return stats_; }
+  const FallDetector& fall_detector() const { return fall_; }
   const estimation::EstimatorOutput& estimate() const { return est_; }
   const wbc::IdOutput& id_output() const { return id_out_; }
   const wbc::IdTargets& targets() const { return targets_; }
   const wbc::InverseDynamicsQp& id() const { return id_; }
   const behaviour::StandingBalance& balance() const { return balance_; }
+  // The whole-body behaviour that runs after the hand-over.
+  const behaviour::WholeBodyBehaviour& active_behaviour() const { return *active_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
   const RobotDynamics& dynamics() const { return dyn_; }
   const ControllerConfig& config() const { return config_; }
@@ -115,12 +130,13 @@ class Controller {
   const Vec3& applied_com_offset_m() const { return applied_offset_; }
 
  private:
-  void Hook(ControllerStage s) const {
-    if (hook_ != nullptr) hook_(hook_context_, s);
-  }
-  void BeginHandover(const hal::SensorFrame& sensors, double t_s);
+  behaviour::BehaviourContext Context(double t_s) const { return {dyn_, est_, t_s, probe_}; }
+  Status BeginHandover(const hal::SensorFrame& sensors, double t_s);
+  void ApplyCompensation(double t_s);
   Status WholeBodyTick(double t_s);
+  Status ModeTick(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out);
   void EnterFallback(FallbackReason reason, double t_s);
+  void StopCommand(hal::CommandFrame* out) const;
 
   ControllerConfig config_;
   bool configured_ = false;
@@ -135,17 +151,17 @@ class Controller {
   RobotDynamics dyn_;
   behaviour::HoldPosture hold_;
   behaviour::StandingBalance balance_;
+  behaviour::WholeBodyBehaviour* active_ = &balance_;
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;
   JointStage joint_stage_;
+  FallDetector fall_;
   hal::CommandFrame hold_cmd_;
   hal::CommandFrame wbc_cmd_;
   Vec3 applied_force_ = Vec3::Zero();
   Vec3 applied_offset_ = Vec3::Zero();
-
-  StageHook hook_ = nullptr;
-  void* hook_context_ = nullptr;
+  probe::Probe probe_;
 };
 
 }  // namespace fw::controller

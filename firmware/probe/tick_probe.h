@@ -1,10 +1,10 @@
 // tick_probe.h: optional timing marks at component boundaries of the controller tick (off by
-// default; the timing tools and fw-robot's benchmark mode install a sink).
+// default; the timing tools and fw-robot's benchmark mode give the controller's probe a sink).
 //
-// A component wraps its work in `probe::Scope s(probe::Component::kQpSolve);` (or the code that
-// calls it does, from the outside) and reports iteration counts with `probe::Count(...)`.
-// Without a sink a mark costs one load and one branch; with one, the sink sees Enter/Leave in
-// properly nested order and the counters. A sink must not change what the controller computes:
+// The controller wraps each stage of its tick in `probe::Scope s(probe_, Component::kQpSolve);`
+// and reports iteration counts with `probe_.Count(...)`; a behaviour marks its own stages
+// (planner, middle level) on the probe it is handed. Without a sink a mark costs one load and
+// one branch; with one, the sink sees Enter/Leave in properly nested order and the counters. A sink must not change what the controller computes:
 // the marks are observation only, so a tick gives the same outputs with or without a sink.
 #pragma once
 
@@ -54,18 +54,31 @@ class Sink {
   ~Sink() = default;
 };
 
-namespace detail {
-inline Sink* g_sink = nullptr;
-}  // namespace detail
+// The controller's probe: where its marks go (no sink: marks off, one load and one branch
+// each). Owned by the controller (fw::controller::Controller::probe()), not a global; code that
+// runs outside a controller (per-call planner benchmarks) holds its own.
+class Probe {
+ public:
+  void set_sink(Sink* sink) { sink_ = sink; }
+  Sink* sink() const { return sink_; }
+  void Enter(Component c) const {
+    if (sink_ != nullptr) sink_->Enter(c);
+  }
+  void Leave(Component c) const {
+    if (sink_ != nullptr) sink_->Leave(c);
+  }
+  void Count(Counter c, int value) const {
+    if (sink_ != nullptr) sink_->Count(c, value);
+  }
 
-// Installs the sink (nullptr: marks off). Not thread-safe: install before the loop starts.
-inline void SetSink(Sink* sink) { detail::g_sink = sink; }
-inline Sink* CurrentSink() { return detail::g_sink; }
+ private:
+  Sink* sink_ = nullptr;
+};
 
-// Marks [construction, destruction) as component c.
+// Marks [construction, destruction) as component c on `probe`.
 class Scope {
  public:
-  explicit Scope(Component c) : c_(c), sink_(detail::g_sink) {
+  Scope(const Probe& probe, Component c) : c_(c), sink_(probe.sink()) {
     if (sink_ != nullptr) sink_->Enter(c_);
   }
   ~Scope() {
@@ -78,9 +91,5 @@ class Scope {
   Component c_;
   Sink* sink_;
 };
-
-inline void Count(Counter c, int value) {
-  if (detail::g_sink != nullptr) detail::g_sink->Count(c, value);
-}
 
 }  // namespace fw::probe

@@ -70,7 +70,13 @@ TEST(Lockstep, HoldPostureStandsTenSecondsOnFlatGround) {
   EXPECT_LT(s.max_pelvis_dev_m, 0.02);
   EXPECT_EQ(s.limit_hit_ticks, 0) << s.first_limit_joint << " at " << s.first_limit_t_s << " s";
   EXPECT_EQ(r.behaviour().phase(), behaviour::HoldPosture::Phase::kHolding);
-  EXPECT_EQ(s.controller_errors, 0);
+  EXPECT_EQ(r.runtime().stats().controller_errors, 0u);
+  EXPECT_EQ(r.runtime().stats().receive_errors, 0u);
+  EXPECT_EQ(r.runtime().stats().send_errors, 0u);
+  // The robot loop ran: motors enabled in cycle 1, once every actuator answered cycle 0's
+  // frames, and no safety trip.
+  EXPECT_EQ(r.runtime().stats().start_cycle, 1u);
+  EXPECT_FALSE(r.runtime().safety().tripped());
   // Only tick 0 (before any actuator answered) has stale joints.
   EXPECT_EQ(s.stale_joint_samples, static_cast<std::int64_t>(r.num_joints()));
 
@@ -144,7 +150,7 @@ TEST(Lockstep, PushImpulseEqualsTheMomentumChangeOfTheFloatingRobot) {
   // No ground, no gravity: only the pushes change the total linear momentum (joint, motor and
   // friction forces are internal). 200 N for 0.1 s and a second push overlapping it.
   SimOptions o;
-  o.scenario = "space";
+  o.terrain = "space";
   o.gravity_mps2 = 0.0;
   o.duration_s = 0.6;
   o.pushes.push_back(PushSpec{0.2, 0.1, "pelvis", Vec3(0.0, 200.0, 0.0)});

@@ -1,4 +1,5 @@
-// sim_options_test.cc: scenario and option parsing, including pushes, mass scales and errors.
+// sim_options_test.cc: scenario, terrain and option parsing (CLI11), including pushes, mass
+// scales, the deprecated terrain scenario names and errors.
 #include "sim_host/sim_options.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,8 @@ TEST(SimOptions, DefaultsAreTheDefaultScenario) {
   SimOptions o;
   std::string e;
   ASSERT_EQ(Parse({}, &o, &e), 0);
-  EXPECT_EQ(o.scenario, "flat");
+  EXPECT_EQ(o.scenario, "hold");
+  EXPECT_EQ(o.terrain, "flat");
   EXPECT_DOUBLE_EQ(o.duration_s, 10.0);
   EXPECT_EQ(o.seed, 1u);
   EXPECT_TRUE(o.log_path.empty());
@@ -30,12 +32,13 @@ TEST(SimOptions, DefaultsAreTheDefaultScenario) {
 TEST(SimOptions, ParsesScenarioOptionsInBothForms) {
   SimOptions o;
   std::string e;
-  ASSERT_EQ(Parse({"--scenario", "stairs", "--duration=2.5", "--seed", "42", "--log", "x.csv", "--stair-height",
+  ASSERT_EQ(Parse({"--scenario", "stand", "--terrain", "stairs", "--duration=2.5", "--seed", "42", "--log", "x.csv", "--stair-height",
                    "0.12", "--stair-count=3", "--realtime", "--latency-ticks", "1"},
                   &o, &e),
             0)
       << e;
-  EXPECT_EQ(o.scenario, "stairs");
+  EXPECT_EQ(o.scenario, "stand");
+  EXPECT_EQ(o.terrain, "stairs");
   EXPECT_DOUBLE_EQ(o.duration_s, 2.5);
   EXPECT_EQ(o.seed, 42u);
   EXPECT_EQ(o.log_path, "x.csv");
@@ -45,13 +48,29 @@ TEST(SimOptions, ParsesScenarioOptionsInBothForms) {
   EXPECT_EQ(o.latency_ticks, 1);
 }
 
-TEST(SimOptions, SpaceScenarioHasNoGravityUnlessGiven) {
+TEST(SimOptions, SpaceTerrainHasNoGravityUnlessGiven) {
   SimOptions o;
   std::string e;
-  ASSERT_EQ(Parse({"--scenario", "space"}, &o, &e), 0);
+  ASSERT_EQ(Parse({"--terrain", "space"}, &o, &e), 0);
   EXPECT_EQ(o.gravity_mps2, 0.0);
-  ASSERT_EQ(Parse({"--gravity", "1.62", "--scenario", "space"}, &o, &e), 0);
+  ASSERT_EQ(Parse({"--gravity", "1.62", "--terrain", "space"}, &o, &e), 0);
   EXPECT_DOUBLE_EQ(o.gravity_mps2, 1.62);
+}
+
+TEST(SimOptions, OldTerrainScenarioNamesMeanTheHoldPostureOnThatTerrain) {
+  SimOptions o;
+  std::string e;
+  for (const char* t : {"flat", "slope", "stairs", "blocks", "space"}) {
+    ASSERT_EQ(Parse({"--scenario", t}, &o, &e), 0) << e;
+    EXPECT_EQ(o.scenario, "hold") << t;
+    EXPECT_EQ(o.terrain, t);
+  }
+  EXPECT_EQ(o.gravity_mps2, 0.0) << "space, as before";
+  // Both spellings at once are refused rather than guessed.
+  EXPECT_EQ(Parse({"--scenario", "slope", "--terrain", "stairs"}, &o, &e), -1);
+  EXPECT_NE(e.find("--scenario hold --terrain slope"), std::string::npos) << e;
+  EXPECT_EQ(Parse({"--terrain", "moon"}, &o, &e), -1);
+  EXPECT_NE(e.find("flat, slope, stairs, blocks, space"), std::string::npos) << e;
 }
 
 TEST(SimOptions, PushesAndMassScalesRepeat) {
@@ -80,7 +99,8 @@ TEST(SimOptions, ErrorsNameTheOptionAndTheValue) {
   SimOptions o;
   std::string e;
   EXPECT_EQ(Parse({"--bogus"}, &o, &e), -1);
-  EXPECT_NE(e.find("unknown option '--bogus'"), std::string::npos) << e;
+  EXPECT_NE(e.find("--bogus"), std::string::npos) << e;
+  EXPECT_NE(e.find("sim --help"), std::string::npos) << e;
   EXPECT_EQ(Parse({"--duration", "abc"}, &o, &e), -1);
   EXPECT_NE(e.find("--duration"), std::string::npos) << e;
   EXPECT_NE(e.find("'abc'"), std::string::npos) << e;
@@ -88,9 +108,13 @@ TEST(SimOptions, ErrorsNameTheOptionAndTheValue) {
   EXPECT_EQ(Parse({"--scenario", "moon"}, &o, &e), -1);
   EXPECT_NE(e.find("moon"), std::string::npos) << e;
   EXPECT_EQ(Parse({"--seed"}, &o, &e), -1);
-  EXPECT_NE(e.find("needs a value"), std::string::npos) << e;
+  EXPECT_NE(e.find("--seed"), std::string::npos) << e;
+  for (const char* bad : {"-1", "abc", "1.5", "99999999999999999999999"}) {
+    EXPECT_EQ(Parse({"--seed", bad}, &o, &e), -1) << bad;
+  }
+  EXPECT_EQ(Parse({"--duration", "nan"}, &o, &e), -1);
+  EXPECT_EQ(Parse({"--duration", "inf"}, &o, &e), -1);
   EXPECT_EQ(Parse({"--stair-count", "2.5"}, &o, &e), -1);
-  EXPECT_EQ(Parse({"--realtime=1"}, &o, &e), -1);
   EXPECT_EQ(Parse({"--push", "body=pelvis,fy=10"}, &o, &e), -1) << "t is required";
   EXPECT_EQ(Parse({"--push", "t=1,fy=ten"}, &o, &e), -1);
   EXPECT_NE(e.find("'ten'"), std::string::npos) << e;
@@ -106,7 +130,8 @@ TEST(SimOptions, HelpListsScenariosAndOptions) {
   const char* args[] = {"sim", "--help"};
   EXPECT_EQ(ParseSimArgs(2, args, &o, &e, &help), 1);
   for (const std::string& name : ScenarioNames()) EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
-  for (const char* opt : {"--scenario", "--duration", "--seed", "--log", "--push", "--mass-scale", "--realtime",
+  for (const std::string& name : TerrainNames()) EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
+  for (const char* opt : {"--scenario", "--terrain", "--config", "--duration", "--seed", "--log", "--push", "--mass-scale", "--realtime",
                           "--latency-ticks", "--sensor-noise", "--slope-deg", "--stair-height", "--block-count"}) {
     EXPECT_NE(help.find(opt), std::string::npos) << opt;
   }

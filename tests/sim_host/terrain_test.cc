@@ -26,14 +26,14 @@ TEST(Terrain, FlatAndSpace) {
   SimOptions o;
   World flat(o);
   EXPECT_NEAR(flat.world.TerrainHeight(3.0, -1.0), 0.0, 1e-12);
-  o.scenario = "space";
+  o.terrain = "space";
   World space(o);
   EXPECT_TRUE(std::isinf(space.world.TerrainHeight(0.0, 0.0)));
 }
 
 TEST(Terrain, SlopeRisesAtItsAngleFromItsStart) {
   SimOptions o;
-  o.scenario = "slope";
+  o.terrain = "slope";
   o.slope_deg = 12.0;
   o.slope_start_m = 1.5;
   o.slope_length_m = 3.0;
@@ -47,7 +47,7 @@ TEST(Terrain, SlopeRisesAtItsAngleFromItsStart) {
 
 TEST(Terrain, StairsHaveTheirHeightAndDepth) {
   SimOptions o;
-  o.scenario = "stairs";
+  o.terrain = "stairs";
   o.stair_height_m = 0.12;
   o.stair_depth_m = 0.25;
   o.stair_count = 4;
@@ -63,7 +63,7 @@ TEST(Terrain, StairsHaveTheirHeightAndDepth) {
 TEST(Terrain, RobotStandsAtTheStartOfEveryScenario) {
   for (const std::string& name : {std::string("slope"), std::string("stairs"), std::string("blocks")}) {
     SimOptions o;
-    o.scenario = name;
+    o.terrain = name;
     o.duration_s = 1.0;
     LockstepRunner r;
     std::string error;

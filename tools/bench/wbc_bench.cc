@@ -3,8 +3,8 @@
 // solve, the ID tick (model + assembly + solve) and the whole Controller::Step.
 //
 // Each benchmark iteration is one control tick of a lockstep run; only Controller::Step is timed
-// (manual time, steady_clock at the controller's stage hooks); the plant, the drivers and the
-// buses run untimed. Scenarios: stand (quiet double support), push (a 60 N s push at the pelvis
+// (manual time, steady_clock at the marks of the controller's probe); the plant, the drivers and
+// the buses run untimed. Scenarios: stand (quiet double support), push (a 60 N s push at the pelvis
 // every 2 s, alternating front/back/left/right: active sets change), one_foot (CoM shift, contact
 // blending, 5 s single support). The start-up hold posture (2 s) runs before timing starts.
 // Counters: <stage>_median_us, <stage>_worst_us over every timed tick of the run (wall clock:
@@ -20,26 +20,40 @@
 #include <vector>
 
 #include "firmware/controller/controller.h"
+#include "firmware/probe/tick_probe.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/sim_options.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Stage = fw::controller::ControllerStage;
+using Component = fw::probe::Component;
 
-struct StageTimes {
-  std::array<Clock::time_point, 6> t{};
-  std::array<bool, 6> seen{};
+double Us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+// Wall time of each component in the current tick (summed over its marks).
+class StageTimes final : public fw::probe::Sink {
+ public:
+  void BeginTick() {
+    total_.fill(Clock::duration::zero());
+    seen_.fill(false);
+  }
+  void Enter(Component c) override { start_[static_cast<std::size_t>(c)] = Clock::now(); }
+  void Leave(Component c) override {
+    const std::size_t k = static_cast<std::size_t>(c);
+    total_[k] += Clock::now() - start_[k];
+    seen_[k] = true;
+  }
+  void Count(fw::probe::Counter, int) override {}
+  bool seen(Component c) const { return seen_[static_cast<std::size_t>(c)]; }
+  double us(Component c) const { return Us(total_[static_cast<std::size_t>(c)]); }
+
+ private:
+  std::array<Clock::time_point, fw::probe::kNumComponents> start_{};
+  std::array<Clock::duration, fw::probe::kNumComponents> total_{};
+  std::array<bool, fw::probe::kNumComponents> seen_{};
 };
 
-void Record(void* context, Stage s) {
-  StageTimes* st = static_cast<StageTimes*>(context);
-  st->t[static_cast<std::size_t>(s)] = Clock::now();
-  st->seen[static_cast<std::size_t>(s)] = true;
-}
-
-double Us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
 
 // CPU time of this thread, us (excludes time the shared machine gave to other processes).
 double ThreadCpuUs() {
@@ -84,27 +98,26 @@ void Run(benchmark::State& state, const char* scenario, bool pushes) {
   }
   while (runner.time_s() < 2.0) runner.Tick();  // start-up and hand-over, untimed
   StageTimes st;
-  runner.SetControllerStageHook(&Record, &st);
+  runner.controller_probe().set_sink(&st);
   Series est, model, assembly, solve, id_tick, tick, tick_cpu;
   for (auto _ : state) {
-    st.seen.fill(false);
+    st.BeginTick();
     const double cpu0 = ThreadCpuUs();
     runner.FirmwareStep();
     tick_cpu.Add(ThreadCpuUs() - cpu0);
     runner.PlantStep();
-    const auto& t = st.t;
-    const double whole = Us(t[0], t[5]);
+    const double whole = st.us(Component::kTick);
     state.SetIterationTime(whole * 1e-6);
     tick.Add(whole);
-    est.Add(Us(t[0], t[1]));
-    if (st.seen[static_cast<std::size_t>(Stage::kSolveDone)]) {
-      model.Add(Us(t[1], t[2]));
-      assembly.Add(Us(t[2], t[3]));
-      solve.Add(Us(t[3], t[4]));
-      id_tick.Add(Us(t[1], t[4]));
+    est.Add(st.us(Component::kEstimator));
+    if (st.seen(Component::kQpSolve)) {
+      model.Add(st.us(Component::kModelTerms));
+      assembly.Add(st.us(Component::kCostAssembly));
+      solve.Add(st.us(Component::kQpSolve));
+      id_tick.Add(st.us(Component::kModelTerms) + st.us(Component::kCostAssembly) + st.us(Component::kQpSolve));
     }
   }
-  runner.SetControllerStageHook(nullptr, nullptr);
+  runner.controller_probe().set_sink(nullptr);
   if (runner.controller().mode() != fw::controller::ControllerMode::kBalance) {
     state.SkipWithError("the controller left whole-body control (fell or fell back)");
   }

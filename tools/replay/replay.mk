@@ -1,11 +1,10 @@
 # replay.mk: fw-replay (tools/replay/), the deterministic replay runner, for every toolchain (it
-# needs no ODE: the controller alone over a tick recording). libfw_app.a is named with second
-# expansion because firmware/app/app.mk is included after tools/ fragments.
+# needs no ODE: the controller alone over a tick recording, through firmware/app/replay_loop.h).
 REPLAY_BIN := $(BUILD)/bin/fw-replay
-REPLAY_LIB_OBJS := $(call obj_of,tools/replay/replay_loop.cc tools/replay/stream_compare.cc)
+REPLAY_LIB_OBJS := $(call obj_of,tools/replay/stream_compare.cc)
 LIB_REPLAY := $(BUILD)/lib/libreplay.a
 $(LIB_REPLAY): $(REPLAY_LIB_OBJS)
-$(REPLAY_BIN): $(BUILD)/obj/tools/replay/replay_main.o $(LIB_REPLAY) $$(LIB_FW_APP) $(STACK_LIBS)
+$(REPLAY_BIN): $(BUILD)/obj/tools/replay/replay_main.o $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
 PROGRAMS += $(REPLAY_BIN)

@@ -18,13 +18,16 @@
 #include <cstring>
 #include <string>
 
-#include "firmware/app/robot_controller.h"
-#include "tools/replay/replay_loop.h"
+#include "firmware/app/replay_loop.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
+#include "tools/replay/pacing_hooks.h"
 #include "tools/replay/stream_compare.h"
 
 namespace {
 
-fw::app::RobotController g_controller;
+fw::controller::Controller g_controller;
+fw::app::ReplayLoop g_loop;
 
 bool ToU64(const char* s, std::uint64_t* out) {
   char* end = nullptr;
@@ -65,7 +68,9 @@ int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_
 
 int main(int argc, char** argv) {
   std::string in, out, cmp_a, cmp_b;
-  fw::replay::ReplayOptions options;
+  fw::app::ReplayOptions options;
+  std::uint32_t pace_us = 0, jitter_us = 0;
+  std::uint64_t jitter_seed = 1;
   std::uint64_t tolerance_ulp = 0;
   double tolerance_abs = -1.0;  // < 0: not used
   for (int i = 1; i < argc; ++i) {
@@ -84,11 +89,11 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(k, "--tolerance-abs") == 0 && v) {
       tolerance_abs = std::strtod(argv[++i], nullptr);
     } else if (std::strcmp(k, "--pace-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
-      options.pace_us = static_cast<std::uint32_t>(x);
+      pace_us = static_cast<std::uint32_t>(x);
     } else if (std::strcmp(k, "--jitter-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
-      options.jitter_us = static_cast<std::uint32_t>(x);
+      jitter_us = static_cast<std::uint32_t>(x);
     } else if (std::strcmp(k, "--seed") == 0 && v && ToU64(argv[++i], &x)) {
-      options.jitter_seed = x;
+      jitter_seed = x;
     } else if (std::strcmp(k, "--ticks") == 0 && v && ToU64(argv[++i], &x)) {
       options.max_ticks = x;
     } else if (std::strcmp(k, "--no-check") == 0) {
@@ -100,20 +105,27 @@ int main(int argc, char** argv) {
   }
   if (!cmp_a.empty()) return Compare(cmp_a, cmp_b, tolerance_ulp, tolerance_abs);
   if (in.empty()) return Usage();
-  const fw::Status cs = fw::app::ConfigureFromRecording(in.c_str(), &g_controller);
+  fw::controller::ControllerVariant variant_value;
+  fw::Status cs = fw::app::ReadRecordingVariant(in.c_str(), &variant_value);
+  if (cs == fw::Status::kOk) cs = fw::app::ConfigureFromRecording(in.c_str(), &g_controller);
   if (cs != fw::Status::kOk) {
     std::fprintf(stderr, "fw-replay: %s: cannot configure the controller from its header (%s)\n", in.c_str(),
                  fw::StatusName(cs));
     return 2;
   }
-  fw::replay::ReplayStats stats;
-  std::string error;
-  if (!fw::replay::Replay(&g_controller, in, out, options, nullptr, &stats, &error)) {
-    std::fprintf(stderr, "fw-replay: %s\n", error.c_str());
+  fw::replay::PacingHooks pacing(pace_us, jitter_us, jitter_seed);
+  const fw::Status rs = g_loop.Run(in.c_str(), out.empty() ? nullptr : out.c_str(), &g_controller, options, &pacing);
+  if (rs != fw::Status::kOk) {
+    const bool on_output = g_loop.failure() == fw::app::ReplayFailure::kOpenOutput ||
+                           g_loop.failure() == fw::app::ReplayFailure::kWriteOutput;
+    std::fprintf(stderr, "fw-replay: %s: %s after tick %llu (%s)\n", on_output ? out.c_str() : in.c_str(),
+                 fw::app::ReplayFailureName(g_loop.failure()), static_cast<unsigned long long>(g_loop.stats().ticks),
+                 fw::StatusName(rs));
     return 2;
   }
+  const fw::app::ReplayStats& stats = g_loop.stats();
   char variant[96];
-  fw::app::FormatControllerVariant(g_controller.variant(), variant, sizeof(variant));
+  if (!fw::controller::FormatControllerVariant(variant_value, variant, sizeof(variant))) variant[sizeof(variant) - 1] = '\0';
   std::printf("replay: controller=\"%s\" ticks=%llu non_ok=%llu recorded_compared=%llu recorded_mismatches=%llu "
               "first_mismatch_tick=%llu digest=%016llx\n",
               variant, static_cast<unsigned long long>(stats.ticks),

@@ -57,7 +57,7 @@ void CallgrindSink::Enter(probe::Component c) {
 void CallgrindSink::Leave(probe::Component c) {
   Boundary();
   if (depth_ > 0) --depth_;
-  (void)c;
+  static_cast<void>(c);  // the stack, not the argument, says what is left
   if (depth_ > 0) {
     collecting_ = true;
     CALLGRIND_TOGGLE_COLLECT;
@@ -73,10 +73,12 @@ void CallgrindSink::Count(probe::Counter c, int value) {
 bool CallgrindSink::Calibrate() {
   overhead_ = 0;
   std::vector<std::uint64_t> costs;
+  probe::Probe probe;
+  probe.set_sink(this);
   for (int i = 0; i < 16; ++i) {
     BeginTick();
     {
-      const probe::Scope mark(probe::Component::kTick);
+      const probe::Scope mark(probe, probe::Component::kTick);
     }
     costs.push_back(tick_.ir[static_cast<int>(probe::Component::kTick)]);
   }

@@ -37,7 +37,7 @@ pl::PlanRequest ThreeStepRequest() {
 
 }  // namespace
 
-int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations, int calls) {
+int RunDdpCases(const probe::Probe& probe, CaseHooks* hooks, int ddp_max_iterations, int calls) {
   g_planner.config.max_iterations = ddp_max_iterations > 0 ? ddp_max_iterations : pl::DdpConfig{}.max_iterations;
   const int n = calls > 0 && calls < kDdpCases ? calls : kDdpCases;
   const pl::PlanRequest request = ThreeStepRequest();
@@ -51,10 +51,10 @@ int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations, int calls) {
     hooks->Before(static_cast<std::uint64_t>(i));
     Status st;
     {
-      const probe::Scope mark(probe::Component::kPlanner);
+      const probe::Scope mark(probe, probe::Component::kPlanner);
       st = g_planner.MakePlan(request, x0, g_plan, &report);
     }
-    probe::Count(probe::Counter::kDdpIterations, report.iterations);
+    probe.Count(probe::Counter::kDdpIterations, report.iterations);
     hooks->After(static_cast<std::uint64_t>(i), st);
     if (st != Status::kOk && st != Status::kIterationLimit) ++bad;
     if (!g_plan.valid && st == Status::kIterationLimit) ++bad;
@@ -62,7 +62,7 @@ int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations, int calls) {
   return bad;
 }
 
-int RunFlywheelCases(CaseHooks* hooks, int calls) {
+int RunFlywheelCases(const probe::Probe& probe, CaseHooks* hooks, int calls) {
   const int n = calls > 0 && calls < kFlywheelCases ? calls : kFlywheelCases;
   const pl::LipFlywheelModel model;
   int bad = g_flywheel.SetModel(model, pl::LipFlywheelModel::DefaultR()) == Status::kOk ? 0 : 1;
@@ -80,10 +80,10 @@ int RunFlywheelCases(CaseHooks* hooks, int calls) {
     hooks->Before(static_cast<std::uint64_t>(i));
     Status st;
     {
-      const probe::Scope mark(probe::Component::kMiddleLevel);
+      const probe::Scope mark(probe, probe::Component::kMiddleLevel);
       st = g_flywheel.Solve(in, out);
     }
-    probe::Count(probe::Counter::kMiddleQpIterations, out.qp_iterations);
+    probe.Count(probe::Counter::kMiddleQpIterations, out.qp_iterations);
     hooks->After(static_cast<std::uint64_t>(i), st);
     if (st != Status::kOk) ++bad;
   }

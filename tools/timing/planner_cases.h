@@ -1,12 +1,13 @@
 // planner_cases.h: the high and middle levels' calls for the instruction-count harness
 // (fw-timing --planner): they are not in the standing controller's tick yet, so they are timed
-// per call, each call one "tick" of its own pseudo-recording (probe marks kPlanner or
+// per call, each call one "tick" of its own pseudo-recording (marks on the given probe: kPlanner or
 // kMiddleLevel, counters kDdpIterations or kMiddleQpIterations; no kTick mark).
 #pragma once
 
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "firmware/probe/tick_probe.h"
+#include "hal/status.h"
 
 namespace fw::timing {
 
@@ -37,8 +38,8 @@ class CaseHooks {
 // ddp_max_iterations: DdpConfig::max_iterations for the replans (<= 0: the default); calls:
 // run only the first `calls` cases (<= 0: all). Returns the number of calls whose status was
 // neither kOk nor kIterationLimit with a valid plan.
-int RunDdpCases(CaseHooks* hooks, int ddp_max_iterations = 0, int calls = 0);
+int RunDdpCases(const probe::Probe& probe, CaseHooks* hooks, int ddp_max_iterations = 0, int calls = 0);
 // Returns the number of calls whose status was not kOk.
-int RunFlywheelCases(CaseHooks* hooks, int calls = 0);
+int RunFlywheelCases(const probe::Probe& probe, CaseHooks* hooks, int calls = 0);
 
 }  // namespace fw::timing

@@ -6,7 +6,7 @@
 
 #include "drivers/robot_io.h"
 #include "firmware/app/robot_config.h"
-#include "firmware/app/robot_controller.h"
+#include "firmware/app/replay_loop.h"
 #include "firmware/app/robot_runtime.h"
 #include "firmware/controller/controller.h"
 #include "firmware/controller/joint_stage.h"
@@ -29,9 +29,8 @@
 
 // The robot's controller object (what fw-robot puts in the "controller" part of .fw_state) and
 // what it is made of.
-FW_SIZE(controller, robot_controller, fw::app::RobotController)
-FW_SIZE(controller, controller_config_copy, fw::controller::ControllerConfig)
 FW_SIZE(controller, top_level_controller, fw::controller::Controller)
+FW_SIZE(controller, controller_config_copy, fw::controller::ControllerConfig)
 FW_SIZE(controller, state_estimator, fw::estimation::StateEstimator)
 FW_SIZE(controller, model_terms_dynamics, fw::RobotDynamics)
 FW_SIZE(controller, whole_body_id, fw::wbc::InverseDynamicsQp)
@@ -56,3 +55,6 @@ FW_SIZE(buffers, socketcan_buses, std::array<fw::hal::socketcan::SocketCanBus, f
 FW_SIZE(buffers, sensor_frame, fw::hal::SensorFrame)
 FW_SIZE(buffers, command_frame, fw::hal::CommandFrame)
 FW_SIZE(config, robot_config, fw::app::RobotConfig)
+FW_SIZE(config, controller_config, fw::controller::ControllerConfig)
+// fw-robot --bench, fw-replay, fw-timing: the replay loop (not in fw-robot's .fw_state).
+FW_SIZE(replay, replay_loop, fw::app::ReplayLoop)

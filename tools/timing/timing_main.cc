@@ -20,46 +20,53 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/robot_controller.h"
+#include "firmware/app/replay_loop.h"
 #include "firmware/app/tick_record.h"
-#include "tools/replay/replay_loop.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "tools/timing/planner_cases.h"
 #include "tools/timing/callgrind_sink.h"
 #include "tools/timing/timing_report.h"
 
 namespace {
 
-fw::app::RobotController g_controller;
+fw::controller::Controller g_controller;
+fw::controller::ControllerConfig g_config;
+fw::app::ReplayLoop g_loop;
 
-// Counts the ticks from `from` on: before that no sink is installed and callgrind does not
+// Counts the ticks from `from` on: before that the probe has no sink and callgrind does not
 // instrument (so the warm-up ticks run fast and are not counted).
-class CostHooks final : public fw::replay::TickHooks, public fw::timing::CaseHooks {
+class CostHooks final : public fw::app::ReplayHooks, public fw::timing::CaseHooks {
  public:
-  CostHooks(fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs, std::uint64_t from)
-      : sink_(sink), costs_(costs), from_(from) {
-    fw::probe::SetSink(nullptr);
+  CostHooks(fw::probe::Probe* probe, fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs,
+            std::uint64_t from)
+      : probe_(probe), sink_(sink), costs_(costs), from_(from) {
+    probe_->set_sink(nullptr);
     fw::timing::CallgrindSink::StopInstrumentation();
   }
-  ~CostHooks() { fw::probe::SetSink(nullptr); }
-  void BeforeTick(std::uint64_t tick) override {
+  ~CostHooks() { probe_->set_sink(nullptr); }
+  void Before(std::uint64_t tick) override {
     if (tick < from_) return;
     if (!counting_) {
       fw::timing::CallgrindSink::StartInstrumentation();
-      fw::probe::SetSink(sink_);
+      probe_->set_sink(sink_);
       counting_ = true;
     }
     sink_->BeginTick();
   }
-  void AfterTick(std::uint64_t tick, fw::Status status) override {
+  void After(std::uint64_t tick, fw::Status status) override {
     if (tick < from_) return;
     costs_->tick_index.push_back(tick);
     costs_->ticks.push_back(sink_->tick());
     if (status != fw::Status::kOk) ++costs_->non_ok;
   }
-  void Before(std::uint64_t index) override { BeforeTick(index); }
-  void After(std::uint64_t index, fw::Status status) override { AfterTick(index, status); }
+  void BeforeTick(const fw::app::TickRecord& in) override { Before(in.tick); }
+  void AfterTick(const fw::app::TickRecord& in, fw::Status status, const fw::hal::CommandFrame&) override {
+    After(in.tick, status);
+  }
 
  private:
+  fw::probe::Probe* probe_;
   fw::timing::CallgrindSink* sink_;
   fw::timing::RecordingCosts* costs_;
   std::uint64_t from_;
@@ -136,11 +143,7 @@ int main(int argc, char** argv) {
 
   fw::timing::CallgrindSink sink(cg_out);
   fw::timing::CallgrindSink::StartInstrumentation();
-  fw::probe::SetSink(&sink);
   if (!sink.Calibrate()) return Fail(sink.error());
-
-  fw::probe::SetSink(nullptr);
-  if (max_qp_iterations >= 0) g_controller.set_max_qp_iterations(max_qp_iterations);
 
   std::vector<fw::timing::RecordingCosts> costs(recordings.size());
   for (std::size_t r = 0; r < recordings.size(); ++r) {
@@ -152,15 +155,22 @@ int main(int argc, char** argv) {
     if (header.Open(recordings[r].second.c_str()) == fw::Status::kOk) {
       c.source = std::string(header.header().source.data()) + ", " + header.header().controller.data();
     }
-    const fw::Status cs = fw::app::ConfigureFromRecording(recordings[r].second.c_str(), &g_controller);
+    fw::controller::ControllerVariant variant;
+    fw::Status cs = fw::app::ReadRecordingVariant(recordings[r].second.c_str(), &variant);
+    if (cs == fw::Status::kOk) cs = fw::controller::MakeControllerConfig(variant, &g_config);
+    if (max_qp_iterations >= 0) g_config.id.max_qp_iterations = max_qp_iterations;
+    if (cs == fw::Status::kOk) cs = g_controller.Configure(g_config);
     if (cs != fw::Status::kOk) return Fail(recordings[r].second + ": cannot configure the controller: " + fw::StatusName(cs));
-    fw::replay::ReplayOptions options;
+    fw::app::ReplayOptions options;
     options.max_ticks = max_ticks > 0 ? from[r] + max_ticks : 0;
     // The recorded commands came from the default caps; forced caps change them.
     options.check_recorded = max_qp_iterations < 0;
-    CostHooks hooks(&sink, &c, from[r]);
-    fw::replay::ReplayStats stats;
-    if (!fw::replay::Replay(&g_controller, recordings[r].second, "", options, &hooks, &stats, &error)) return Fail(error);
+    CostHooks hooks(&g_controller.probe(), &sink, &c, from[r]);
+    const fw::Status rs = g_loop.Run(recordings[r].second.c_str(), nullptr, &g_controller, options, &hooks);
+    if (rs != fw::Status::kOk) {
+      return Fail(recordings[r].second + ": " + fw::app::ReplayFailureName(g_loop.failure()) + " (" + fw::StatusName(rs) + ")");
+    }
+    const fw::app::ReplayStats& stats = g_loop.stats();
     if (sink.failed()) return Fail(sink.error());
     if (stats.recorded_mismatches > 0) {
       return Fail(recordings[r].second + ": the replay differs from the recorded commands at tick " +
@@ -174,19 +184,18 @@ int main(int argc, char** argv) {
       c.name = p == 0 ? "ddp" : "flywheel";
       c.source = p == 0 ? "per call: DDP 3D three-footstep replan (tools/timing/planner_cases.h)"
                         : "per call: flywheel QP solve, 120 variables (tools/timing/planner_cases.h)";
-      CostHooks hooks(&sink, &c, 0);
-      const int bad = p == 0 ? fw::timing::RunDdpCases(&hooks, max_ddp_iterations, planner_calls)
-                            : fw::timing::RunFlywheelCases(&hooks, planner_calls);
+      fw::probe::Probe probe;
+      CostHooks hooks(&probe, &sink, &c, 0);
+      const int bad = p == 0 ? fw::timing::RunDdpCases(probe, &hooks, max_ddp_iterations, planner_calls)
+                            : fw::timing::RunFlywheelCases(probe, &hooks, planner_calls);
       if (sink.failed()) return Fail(sink.error());
       if (bad > 0) return Fail(c.name + ": " + std::to_string(bad) + " call(s) without a valid result");
       c.coverage.ticks = c.ticks.size();
     }
   }
-  fw::probe::SetSink(nullptr);
-
   char title[256];
   std::snprintf(title, sizeof(title),
-                "fw-timing: the robot controller (firmware/app/robot_controller.h), instructions counted by "
+                "fw-timing: the robot controller (firmware/controller/controller.h), instructions counted by "
                 "callgrind at the tick probe marks (marking overhead %llu instructions per segment removed)",
                 static_cast<unsigned long long>(sink.overhead_per_segment()));
   fw::timing::WriteReport(stdout, title, costs);

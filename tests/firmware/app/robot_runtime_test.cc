@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/hold_posture_controller.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "gen/robot_model.h"
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
@@ -92,14 +93,18 @@ struct Bench {
     ok = emulator.Init(config, devices, 1.0 / config.loop.rate_hz, 175.0, plan, injector.get(), &why);
     EXPECT_TRUE(ok) << why;
     for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = RobotModel::kJoints[i].name;
-    EXPECT_EQ(controller.Configure(), Status::kOk);
+    // The robot's default controller: the hold posture (what fw-robot runs by default).
+    ctl = std::make_unique<controller::Controller>();
+    controller::ControllerConfig cc;
+    EXPECT_EQ(controller::MakeControllerConfig(controller::ControllerVariant{}, &cc), Status::kOk);
+    EXPECT_EQ(ctl->Configure(cc), Status::kOk);
     waiter = std::make_unique<EmulatorWaiter>(&emulator, &clock);
     periodic_clock = std::make_unique<EmulatingClock>(&emulator, &clock);
     RuntimeOptions options;
     options.free_run = free_run;
     hal::Clock* c = free_run ? static_cast<hal::Clock*>(&clock) : periodic_clock.get();
     EXPECT_EQ(runtime.Init(config, joints, std::span<hal::CanBus* const>(fw_buses.data(), config.num_buses), c,
-                           waiter.get(), &controller, options),
+                           waiter.get(), ctl.get(), options),
               Status::kOk);
   }
   void Run(std::uint64_t cycles) {
@@ -121,7 +126,7 @@ struct Bench {
   std::array<hal::CanBus*, hal::kMaxBuses> fw_buses{};
   vcan_bench::Emulator emulator;
   std::array<const char*, RobotModel::kNumJoints> joints{};
-  HoldPostureController controller;
+  std::unique_ptr<controller::Controller> ctl;  // about 1 MB: on the heap in tests
   std::unique_ptr<EmulatorWaiter> waiter;
   std::unique_ptr<EmulatingClock> periodic_clock;
   RobotRuntime runtime;
@@ -173,8 +178,8 @@ TEST(RobotRuntime, HoldsTheStandingPostureAfterTheRamp) {
   auto bench = std::make_unique<Bench>();
   ASSERT_TRUE(bench->ok);
   bench->Run(1300);  // 1 s ramp (behaviour::MakeStandingHoldConfig) plus 0.3 s at nominal time
-  const auto& hold = bench->controller.config();
-  ASSERT_EQ(bench->controller.behaviour().phase(), behaviour::HoldPosture::Phase::kHolding);
+  const auto& hold = bench->ctl->config().hold;
+  ASSERT_EQ(bench->ctl->hold().phase(), behaviour::HoldPosture::Phase::kHolding);
   for (std::size_t i = 0; i < bench->joints.size(); ++i) {
     const auto& a = bench->Actuator(bench->joints[i]);
     // Steady state of kp (q_d - q) = load: error = load / kp (5 % of peak torque over

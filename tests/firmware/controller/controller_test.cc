@@ -92,7 +92,7 @@ TEST(Controller, UnconfiguredDisablesTheMotors) {
   static Controller c;
   hal::CommandFrame out;
   out.motors_enabled = true;
-  EXPECT_EQ(c.Step(StandingFrame(0), 0, out), Status::kNotReady);
+  EXPECT_EQ(c.Step(StandingFrame(0), 0, &out), Status::kNotReady);
   EXPECT_FALSE(out.motors_enabled);
   EXPECT_EQ(c.mode(), ControllerMode::kUnconfigured);
 }
@@ -123,7 +123,7 @@ ModeTimes RunStanding(Controller* c, int n, double* max_step_Nm = nullptr, int f
   std::array<double, hal::kMaxJoints> prev{};
   for (int k = from; k < from + n; ++k) {
     const hal::SensorFrame s = StandingFrame(k * kTick_ns);
-    (void)c->Step(s, k * kTick_ns, out);
+    (void)c->Step(s, k * kTick_ns, &out);
     if (c->mode() == ControllerMode::kHandover && m.handover < 0) m.handover = k;
     if (c->mode() == ControllerMode::kBalance && m.balance < 0) m.balance = k;
     if (c->mode() == ControllerMode::kFallback && m.fallback < 0) m.fallback = k;
@@ -194,7 +194,7 @@ TEST(Controller, FallsBackToHoldPostureAfterRepeatedQpFailures) {
   EXPECT_EQ(c.stats().last_qp_status, Status::kIterationLimit);
   // Hold posture commands from then on: its gains, no whole-body torque.
   hal::CommandFrame out;
-  (void)c.Step(StandingFrame(1700 * kTick_ns), 1700 * kTick_ns, out);
+  (void)c.Step(StandingFrame(1700 * kTick_ns), 1700 * kTick_ns, &out);
   behaviour::HoldPostureConfig hold;
   ASSERT_EQ(behaviour::MakeStandingHoldConfig(&hold), Status::kOk);
   for (int j = 0; j < RobotModel::kNumJoints; ++j) {
@@ -215,7 +215,7 @@ TEST(Controller, FallsBackWhenTheEstimateStaysInvalid) {
   for (int k = 2000; k < 2100; ++k) {
     hal::SensorFrame s = StandingFrame(k * kTick_ns);
     s.imu.quat_wxyz[0] = std::numeric_limits<double>::quiet_NaN();
-    (void)c.Step(s, k * kTick_ns, out);
+    (void)c.Step(s, k * kTick_ns, &out);
     for (int j = 0; j < RobotModel::kNumJoints; ++j) {
       const hal::JointCommand& jc = out.joints[static_cast<std::size_t>(j)];
       ASSERT_TRUE(std::isfinite(jc.q_rad) && std::isfinite(jc.qd_radps) && std::isfinite(jc.tau_ff_Nm)) << k;
@@ -235,8 +235,8 @@ TEST(Controller, SameInputsGiveBitIdenticalCommands) {
   for (int k = 0; k < 2200; ++k) {
     hal::SensorFrame s = StandingFrame(k * kTick_ns);
     s.joints[5].q_rad += 1e-3 * std::sin(0.01 * k);  // something that moves
-    (void)a.Step(s, k * kTick_ns, oa);
-    (void)b.Step(s, k * kTick_ns, ob);
+    (void)a.Step(s, k * kTick_ns, &oa);
+    (void)b.Step(s, k * kTick_ns, &ob);
     for (int j = 0; j < RobotModel::kNumJoints; ++j) {
       ASSERT_EQ(oa.joints[j].tau_ff_Nm, ob.joints[j].tau_ff_Nm) << "tick " << k;
       ASSERT_EQ(oa.joints[j].qd_radps, ob.joints[j].qd_radps) << "tick " << k;
@@ -254,7 +254,7 @@ TEST(Controller, NoAllocationsOverTenThousandTicks) {
   test_support::AllocationCounter counter;
   for (int k = 0; k < 10000; ++k) {
     frames[0] = StandingFrame(k * kTick_ns);
-    (void)c.Step(frames[0], k * kTick_ns, out);
+    (void)c.Step(frames[0], k * kTick_ns, &out);
   }
   EXPECT_EQ(counter.allocations(), 0);
   EXPECT_EQ(c.mode(), ControllerMode::kBalance);

@@ -1,5 +1,5 @@
-// balance_options_test.cc: the simulation options of the whole-body scenarios: names, help,
-// --force-comp, and that every balance scenario starts on flat ground.
+// balance_options_test.cc: the simulation options of the whole-body scenarios: names, help and
+// --force-comp.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -24,7 +24,7 @@ TEST(BalanceOptions, ScenariosAndCompensationSwitch) {
     EXPECT_TRUE(IsBalanceScenario(o.scenario));
     EXPECT_TRUE(o.force_compensation);
   }
-  for (const char* name : {"flat", "slope", "stairs", "blocks", "space"}) EXPECT_FALSE(IsBalanceScenario(name));
+  for (const char* name : {"hold", "flat", "slope", "stairs", "blocks", "space"}) EXPECT_FALSE(IsBalanceScenario(name));
   ASSERT_EQ(Parse({"--scenario", "stand", "--force-comp", "off"}, &o, &e), 0) << e;
   EXPECT_FALSE(o.force_compensation);
   ASSERT_EQ(Parse({"--force-comp=on"}, &o, &e), 0) << e;

@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/robot_controller.h"
+#include "firmware/app/replay_loop.h"
 #include "firmware/app/tick_record.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "gen/robot_model.h"
 #include "gtest/gtest.h"
-#include "tools/replay/replay_loop.h"
+#include "tools/replay/pacing_hooks.h"
 #include "tools/replay/stream_compare.h"
 
 namespace {
@@ -21,6 +23,23 @@ namespace {
 using fw::Status;
 
 constexpr int kTicks = 1500;  // waiting, 1 s ramp, holding
+
+using fw::controller::Controller;
+
+// The robot's default controller (the hold posture), as fw-robot configures it.
+Status ConfigureDefault(Controller* c) {
+  fw::controller::ControllerConfig config;
+  const Status s = fw::controller::MakeControllerConfig(fw::controller::ControllerVariant{}, &config);
+  return s == Status::kOk ? c->Configure(config) : s;
+}
+
+fw::app::ReplayLoop g_loop;
+
+// Replays `rec` through `c` into `out` ("": no output); the loop's status.
+Status Replay(Controller* c, const std::string& rec, const std::string& out, const fw::app::ReplayOptions& o,
+              fw::app::ReplayHooks* hooks = nullptr) {
+  return g_loop.Run(rec.c_str(), out.empty() ? nullptr : out.c_str(), c, o, hooks);
+}
 
 std::string TempPath(const std::string& name) { return ::testing::TempDir() + "replay_" + name; }
 
@@ -32,8 +51,8 @@ std::vector<unsigned char> ReadAll(const std::string& path) {
 // Writes a recording: joints report from tick 3 on (q drifting sinusoidally, 1 ms ticks), the
 // commands are those of a controller stepped directly on the same frames.
 void MakeRecording(const std::string& path, int tamper_tick = -1) {
-  static fw::app::RobotController direct;
-  ASSERT_EQ(direct.Configure(), Status::kOk);
+  static Controller direct;
+  ASSERT_EQ(ConfigureDefault(&direct), Status::kOk);
   fw::app::TickFileHeader h;
   h.contents = fw::app::kTickHasSensors | fw::app::kTickHasCommands;
   h.num_joints = fw::RobotModel::kNumJoints;
@@ -53,7 +72,7 @@ void MakeRecording(const std::string& path, int tamper_tick = -1) {
       j.freshness = {k >= 3, k < 3, static_cast<std::uint16_t>(k < 3 ? k : 0)};
     }
     r->commands = fw::hal::CommandFrame{};
-    r->status = direct.Step(r->sensors, static_cast<double>(r->t_ns) * 1e-9, &r->commands);
+    r->status = direct.Step(r->sensors, r->t_ns, &r->commands);
     if (k == tamper_tick) r->commands.joints[4].q_rad = std::nextafter(r->commands.joints[4].q_rad, 10.0);
     ASSERT_EQ(w.Write(*r), Status::kOk);
   }
@@ -63,16 +82,17 @@ void MakeRecording(const std::string& path, int tamper_tick = -1) {
 TEST(Replay, ReproducesTheRecordedCommandsAndRepeatsByteForByte) {
   const std::string rec = TempPath("rec"), a = TempPath("a"), b = TempPath("b");
   MakeRecording(rec);
-  static fw::app::RobotController controller;
-  ASSERT_EQ(controller.Configure(), Status::kOk);
-  fw::replay::ReplayStats s1, s2;
+  static Controller controller;
+  ASSERT_EQ(ConfigureDefault(&controller), Status::kOk);
   std::string error;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, a, {}, nullptr, &s1, &error)) << error;
+  ASSERT_EQ(Replay(&controller, rec, a, {}), Status::kOk);
+  const fw::app::ReplayStats s1 = g_loop.stats();
   EXPECT_EQ(s1.ticks, static_cast<std::uint64_t>(kTicks));
   EXPECT_EQ(s1.recorded_compared, static_cast<std::uint64_t>(kTicks));
   EXPECT_EQ(s1.recorded_mismatches, 0u);
   // The same controller object again (Replay resets it): the same bytes.
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, b, {}, nullptr, &s2, &error)) << error;
+  ASSERT_EQ(Replay(&controller, rec, b, {}), Status::kOk);
+  const fw::app::ReplayStats s2 = g_loop.stats();
   EXPECT_EQ(s1.digest, s2.digest);
   const std::vector<unsigned char> ba = ReadAll(a), bb = ReadAll(b);
   EXPECT_EQ(ba.size(), fw::app::kTickHeaderBytes + kTicks * (16 + 4 + 1 + 2 + fw::RobotModel::kNumJoints * 40u));
@@ -86,44 +106,37 @@ TEST(Replay, ReproducesTheRecordedCommandsAndRepeatsByteForByte) {
 TEST(Replay, OutputDoesNotDependOnPacing) {
   const std::string rec = TempPath("rec_pace"), fast = TempPath("fast"), slow = TempPath("slow");
   MakeRecording(rec);
-  static fw::app::RobotController controller;
-  ASSERT_EQ(controller.Configure(), Status::kOk);
-  fw::replay::ReplayOptions o;
+  static Controller controller;
+  ASSERT_EQ(ConfigureDefault(&controller), Status::kOk);
+  fw::app::ReplayOptions o;
   o.max_ticks = 400;
-  fw::replay::ReplayStats s;
-  std::string error;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, fast, o, nullptr, &s, &error)) << error;
-  o.pace_us = 100;   // 0.1 .. 0.6 ms between ticks, pseudo-random
-  o.jitter_us = 500;
-  o.jitter_seed = 7;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, slow, o, nullptr, &s, &error)) << error;
-  EXPECT_EQ(s.ticks, 400u);
+  ASSERT_EQ(Replay(&controller, rec, fast, o), Status::kOk);
+  fw::replay::PacingHooks pacing(100, 500, 7);  // 0.1 .. 0.6 ms between ticks, pseudo-random
+  ASSERT_EQ(Replay(&controller, rec, slow, o, &pacing), Status::kOk);
+  EXPECT_EQ(g_loop.stats().ticks, 400u);
   EXPECT_TRUE(ReadAll(fast) == ReadAll(slow));
 }
 
 TEST(Replay, CatchesATamperedRecordedCommandAtItsTick) {
   const std::string rec = TempPath("rec_tamper");
   MakeRecording(rec, 1234);
-  static fw::app::RobotController controller;
-  ASSERT_EQ(controller.Configure(), Status::kOk);
-  fw::replay::ReplayStats s;
-  std::string error;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, "", {}, nullptr, &s, &error)) << error;
-  EXPECT_EQ(s.recorded_mismatches, 1u);
-  EXPECT_EQ(s.first_mismatch_tick, 1234u);
+  static Controller controller;
+  ASSERT_EQ(ConfigureDefault(&controller), Status::kOk);
+  ASSERT_EQ(Replay(&controller, rec, "", {}), Status::kOk);
+  EXPECT_EQ(g_loop.stats().recorded_mismatches, 1u);
+  EXPECT_EQ(g_loop.stats().first_mismatch_tick, 1234u);
 }
 
 TEST(Replay, RefusesFilesWithoutSensorFrames) {
   const std::string rec = TempPath("rec_src"), cmds = TempPath("cmds_only");
   MakeRecording(rec);
-  static fw::app::RobotController controller;
-  ASSERT_EQ(controller.Configure(), Status::kOk);
-  fw::replay::ReplayStats s;
-  std::string error;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, cmds, {}, nullptr, &s, &error)) << error;
-  EXPECT_FALSE(fw::replay::Replay(&controller, cmds, "", {}, nullptr, &s, &error));
-  EXPECT_NE(error.find("no sensor frames"), std::string::npos) << error;
-  EXPECT_FALSE(fw::replay::Replay(&controller, TempPath("missing"), "", {}, nullptr, &s, &error));
+  static Controller controller;
+  ASSERT_EQ(ConfigureDefault(&controller), Status::kOk);
+  ASSERT_EQ(Replay(&controller, rec, cmds, {}), Status::kOk);
+  EXPECT_EQ(Replay(&controller, cmds, "", {}), Status::kInvalidInput);
+  EXPECT_EQ(g_loop.failure(), fw::app::ReplayFailure::kNoSensors);
+  EXPECT_NE(Replay(&controller, TempPath("missing"), "", {}), Status::kOk);
+  EXPECT_EQ(g_loop.failure(), fw::app::ReplayFailure::kOpenInput);
 }
 
 TEST(StreamCompare, UlpDistance) {
@@ -140,11 +153,10 @@ TEST(StreamCompare, UlpDistance) {
 TEST(StreamCompare, FindsTheDifferingFieldAndTick) {
   const std::string rec = TempPath("rec_cmp"), a = TempPath("cmp_a"), b = TempPath("cmp_b");
   MakeRecording(rec);
-  static fw::app::RobotController controller;
-  ASSERT_EQ(controller.Configure(), Status::kOk);
-  fw::replay::ReplayStats s;
+  static Controller controller;
+  ASSERT_EQ(ConfigureDefault(&controller), Status::kOk);
   std::string error;
-  ASSERT_TRUE(fw::replay::Replay(&controller, rec, a, {}, nullptr, &s, &error)) << error;
+  ASSERT_EQ(Replay(&controller, rec, a, {}), Status::kOk);
   // b: a copy of a with joint 3's q at tick 1400 moved by 2 ULP.
   fw::app::TickReader in;
   ASSERT_EQ(in.Open(a.c_str()), Status::kOk);

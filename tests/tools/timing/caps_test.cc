@@ -1,7 +1,7 @@
 // caps_test.cc: every iterative method of the tick (and of the planner and middle level timed
 // beside it) has a cap; each cap is forced here and the call still completes with a valid
 // status and a usable, finite output:
-//   whole-body ID QP   IdParams::max_qp_iterations (through RobotController) = 1
+//   whole-body ID QP   IdParams::max_qp_iterations (through ControllerConfig) = 1
 //   estimator Riccati  the start-up gain design (DesignSteadyStateKalman) with 1 doubling
 //   DDP planner        DdpConfig::max_iterations = 1 (and the hard cap kMaxDdpIterations)
 //   flywheel QP        the qp::Solver cap on the flywheel's own problem (FlywheelQp fixes its
@@ -9,7 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "firmware/app/robot_controller.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/behaviour/standing_posture.h"
 #include "firmware/estimation/steady_state_kalman.h"
@@ -89,36 +90,39 @@ struct RunResult {
 };
 
 // 1500 ticks of start-up (hand-over at about 1.5 s), then 500 pushed ticks.
-RunResult RunController(fw::app::RobotController* rc, int cap) {
-  if (cap > 0) rc->set_max_qp_iterations(cap);
-  EXPECT_EQ(rc->Configure(fw::app::ControllerVariant{fw::behaviour::BalanceTask::kStand, true, true, 0.0}),
+RunResult RunController(fw::controller::Controller* rc, int cap) {
+  fw::controller::ControllerConfig config;
+  EXPECT_EQ(fw::controller::MakeControllerConfig(
+                fw::controller::ControllerVariant{fw::behaviour::BalanceTask::kStand, true, true, 0.0}, &config),
             Status::kOk);
+  if (cap > 0) config.id.max_qp_iterations = cap;
+  EXPECT_EQ(rc->Configure(config), Status::kOk);
   RunResult r;
   for (int k = 0; k < 2000; ++k) {
     fw::hal::CommandFrame out;
-    const Status s = rc->Step(Frame(k, 1700), static_cast<double>(k) * 1e-3, &out);
+    const Status s = rc->Step(Frame(k, 1700), static_cast<std::int64_t>(k) * 1000000, &out);
     if (s != Status::kOk && s != Status::kIterationLimit) ++r.bad_status;
     if (!Finite(out)) ++r.non_finite;
     if (!out.motors_enabled) ++r.motors_off;
-    if (rc->controller().stats().wbc_ticks > 0) {
-      r.max_qp_iterations = std::max(r.max_qp_iterations, rc->controller().id_output().qp_iterations);
+    if (rc->stats().wbc_ticks > 0) {
+      r.max_qp_iterations = std::max(r.max_qp_iterations, rc->id_output().qp_iterations);
     }
   }
-  r.qp_failures = rc->controller().stats().qp_failure_ticks;
+  r.qp_failures = rc->stats().qp_failure_ticks;
   return r;
 }
 
 TEST(Caps, WholeBodyQpCapKeepsTheTickValid) {
-  static fw::app::RobotController free_rc, capped_rc;
+  static fw::controller::Controller free_rc, capped_rc;
   const RunResult freerun = RunController(&free_rc, 0);
-  ASSERT_GT(free_rc.controller().stats().wbc_ticks, 0u);
+  ASSERT_GT(free_rc.stats().wbc_ticks, 0u);
   EXPECT_EQ(freerun.bad_status, 0);
   EXPECT_EQ(freerun.qp_failures, 0u);
   // The pushed frames need more than one active-set change (else the cap below forces nothing).
   ASSERT_GE(freerun.max_qp_iterations, 2);
 
   const RunResult capped = RunController(&capped_rc, 1);
-  const auto& st = capped_rc.controller().stats();
+  const auto& st = capped_rc.stats();
   EXPECT_GT(capped.qp_failures, 0u) << "the cap of 1 change was never reached";
   EXPECT_EQ(st.last_qp_status == Status::kIterationLimit || st.fallbacks > 0, true);
   EXPECT_LE(capped.max_qp_iterations, 1);
@@ -160,9 +164,9 @@ TEST(Caps, DdpIterationCapGivesAValidPlan) {
   // replan stops at the cap with kIterationLimit and a valid plan (RunDdpCases counts the
   // calls without one).
   NoHooks hooks;
-  EXPECT_EQ(fw::timing::RunDdpCases(&hooks, 0), 0);
+  EXPECT_EQ(fw::timing::RunDdpCases(fw::probe::Probe{}, &hooks, 0), 0);
   EXPECT_EQ(hooks.last, Status::kOk);
-  EXPECT_EQ(fw::timing::RunDdpCases(&hooks, 1), 0);
+  EXPECT_EQ(fw::timing::RunDdpCases(fw::probe::Probe{}, &hooks, 1), 0);
   EXPECT_EQ(hooks.last, Status::kIterationLimit);
   // A plan from the capped planner samples to finite values.
   static fw::planner::PointMassPlanner planner;

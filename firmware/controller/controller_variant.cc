@@ -1,0 +1,106 @@
+// controller_variant.cc: the controller variant's text form and its configuration.
+#include "firmware/controller/controller_variant.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <system_error>
+
+namespace fw::controller {
+namespace {
+
+bool Is(const char* s, std::size_t n, const char* word) { return std::strlen(word) == n && std::strncmp(s, word, n) == 0; }
+
+bool ParseOnOff(const char* s, std::size_t n, bool* out) {
+  if (Is(s, n, "on")) {
+    *out = true;
+    return true;
+  }
+  if (Is(s, n, "off")) {
+    *out = false;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
+  ControllerVariant v;
+  const char* p = text == nullptr ? "" : text;
+  for (int guard = 0; guard < 64; ++guard) {  // at most 64 fields
+    while (*p == ' ') ++p;
+    if (*p == '\0') {
+      *variant = v;
+      return Status::kOk;
+    }
+    const char* key = p;
+    while (*p != '\0' && *p != ' ' && *p != '=') ++p;
+    if (*p != '=') return Status::kParseError;
+    const std::size_t key_n = static_cast<std::size_t>(p - key);
+    const char* val = ++p;
+    while (*p != '\0' && *p != ' ') ++p;
+    const std::size_t val_n = static_cast<std::size_t>(p - val);
+    if (Is(key, key_n, "task")) {
+      bool found = false;
+      for (behaviour::BalanceTask t : {behaviour::BalanceTask::kStand, behaviour::BalanceTask::kShiftLeft,
+                                       behaviour::BalanceTask::kSquat, behaviour::BalanceTask::kStandOnLeft}) {
+        if (Is(val, val_n, behaviour::BalanceTaskName(t))) {
+          v.task = t;
+          found = true;
+        }
+      }
+      if (!found) return Status::kParseError;
+    } else if (Is(key, key_n, "balance")) {
+      if (!ParseOnOff(val, val_n, &v.balance_enabled)) return Status::kParseError;
+    } else if (Is(key, key_n, "fcomp")) {
+      if (!ParseOnOff(val, val_n, &v.force_compensation)) return Status::kParseError;
+    } else if (Is(key, key_n, "gravity")) {
+      double g = 0.0;
+      const std::from_chars_result r = std::from_chars(val, val + val_n, g);
+      if (val_n == 0 || r.ec != std::errc() || r.ptr != val + val_n || !std::isfinite(g) || g < 0.0) {
+        return Status::kParseError;
+      }
+      v.gravity_mps2 = g;
+    } else {
+      return Status::kParseError;
+    }
+  }
+  return Status::kParseError;
+}
+
+bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t n) {
+  if (n == 0) return false;
+  // The shortest decimal that reads back as the same double.
+  char g[32] = {};
+  const std::to_chars_result r = std::to_chars(g, g + sizeof(g) - 1, v.gravity_mps2);
+  if (r.ec != std::errc()) return false;
+  const char* parts[] = {"task=", behaviour::BalanceTaskName(v.task), " balance=", v.balance_enabled ? "on" : "off",
+                         " fcomp=", v.force_compensation ? "on" : "off", " gravity=", g};
+  std::size_t len = 0;
+  bool fits = true;
+  for (const char* part : parts) {
+    for (const char* c = part; *c != '\0'; ++c) {
+      if (len + 1 < n) {
+        out[len++] = *c;
+      } else {
+        fits = false;
+      }
+    }
+  }
+  out[len] = '\0';
+  return fits;
+}
+
+Status MakeControllerConfig(const ControllerVariant& variant, ControllerConfig* config) {
+  ControllerConfig c;
+  const Status s = MakeDefaultControllerConfig(variant.task, &c);
+  if (s != Status::kOk) return s;
+  c.balance_enabled = variant.balance_enabled;
+  c.force_compensation = c.offset_com_target = variant.force_compensation;
+  if (variant.gravity_mps2 > 0.0) c.estimator.gravity_mps2 = c.fall.gravity_mps2 = variant.gravity_mps2;
+  *config = c;
+  return Status::kOk;
+}
+
+}  // namespace fw::controller
