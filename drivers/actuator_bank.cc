@@ -7,21 +7,21 @@
 
 namespace fw::drivers {
 
-hal::HalStatus ActuatorBank::Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
+Status ActuatorBank::Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
                                   std::span<const char* const> joint_names) {
   ready_ = false;
-  if (ValidateWiring(wiring) != hal::HalStatus::kOk || buses.size() != wiring.buses.size()) {
-    return hal::HalStatus::kInvalidArgument;
+  if (ValidateWiring(wiring) != Status::kOk || buses.size() != wiring.buses.size()) {
+    return Status::kInvalidInput;
   }
-  if (joint_names.size() > kMaxActuators) return hal::HalStatus::kCapacityExceeded;
+  if (joint_names.size() > kMaxActuators) return Status::kCapacityExceeded;
   for (std::size_t b = 0; b < hal::kMaxBuses; ++b) {
     index_[b].fill(-1);
     buses_[b] = b < buses.size() ? buses[b] : nullptr;
-    if (b < buses.size() && buses[b] == nullptr) return hal::HalStatus::kInvalidArgument;
+    if (b < buses.size() && buses[b] == nullptr) return Status::kInvalidInput;
   }
   for (std::size_t i = 0; i < joint_names.size(); ++i) {
     const int d = FindDevice(wiring, joint_names[i], DeviceKind::kActuator);
-    if (d < 0) return hal::HalStatus::kNotFound;
+    if (d < 0) return Status::kNotFound;
     const DeviceWiring& dw = wiring.devices[static_cast<std::size_t>(d)];
     actuators_[i] = Actuator{};
     actuators_[i].wiring = &dw;
@@ -33,7 +33,7 @@ hal::HalStatus ActuatorBank::Init(const Wiring& wiring, std::span<hal::CanBus* c
   bus_configs_ = wiring.buses;
   counters_ = BankCounters{};
   ready_ = true;
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 bool ActuatorBank::HandleReply(hal::BusId bus, const hal::CanFrame& f) {
@@ -42,7 +42,7 @@ bool ActuatorBank::HandleReply(hal::BusId bus, const hal::CanFrame& f) {
   if (i < 0) return false;
   Actuator& a = actuators_[static_cast<std::size_t>(i)];
   MitReply reply;
-  if (DecodeMitReply(f.data.data(), f.len, a.wiring->ranges, &reply) != hal::HalStatus::kOk) {
+  if (DecodeMitReply(f.data.data(), f.len, a.wiring->ranges, &reply) != Status::kOk) {
     ++counters_.parse_errors;
     return true;
   }
@@ -55,15 +55,15 @@ bool ActuatorBank::HandleReply(hal::BusId bus, const hal::CanFrame& f) {
   return true;
 }
 
-hal::HalStatus ActuatorBank::ReceiveReplies(FrameSink* sink) {
-  if (!ready_) return hal::HalStatus::kNotReady;
-  hal::HalStatus result = hal::HalStatus::kOk;
+Status ActuatorBank::ReceiveReplies(FrameSink* sink) {
+  if (!ready_) return Status::kNotReady;
+  Status result = Status::kOk;
   for (std::size_t b = 0; b < num_buses_; ++b) {
     const hal::BusId bus = static_cast<hal::BusId>(b);
     bool drained = false;
     for (std::size_t batch = 0; batch < kMaxRxBatchesPerBus && !drained; ++batch) {
       const hal::IoResult r = buses_[b]->Receive(rx_);
-      if (r.status != hal::HalStatus::kOk) {
+      if (r.status != Status::kOk) {
         ++counters_.bus_errors;
         result = r.status;
       }
@@ -73,7 +73,7 @@ hal::HalStatus ActuatorBank::ReceiveReplies(FrameSink* sink) {
       }
       drained = r.count < rx_.size();
     }
-    if (!drained) result = hal::HalStatus::kCapacityExceeded;
+    if (!drained) result = Status::kCapacityExceeded;
   }
   for (std::size_t i = 0; i < num_; ++i) {
     Actuator& a = actuators_[i];
@@ -91,11 +91,11 @@ hal::HalStatus ActuatorBank::ReceiveReplies(FrameSink* sink) {
   return result;
 }
 
-hal::HalStatus ActuatorBank::SendCommands(const hal::CommandFrame& commands) {
-  if (!ready_) return hal::HalStatus::kNotReady;
-  hal::HalStatus result = hal::HalStatus::kOk;
+Status ActuatorBank::SendCommands(const hal::CommandFrame& commands) {
+  if (!ready_) return Status::kNotReady;
+  Status result = Status::kOk;
   const bool count_ok = commands.num_joints == num_;
-  if (!count_ok) result = hal::HalStatus::kInvalidArgument;
+  if (!count_ok) result = Status::kInvalidInput;
   const bool enabled = commands.motors_enabled && count_ok;
   for (std::size_t b = 0; b < num_buses_; ++b) {
     std::size_t n = 0;
@@ -114,8 +114,8 @@ hal::HalStatus ActuatorBank::SendCommands(const hal::CommandFrame& commands) {
         if (a.state == MotorState::kOff) a.state = MotorState::kEntering;
         if (a.state == MotorState::kEntering) {
           payload = EncodeMitSpecial(MitFrameKind::kEnterMotorMode, a.wiring->ranges);
-        } else if (EncodeMitCommand(commands.joints[i], a.wiring->ranges, &payload) != hal::HalStatus::kOk) {
-          result = hal::HalStatus::kInvalidArgument;
+        } else if (EncodeMitCommand(commands.joints[i], a.wiring->ranges, &payload) != Status::kOk) {
+          result = Status::kInvalidInput;
         }
       }
       tx_[n] = FrameForBus(bus_configs_[b], a.wiring->can_id, kMitCommandLen);
@@ -124,7 +124,7 @@ hal::HalStatus ActuatorBank::SendCommands(const hal::CommandFrame& commands) {
     }
     if (n == 0) continue;
     const hal::IoResult r = buses_[b]->Send(std::span<const hal::CanFrame>(tx_.data(), n));
-    if (r.status != hal::HalStatus::kOk) {
+    if (r.status != Status::kOk) {
       ++counters_.bus_errors;
       result = r.status;
     }

@@ -50,20 +50,20 @@ class ActuatorBank {
   static constexpr std::size_t kMaxRxBatchesPerBus = 8;  // at most 256 frames per bus per cycle
 
   // joint_names[i] is joint i of the robot description; each needs an actuator in `wiring`, and
-  // buses[b] is the HAL bus of wiring bus b. kInvalidArgument for an invalid wiring, a bus count
+  // buses[b] is the HAL bus of wiring bus b. kInvalidInput for an invalid wiring, a bus count
   // mismatch or a null bus; kNotFound when a joint has no actuator (the bank is then unusable);
   // kCapacityExceeded for more than kMaxActuators joints.
-  hal::HalStatus Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
+  Status Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
                       std::span<const char* const> joint_names);
 
   // kOk; otherwise the last non-ok bus status (kOverflow, kBusOff, ...) or kCapacityExceeded
   // when a bus still had frames after kMaxRxBatchesPerBus batches. Every bus is drained even
   // when one fails. kNotReady before Init.
-  hal::HalStatus ReceiveReplies(FrameSink* sink);
-  // kOk; kInvalidArgument when commands.num_joints differs from the joint count (then every
+  Status ReceiveReplies(FrameSink* sink);
+  // kOk; kInvalidInput when commands.num_joints differs from the joint count (then every
   // actuator gets exit-motor-mode) or a command is non-finite (that joint gets the limp
   // command); or the last non-ok bus status. kNotReady before Init.
-  hal::HalStatus SendCommands(const hal::CommandFrame& commands);
+  Status SendCommands(const hal::CommandFrame& commands);
 
   // Copies the joint measurements into out->joints[0..n) and sets out->num_joints.
   void Fill(hal::SensorFrame* out) const;

@@ -10,9 +10,9 @@
 
 namespace fw::drivers {
 
-hal::HalStatus ComputeBusLoad(const Wiring& w, double rate_Hz, std::array<BusLoad, hal::kMaxBuses>* out) {
-  if (ValidateWiring(w) != hal::HalStatus::kOk || !(rate_Hz > 0.0) || !std::isfinite(rate_Hz)) {
-    return hal::HalStatus::kInvalidArgument;
+Status ComputeBusLoad(const Wiring& w, double rate_Hz, std::array<BusLoad, hal::kMaxBuses>* out) {
+  if (ValidateWiring(w) != Status::kOk || !(rate_Hz > 0.0) || !std::isfinite(rate_Hz)) {
+    return Status::kInvalidInput;
   }
   *out = {};
   for (const DeviceWiring& d : w.devices) {
@@ -33,7 +33,7 @@ hal::HalStatus ComputeBusLoad(const Wiring& w, double rate_Hz, std::array<BusLoa
   for (std::size_t b = 0; b < w.buses.size(); ++b) {
     (*out)[b].load = static_cast<double>((*out)[b].busy_ns_per_cycle) * 1e-9 * rate_Hz;
   }
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 }  // namespace fw::drivers

@@ -6,7 +6,7 @@
 
 #include "drivers/wiring.h"
 #include "hal/can_frame.h"
-#include "hal/hal_status.h"
+#include "hal/status.h"
 #include "hal/time.h"
 
 namespace fw::drivers {
@@ -22,8 +22,8 @@ struct BusLoad {
   double load = 0.0;  // busy time / cycle period (1.0 = saturated)
 };
 
-// Fills out[0 .. wiring.buses.size()); kInvalidArgument for an invalid wiring or a rate <= 0.
-hal::HalStatus ComputeBusLoad(const Wiring& wiring, double cycle_rate_Hz,
+// Fills out[0 .. wiring.buses.size()); kInvalidInput for an invalid wiring or a rate <= 0.
+Status ComputeBusLoad(const Wiring& wiring, double cycle_rate_Hz,
                               std::array<BusLoad, hal::kMaxBuses>* out);
 
 }  // namespace fw::drivers

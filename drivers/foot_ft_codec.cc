@@ -7,7 +7,7 @@
 
 namespace fw::drivers {
 
-hal::HalStatus EncodeFootFtFrame(const FootFtSample& s, std::array<std::uint8_t, kFootFtFrameLen>* out) {
+Status EncodeFootFtFrame(const FootFtSample& s, std::array<std::uint8_t, kFootFtFrameLen>* out) {
   std::array<std::uint8_t, kFootFtFrameLen>& b = *out;
   bool finite = true;
   for (int i = 0; i < 3; ++i) finite = finite && std::isfinite(s.force_N[i]) && std::isfinite(s.torque_Nm[i]);
@@ -22,12 +22,12 @@ hal::HalStatus EncodeFootFtFrame(const FootFtSample& s, std::array<std::uint8_t,
   b[1] = static_cast<std::uint8_t>((finite ? kFootFtStatusValid : 0) |
                                    (force_clamped ? kFootFtStatusForceClamped : 0) |
                                    (torque_clamped ? kFootFtStatusTorqueClamped : 0));
-  return finite ? hal::HalStatus::kOk : hal::HalStatus::kInvalidArgument;
+  return finite ? Status::kOk : Status::kInvalidInput;
 }
 
-hal::HalStatus DecodeFootFtFrame(const std::uint8_t* d, std::uint8_t len, FootFtSample* out,
+Status DecodeFootFtFrame(const std::uint8_t* d, std::uint8_t len, FootFtSample* out,
                                  std::uint8_t* status_out) {
-  if (len != kFootFtFrameLen) return hal::HalStatus::kParseError;
+  if (len != kFootFtFrameLen) return Status::kParseError;
   out->sequence = d[0];
   out->sample_time_us = GetU16Be(&d[2]);
   for (int i = 0; i < 3; ++i) {
@@ -35,7 +35,7 @@ hal::HalStatus DecodeFootFtFrame(const std::uint8_t* d, std::uint8_t len, FootFt
     out->torque_Nm[i] = FromFixed16(GetI16Be(&d[10 + 2 * i]), kFootFtTorqueLsb_Nm);
   }
   if (status_out != nullptr) *status_out = d[1];
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 }  // namespace fw::drivers

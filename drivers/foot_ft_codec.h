@@ -4,7 +4,7 @@
 #include <array>
 #include <cstdint>
 
-#include "hal/hal_status.h"
+#include "hal/status.h"
 
 namespace fw::drivers {
 
@@ -28,11 +28,11 @@ inline constexpr std::uint8_t kFootFtStatusValid = 1u << 0;
 inline constexpr std::uint8_t kFootFtStatusForceClamped = 1u << 1;
 inline constexpr std::uint8_t kFootFtStatusTorqueClamped = 1u << 2;
 
-// kOk; kInvalidArgument for non-finite values (sent as 0 with the valid bit clear).
+// kOk; kInvalidInput for non-finite values (sent as 0 with the valid bit clear).
 // Out-of-range values clamp and set the flag.
-hal::HalStatus EncodeFootFtFrame(const FootFtSample& sample, std::array<std::uint8_t, kFootFtFrameLen>* out);
+Status EncodeFootFtFrame(const FootFtSample& sample, std::array<std::uint8_t, kFootFtFrameLen>* out);
 // kParseError for a wrong length. Validity and clamping are in *status_out (may be null).
-hal::HalStatus DecodeFootFtFrame(const std::uint8_t* data, std::uint8_t len, FootFtSample* out,
+Status DecodeFootFtFrame(const std::uint8_t* data, std::uint8_t len, FootFtSample* out,
                                  std::uint8_t* status_out);
 
 }  // namespace fw::drivers

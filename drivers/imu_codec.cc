@@ -7,7 +7,7 @@
 
 namespace fw::drivers {
 
-hal::HalStatus EncodeImuFrame(const ImuSample& s, std::array<std::uint8_t, kImuFrameLen>* out) {
+Status EncodeImuFrame(const ImuSample& s, std::array<std::uint8_t, kImuFrameLen>* out) {
   std::array<std::uint8_t, kImuFrameLen>& b = *out;
   bool quat_bad = false;
   for (double v : s.quat_wxyz) quat_bad = quat_bad || !std::isfinite(v);
@@ -29,12 +29,12 @@ hal::HalStatus EncodeImuFrame(const ImuSample& s, std::array<std::uint8_t, kImuF
   b[1] = static_cast<std::uint8_t>((s.orientation_valid && !quat_bad ? kImuStatusOrientationValid : 0) |
                                    (gyro_clamped ? kImuStatusGyroClamped : 0) |
                                    (accel_clamped ? kImuStatusAccelClamped : 0));
-  return nonfinite ? hal::HalStatus::kInvalidArgument : hal::HalStatus::kOk;
+  return nonfinite ? Status::kInvalidInput : Status::kOk;
 }
 
-hal::HalStatus DecodeImuFrame(const std::uint8_t* d, std::uint8_t len, ImuSample* out,
+Status DecodeImuFrame(const std::uint8_t* d, std::uint8_t len, ImuSample* out,
                               std::uint8_t* status_out) {
-  if (len != kImuFrameLen) return hal::HalStatus::kParseError;
+  if (len != kImuFrameLen) return Status::kParseError;
   std::array<double, 4> q{};
   double norm2 = 0.0;
   for (int i = 0; i < 4; ++i) {
@@ -42,7 +42,7 @@ hal::HalStatus DecodeImuFrame(const std::uint8_t* d, std::uint8_t len, ImuSample
     norm2 += q[i] * q[i];
   }
   const double norm = std::sqrt(norm2);
-  if (!(norm >= 0.99 && norm <= 1.01)) return hal::HalStatus::kParseError;
+  if (!(norm >= 0.99 && norm <= 1.01)) return Status::kParseError;
   out->sequence = d[0];
   out->sample_time_us = GetU16Be(&d[2]);
   out->orientation_valid = (d[1] & kImuStatusOrientationValid) != 0;
@@ -52,7 +52,7 @@ hal::HalStatus DecodeImuFrame(const std::uint8_t* d, std::uint8_t len, ImuSample
     out->accel_mps2[i] = FromFixed16(GetI16Be(&d[18 + 2 * i]), kImuAccelLsb_mps2);
   }
   if (status_out != nullptr) *status_out = d[1];
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 }  // namespace fw::drivers

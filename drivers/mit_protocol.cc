@@ -39,20 +39,20 @@ MitPayload Limp(const MitRanges& r) {
 
 }  // namespace
 
-hal::HalStatus EncodeMitCommand(const hal::JointCommand& c, const MitRanges& r, MitPayload* out) {
+Status EncodeMitCommand(const hal::JointCommand& c, const MitRanges& r, MitPayload* out) {
   const bool finite = std::isfinite(c.q_rad) && std::isfinite(c.qd_radps) &&
                       std::isfinite(c.kp_Nm_per_rad) && std::isfinite(c.kd_Nms_per_rad) &&
                       std::isfinite(c.tau_ff_Nm);
   if (!finite || !RangesValid(r)) {
     *out = RangesValid(r) ? Limp(r) : Pack(0x7FFF, 0x7FF, 0, 0, 0x7FF);
-    return hal::HalStatus::kInvalidArgument;
+    return Status::kInvalidInput;
   }
   *out = Pack(FloatToUint(c.q_rad, r.q_min_rad, r.q_max_rad, kMitPosBits, kMitPosMaxCode),
               FloatToUint(c.qd_radps, r.qd_min_radps, r.qd_max_radps, kMitVelBits, kMax12),
               FloatToUint(c.kp_Nm_per_rad, 0.0, r.kp_max_Nm_per_rad, kMitGainBits, kMax12),
               FloatToUint(c.kd_Nms_per_rad, 0.0, r.kd_max_Nms_per_rad, kMitGainBits, kMax12),
               FloatToUint(c.tau_ff_Nm, r.tau_min_Nm, r.tau_max_Nm, kMitTorqueBits, kMax12));
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 MitPayload EncodeMitSpecial(MitFrameKind kind, const MitRanges& ranges) {
@@ -67,9 +67,9 @@ MitPayload EncodeMitSpecial(MitFrameKind kind, const MitRanges& ranges) {
   return Limp(ranges);
 }
 
-hal::HalStatus DecodeMitCommand(const std::uint8_t* d, std::uint8_t len, const MitRanges& r,
+Status DecodeMitCommand(const std::uint8_t* d, std::uint8_t len, const MitRanges& r,
                                 MitDecodedCommand* out) {
-  if (len != kMitCommandLen) return hal::HalStatus::kParseError;
+  if (len != kMitCommandLen) return Status::kParseError;
   bool special = true;
   for (int i = 0; i < 7; ++i) special = special && d[i] == 0xFF;
   if (special && d[7] >= kMitEnterByte && d[7] <= kMitZeroByte) {
@@ -77,7 +77,7 @@ hal::HalStatus DecodeMitCommand(const std::uint8_t* d, std::uint8_t len, const M
                 : d[7] == kMitExitByte ? MitFrameKind::kExitMotorMode
                                        : MitFrameKind::kSetZero;
     out->cmd = hal::JointCommand{};
-    return hal::HalStatus::kOk;
+    return Status::kOk;
   }
   const std::uint32_t q = (static_cast<std::uint32_t>(d[0]) << 8) | d[1];
   const std::uint32_t qd = (static_cast<std::uint32_t>(d[2]) << 4) | (d[3] >> 4);
@@ -90,10 +90,10 @@ hal::HalStatus DecodeMitCommand(const std::uint8_t* d, std::uint8_t len, const M
   out->cmd.kp_Nm_per_rad = UintToFloat(kp, 0.0, r.kp_max_Nm_per_rad, kMitGainBits);
   out->cmd.kd_Nms_per_rad = UintToFloat(kd, 0.0, r.kd_max_Nms_per_rad, kMitGainBits);
   out->cmd.tau_ff_Nm = UintToFloat(tau, r.tau_min_Nm, r.tau_max_Nm, kMitTorqueBits);
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
-hal::HalStatus EncodeMitReply(const MitReply& m, const MitRanges& r,
+Status EncodeMitReply(const MitReply& m, const MitRanges& r,
                               std::array<std::uint8_t, kMitReplyLen>* out) {
   const bool finite = std::isfinite(m.q_rad) && std::isfinite(m.qd_radps) && std::isfinite(m.tau_Nm);
   const double q = finite ? m.q_rad : 0.5 * (r.q_min_rad + r.q_max_rad);
@@ -109,11 +109,11 @@ hal::HalStatus EncodeMitReply(const MitReply& m, const MitRanges& r,
   b[3] = static_cast<std::uint8_t>(vc >> 4);
   b[4] = static_cast<std::uint8_t>(((vc & 0xF) << 4) | (tc >> 8));
   b[5] = static_cast<std::uint8_t>(tc & 0xFF);
-  return finite ? hal::HalStatus::kOk : hal::HalStatus::kInvalidArgument;
+  return finite ? Status::kOk : Status::kInvalidInput;
 }
 
-hal::HalStatus DecodeMitReply(const std::uint8_t* d, std::uint8_t len, const MitRanges& r, MitReply* out) {
-  if (len != kMitReplyLen) return hal::HalStatus::kParseError;
+Status DecodeMitReply(const std::uint8_t* d, std::uint8_t len, const MitRanges& r, MitReply* out) {
+  if (len != kMitReplyLen) return Status::kParseError;
   const std::uint32_t q = (static_cast<std::uint32_t>(d[1]) << 8) | d[2];
   const std::uint32_t qd = (static_cast<std::uint32_t>(d[3]) << 4) | (d[4] >> 4);
   const std::uint32_t tau = (static_cast<std::uint32_t>(d[4] & 0xF) << 8) | d[5];
@@ -121,7 +121,7 @@ hal::HalStatus DecodeMitReply(const std::uint8_t* d, std::uint8_t len, const Mit
   out->q_rad = UintToFloat(q, r.q_min_rad, r.q_max_rad, kMitPosBits);
   out->qd_radps = UintToFloat(qd, r.qd_min_radps, r.qd_max_radps, kMitVelBits);
   out->tau_Nm = UintToFloat(tau, r.tau_min_Nm, r.tau_max_Nm, kMitTorqueBits);
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 }  // namespace fw::drivers

@@ -7,7 +7,7 @@
 
 #include "hal/can_frame.h"
 #include "hal/command_frame.h"
-#include "hal/hal_status.h"
+#include "hal/status.h"
 
 namespace fw::drivers {
 
@@ -48,9 +48,9 @@ using MitPayload = std::array<std::uint8_t, 8>;
 //   byte 0-1: q code 16 | byte 2: qd[11:4] | byte 3: qd[3:0] kp[11:8] | byte 4: kp[7:0] |
 //   byte 5: kd[11:4] | byte 6: kd[3:0] tau[11:8] | byte 7: tau[7:0]
 // Values are rounded to the nearest code and clamped to the range (position to kMitPosMaxCode).
-// Returns kOk, or kInvalidArgument for a non-finite field or an empty range; then *out is the
+// Returns kOk, or kInvalidInput for a non-finite field or an empty range; then *out is the
 // safe limp command (kp = kd = 0, tau_ff = 0, q and qd at the range middle).
-hal::HalStatus EncodeMitCommand(const hal::JointCommand& cmd, const MitRanges& ranges, MitPayload* out);
+Status EncodeMitCommand(const hal::JointCommand& cmd, const MitRanges& ranges, MitPayload* out);
 // One of the three special frames; kCommand gives the limp command (kp = kd = tau = 0).
 MitPayload EncodeMitSpecial(MitFrameKind kind, const MitRanges& ranges);
 
@@ -60,7 +60,7 @@ struct MitDecodedCommand {
   hal::JointCommand cmd;
 };
 // Decodes an 8-byte command or special frame; kParseError for another length.
-hal::HalStatus DecodeMitCommand(const std::uint8_t* data, std::uint8_t len, const MitRanges& ranges,
+Status DecodeMitCommand(const std::uint8_t* data, std::uint8_t len, const MitRanges& ranges,
                                 MitDecodedCommand* out);
 
 // Reply: byte 0 actuator id | byte 1-2: q code 16 | byte 3: qd[11:4] | byte 4: qd[3:0]
@@ -72,11 +72,11 @@ struct MitReply {
   double qd_radps = 0.0;
   double tau_Nm = 0.0;
 };
-// kInvalidArgument for non-finite values (then the payload holds the range-middle codes).
-hal::HalStatus EncodeMitReply(const MitReply& reply, const MitRanges& ranges,
+// kInvalidInput for non-finite values (then the payload holds the range-middle codes).
+Status EncodeMitReply(const MitReply& reply, const MitRanges& ranges,
                               std::array<std::uint8_t, kMitReplyLen>* out);
 // kParseError when len != 6.
-hal::HalStatus DecodeMitReply(const std::uint8_t* data, std::uint8_t len, const MitRanges& ranges,
+Status DecodeMitReply(const std::uint8_t* data, std::uint8_t len, const MitRanges& ranges,
                               MitReply* out);
 
 }  // namespace fw::drivers

@@ -3,16 +3,16 @@
 
 namespace fw::drivers {
 
-hal::HalStatus RobotIo::Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
+Status RobotIo::Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
                              std::span<const char* const> joint_names) {
-  const hal::HalStatus s = sensors_.Init(wiring);
-  if (s != hal::HalStatus::kOk) return s;
+  const Status s = sensors_.Init(wiring);
+  if (s != Status::kOk) return s;
   return bank_.Init(wiring, buses, joint_names);
 }
 
-hal::HalStatus RobotIo::Receive(hal::TimeNs now_ns, hal::SensorFrame* out) {
-  const hal::HalStatus s = bank_.ReceiveReplies(&sensors_);
-  if (s == hal::HalStatus::kNotReady) return s;
+Status RobotIo::Receive(hal::TimeNs now_ns, hal::SensorFrame* out) {
+  const Status s = bank_.ReceiveReplies(&sensors_);
+  if (s == Status::kNotReady) return s;
   sensors_.EndCycle();
   bank_.Fill(out);
   sensors_.Fill(out);

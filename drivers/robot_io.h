@@ -15,12 +15,12 @@ namespace fw::drivers {
 class RobotIo {
  public:
   // See ActuatorBank::Init and SensorReceivers::Init.
-  hal::HalStatus Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
+  Status Init(const Wiring& wiring, std::span<hal::CanBus* const> buses,
                       std::span<const char* const> joint_names);
   // Drains all buses, closes the cycle (freshness) and fills *out (t_ns = now_ns).
   // Status as ActuatorBank::ReceiveReplies; *out is filled in every case once Init succeeded.
-  hal::HalStatus Receive(hal::TimeNs now_ns, hal::SensorFrame* out);
-  hal::HalStatus Send(const hal::CommandFrame& commands) { return bank_.SendCommands(commands); }
+  Status Receive(hal::TimeNs now_ns, hal::SensorFrame* out);
+  Status Send(const hal::CommandFrame& commands) { return bank_.SendCommands(commands); }
 
   const ActuatorBank& bank() const { return bank_; }
   const SensorReceivers& sensors() const { return sensors_; }

@@ -3,8 +3,8 @@
 
 namespace fw::drivers {
 
-hal::HalStatus SensorReceivers::Init(const Wiring& wiring) {
-  if (ValidateWiring(wiring) != hal::HalStatus::kOk) return hal::HalStatus::kInvalidArgument;
+Status SensorReceivers::Init(const Wiring& wiring) {
+  if (ValidateWiring(wiring) != Status::kOk) return Status::kInvalidInput;
   imu_ = Slot{};
   feet_ = {};
   imu_data_ = hal::ImuMeasurement{};
@@ -19,7 +19,7 @@ hal::HalStatus SensorReceivers::Init(const Wiring& wiring) {
     slot->bus = d.bus;
     slot->can_id = d.can_id;
   }
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 bool SensorReceivers::Accept(Slot& slot, std::uint8_t sequence) {
@@ -39,7 +39,7 @@ bool SensorReceivers::Consume(hal::BusId bus, const hal::CanFrame& f) {
   if (imu_.present && bus == imu_.bus && f.id == imu_.can_id) {
     ImuSample s;
     std::uint8_t status = 0;
-    if (DecodeImuFrame(f.data.data(), f.len, &s, &status) != hal::HalStatus::kOk) {
+    if (DecodeImuFrame(f.data.data(), f.len, &s, &status) != Status::kOk) {
       ++counters_.parse_errors;
     } else if ((status & kImuStatusOrientationValid) == 0) {
       ++counters_.invalid;
@@ -55,7 +55,7 @@ bool SensorReceivers::Consume(hal::BusId bus, const hal::CanFrame& f) {
     if (!slot.present || bus != slot.bus || f.id != slot.can_id) continue;
     FootFtSample s;
     std::uint8_t status = 0;
-    if (DecodeFootFtFrame(f.data.data(), f.len, &s, &status) != hal::HalStatus::kOk) {
+    if (DecodeFootFtFrame(f.data.data(), f.len, &s, &status) != Status::kOk) {
       ++counters_.parse_errors;
     } else if ((status & kFootFtStatusValid) == 0) {
       ++counters_.invalid;

@@ -25,8 +25,8 @@ struct SensorCounters {
 // EndCycle(); otherwise it is stale and keeps its last values.
 class SensorReceivers final : public FrameSink {
  public:
-  // kOk; kInvalidArgument for an invalid wiring. Sensors missing from the wiring stay invalid.
-  hal::HalStatus Init(const Wiring& wiring);
+  // kOk; kInvalidInput for an invalid wiring. Sensors missing from the wiring stay invalid.
+  Status Init(const Wiring& wiring);
   bool Consume(hal::BusId bus, const hal::CanFrame& frame) override;
   // Closes the cycle: updates every sensor's freshness.
   void EndCycle();

@@ -95,31 +95,31 @@ std::uint8_t FrameLen(const DeviceWiring& d) {
 
 const Wiring& DefaultWiring() { return kDefaultWiring; }
 
-hal::HalStatus ValidateWiring(const Wiring& w) {
-  if (w.buses.size() == 0 || w.buses.size() > hal::kMaxBuses) return hal::HalStatus::kInvalidArgument;
-  if (w.reply_id > hal::kCanStdIdMask) return hal::HalStatus::kInvalidArgument;
+Status ValidateWiring(const Wiring& w) {
+  if (w.buses.size() == 0 || w.buses.size() > hal::kMaxBuses) return Status::kInvalidInput;
+  if (w.reply_id > hal::kCanStdIdMask) return Status::kInvalidInput;
   for (const BusConfig& b : w.buses) {
-    if (b.rates.nominal_bps == 0 || b.rates.data_bps == 0) return hal::HalStatus::kInvalidArgument;
+    if (b.rates.nominal_bps == 0 || b.rates.data_bps == 0) return Status::kInvalidInput;
   }
   for (std::size_t i = 0; i < w.devices.size(); ++i) {
     const DeviceWiring& d = w.devices[i];
-    if (d.bus >= w.buses.size() || d.can_id > hal::kCanStdIdMask) return hal::HalStatus::kInvalidArgument;
+    if (d.bus >= w.buses.size() || d.can_id > hal::kCanStdIdMask) return Status::kInvalidInput;
     if (d.kind == DeviceKind::kActuator && (d.can_id == 0 || d.can_id > 255 || d.can_id == w.reply_id)) {
-      return hal::HalStatus::kInvalidArgument;
+      return Status::kInvalidInput;
     }
     if (d.kind != DeviceKind::kActuator && (!w.buses[d.bus].fd || d.can_id == w.reply_id)) {
-      return hal::HalStatus::kInvalidArgument;
+      return Status::kInvalidInput;
     }
-    if (d.kind == DeviceKind::kFootFt && d.foot >= hal::kNumFeet) return hal::HalStatus::kInvalidArgument;
+    if (d.kind == DeviceKind::kFootFt && d.foot >= hal::kNumFeet) return Status::kInvalidInput;
     if (FrameLen(d) > (w.buses[d.bus].fd ? hal::kCanFdMaxLen : hal::kCanClassicMaxLen)) {
-      return hal::HalStatus::kInvalidArgument;
+      return Status::kInvalidInput;
     }
     for (std::size_t j = 0; j < i; ++j) {
       const DeviceWiring& e = w.devices[j];
-      if (e.bus == d.bus && e.can_id == d.can_id) return hal::HalStatus::kInvalidArgument;
+      if (e.bus == d.bus && e.can_id == d.can_id) return Status::kInvalidInput;
     }
   }
-  return hal::HalStatus::kOk;
+  return Status::kOk;
 }
 
 int FindDevice(const Wiring& w, const char* name, DeviceKind kind) {

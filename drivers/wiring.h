@@ -9,7 +9,7 @@
 #include "drivers/mit_protocol.h"
 #include "hal/can_frame.h"
 #include "hal/can_timing.h"
-#include "hal/hal_status.h"
+#include "hal/status.h"
 
 namespace fw::drivers {
 
@@ -51,11 +51,11 @@ const Wiring& DefaultWiring();
 // Default control (bus cycle) rate for which DefaultWiring is dimensioned, Hz.
 inline constexpr double kDefaultCycleRate_Hz = 1000.0;
 
-// kOk, or kInvalidArgument when a device names a missing bus, an actuator id is 0 or > 255 or
+// kOk, or kInvalidInput when a device names a missing bus, an actuator id is 0 or > 255 or
 // equals reply_id, two frames on one bus share an identifier, a sensor sits on a classic bus
 // (its frame is longer than 8 bytes), a bus has a zero rate, or there are more than
 // hal::kMaxBuses buses.
-hal::HalStatus ValidateWiring(const Wiring& wiring);
+Status ValidateWiring(const Wiring& wiring);
 // Index of the device with this name and kind, or -1.
 int FindDevice(const Wiring& wiring, const char* name, DeviceKind kind);
 

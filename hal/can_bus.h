@@ -1,13 +1,20 @@
 // can_bus.h: the batch CAN bus interface every back end implements (socketcan, sim).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include "hal/can_frame.h"
-#include "hal/hal_status.h"
+#include "hal/status.h"
 
 namespace fw::hal {
+
+// Outcome of a batch call: the status and how many frames were moved.
+struct IoResult {
+  Status status = Status::kOk;
+  std::size_t count = 0;
+};
 
 // Error state of a CAN controller (ISO 11898-1 fault confinement).
 enum class BusState : std::uint8_t { kErrorActive = 0, kErrorWarning, kErrorPassive, kBusOff };
@@ -28,7 +35,7 @@ struct BusCounters {
 //
 // Send(frames): queues frames in order until the first one that does not fit or is invalid.
 //   Returns {kOk, n} when all n were queued; {kWouldBlock, k} when the queue filled after k;
-//   {kInvalidArgument, k} when frame k fails IsValidFrame (frames before it were queued);
+//   {kInvalidInput, k} when frame k fails IsValidFrame (frames before it were queued);
 //   {kBusOff, 0} / {kUnavailable, 0} when the bus cannot send at all.
 // Receive(out): moves up to out.size() received frames, oldest first, into out[0..count).
 //   Returns {kOk, count} (count may be 0: nothing pending); {kOverflow, count} when frames were

@@ -1,7 +1,7 @@
 // clock.h: the clock interface: monotonic time and sleeping until a deadline.
 #pragma once
 
-#include "hal/hal_status.h"
+#include "hal/status.h"
 #include "hal/time.h"
 
 namespace fw::hal {
@@ -19,7 +19,7 @@ namespace fw::hal {
 class Clock {
  public:
   virtual TimeNs Now() const = 0;
-  virtual HalStatus SleepUntil(TimeNs deadline_ns) = 0;
+  virtual Status SleepUntil(TimeNs deadline_ns) = 0;
 
  protected:
   Clock() = default;

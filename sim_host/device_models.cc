@@ -39,7 +39,7 @@ ActuatorModel::ActuatorModel(const drivers::DeviceWiring& wiring, const drivers:
 bool ActuatorModel::Receive(const hal::CanFrame& f) {
   if (f.id != wiring_.can_id || f.extended()) return false;
   drivers::MitDecodedCommand d;
-  if (drivers::DecodeMitCommand(f.data.data(), f.len, wiring_.ranges, &d) != hal::HalStatus::kOk) return true;
+  if (drivers::DecodeMitCommand(f.data.data(), f.len, wiring_.ranges, &d) != Status::kOk) return true;
   ++frames_received_;
   ++replies_due_;
   switch (d.kind) {
@@ -122,8 +122,8 @@ void ActuatorModel::Reply(const OdeWorld& world, double tick_dt_s, std::vector<h
   q_at_last_reply_ = q;
   for (; replies_due_ > 0; --replies_due_) {
     std::array<std::uint8_t, drivers::kMitReplyLen> payload{};
-    drivers::EncodeMitReply(drivers::MitReply{static_cast<std::uint8_t>(wiring_.can_id), q, qd, tau_applied_},
-                            wiring_.ranges, &payload);
+    IgnoreStatus(drivers::EncodeMitReply(drivers::MitReply{static_cast<std::uint8_t>(wiring_.can_id), q, qd, tau_applied_},
+                            wiring_.ranges, &payload), "non-finite plant values are encoded as clamp codes");
     out->push_back(Frame(bus_, reply_id_, payload.data(), drivers::kMitReplyLen));
   }
 }
@@ -182,7 +182,7 @@ hal::CanFrame ImuModel::Sample(const OdeWorld& world, double tick_dt_s, hal::Tim
   s.gyro_radps = {gyro.x(), gyro.y(), gyro.z()};
   s.accel_mps2 = {accel.x(), accel.y(), accel.z()};
   std::array<std::uint8_t, drivers::kImuFrameLen> payload{};
-  drivers::EncodeImuFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeImuFrame(s, &payload), "non-finite plant values are encoded as clamp codes");
   return Frame(bus_, wiring_.can_id, payload.data(), drivers::kImuFrameLen);
 }
 
@@ -220,7 +220,7 @@ hal::CanFrame FootFtModel::Sample(const OdeWorld& world, hal::TimeNs t_ns) {
   s.force_N = {fn.x(), fn.y(), fn.z()};
   s.torque_Nm = {tn.x(), tn.y(), tn.z()};
   std::array<std::uint8_t, drivers::kFootFtFrameLen> payload{};
-  drivers::EncodeFootFtFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeFootFtFrame(s, &payload), "non-finite plant values are encoded as clamp codes");
   return Frame(bus_, wiring_.can_id, payload.data(), drivers::kFootFtFrameLen);
 }
 

@@ -150,13 +150,16 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   network_ = std::make_unique<hal::sim::SimCanNetwork>(wiring.buses.size(), &clock_);
   std::vector<hal::CanBus*> ports;
   for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
-    network_->SetBitRates(static_cast<hal::BusId>(b), wiring.buses[b].rates);
+    if (network_->SetBitRates(static_cast<hal::BusId>(b), wiring.buses[b].rates) != Status::kOk) {
+      *error = std::string("bus ") + wiring.buses[b].name + ": invalid bit rates";
+      return false;
+    }
     ports.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kController));
   }
   io_ = std::make_unique<drivers::RobotIo>();
-  const hal::HalStatus io_status = io_->Init(wiring, ports, joint_name_ptrs_);
-  if (io_status != hal::HalStatus::kOk) {
-    *error = std::string("drivers: ") + hal::HalStatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
+  const Status io_status = io_->Init(wiring, ports, joint_name_ptrs_);
+  if (io_status != Status::kOk) {
+    *error = std::string("drivers: ") + StatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
     return false;
   }
   actuators_.clear();
@@ -332,17 +335,17 @@ void LockstepRunner::Tick() {
 void LockstepRunner::FirmwareStep() {
   // 1. Firmware side: last tick's frames -> SensorFrame -> controller -> commands -> frames.
   const hal::TimeNs t_ns = clock_.Now();
-  const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
+  const Status rx = io_->Receive(t_ns, &sensors_);
   const Status st = controller_->Step(sensors_, t_ns, commands_);
-  const hal::HalStatus tx = io_->Send(commands_);
-  if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
+  const Status tx = io_->Send(commands_);
+  if (rx != Status::kOk || tx != Status::kOk || st != Status::kOk) ++stats_.controller_errors;
   if (recorder_) {
     record_->tick = static_cast<std::uint64_t>(tick_);
     record_->t_ns = t_ns;
     record_->sensors = sensors_;
     record_->status = st;
     record_->commands = commands_;
-    recorder_->Write(*record_);
+    if (recorder_->Write(*record_) != Status::kOk) ++stats_.record_errors;
   }
   for (std::size_t i = 0; i < sensors_.num_joints; ++i) stats_.stale_joint_samples += sensors_.joints[i].freshness.stale;
 }
@@ -475,7 +478,7 @@ bool LockstepRunner::Finish(std::string* error) {
     *error = "writing the log " + options_.log_path + " failed";
     return false;
   }
-  if (recorder_ && recorder_->Close() != Status::kOk) {
+  if (recorder_ && (recorder_->Close() != Status::kOk || stats_.record_errors > 0)) {
     *error = "writing the recording " + options_.record_path + " failed";
     return false;
   }

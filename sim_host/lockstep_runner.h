@@ -32,7 +32,8 @@ struct RunStats {
   std::string first_limit_joint;
   double first_limit_t_s = -1.0;
   std::int64_t stale_joint_samples = 0;  // sum over ticks of stale joints seen by the firmware
-  std::int64_t controller_errors = 0;    // ticks whose behaviour or bus status was not ok
+  std::int64_t controller_errors = 0;
+  std::int64_t record_errors = 0;        // ticks whose --record write failed    // ticks whose behaviour or bus status was not ok
   Vec3 push_impulse_Ns = Vec3::Zero();   // sum of F * applied time over all pushes
   std::array<double, hal::kMaxBuses> bus_load{};  // worst-case busy time / elapsed
   std::size_t num_buses = 0;

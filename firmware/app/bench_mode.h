@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "firmware/app/robot_runtime.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/probe/tick_probe.h"
 
 namespace fw::app {

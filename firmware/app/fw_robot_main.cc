@@ -163,8 +163,8 @@ int OpenBus(std::size_t b) {
   o.ifname = g_config.bus_names[b].ifname.data();
   o.fd = g_config.buses[b].fd;
   o.filters = std::span<const fw::hal::socketcan::IdFilter>(filters.data(), n);
-  const fw::hal::HalStatus s = g_buses[b].Open(o);
-  if (s == fw::hal::HalStatus::kOk) {
+  const fw::Status s = g_buses[b].Open(o);
+  if (s == fw::Status::kOk) {
     std::fprintf(stderr, "fw-robot: bus %zu %s on %s: open, %s, %zu filters, rcvbuf %d bytes\n", b,
                  g_config.bus_names[b].label.data(), o.ifname, g_buses[b].fd_enabled() ? "CAN FD" : "classic", n,
                  g_buses[b].stats().rcvbuf_bytes);
@@ -249,7 +249,10 @@ int main(int argc, char** argv) {
   bool reported_start = false;
   bool reported_trip = false;
   for (unsigned long long k = 0; (args.cycles == 0 || k < args.cycles) && g_stop == 0; ++k) {
-    g_runtime.Cycle();
+    if (g_runtime.Cycle() != fw::Status::kOk) {  // only before a successful Init
+      std::fprintf(stderr, "fw-robot: the runtime is not initialised\n");
+      return 4;
+    }
     if (!reported_start && g_runtime.stats().started) {
       reported_start = true;
       std::fprintf(stderr, "fw-robot: cycle %llu: every actuator answered; motors enabled\n",

@@ -12,15 +12,15 @@ hal::TimeNs MonotonicClock::Now() const {
   return static_cast<hal::TimeNs>(ts.tv_sec) * hal::kNsPerS + static_cast<hal::TimeNs>(ts.tv_nsec);
 }
 
-hal::HalStatus MonotonicClock::SleepUntil(hal::TimeNs deadline_ns) {
-  if (deadline_ns <= Now()) return hal::HalStatus::kOk;
+Status MonotonicClock::SleepUntil(hal::TimeNs deadline_ns) {
+  if (deadline_ns <= Now()) return Status::kOk;
   const timespec ts{static_cast<time_t>(deadline_ns / hal::kNsPerS), static_cast<long>(deadline_ns % hal::kNsPerS)};
   for (int attempt = 0; attempt < 16; ++attempt) {
     const int r = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-    if (r == 0) return hal::HalStatus::kOk;
-    if (r != EINTR) return hal::HalStatus::kUnavailable;
+    if (r == 0) return Status::kOk;
+    if (r != EINTR) return Status::kUnavailable;
   }
-  return hal::HalStatus::kUnavailable;
+  return Status::kUnavailable;
 }
 
 }  // namespace fw::app

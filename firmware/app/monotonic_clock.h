@@ -10,7 +10,7 @@ class MonotonicClock final : public hal::Clock {
   hal::TimeNs Now() const override;
   // clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) until the deadline; restarted after a
   // signal (at most 16 times, then kUnavailable). A deadline in the past returns at once.
-  hal::HalStatus SleepUntil(hal::TimeNs deadline_ns) override;
+  Status SleepUntil(hal::TimeNs deadline_ns) override;
 };
 
 }  // namespace fw::app

@@ -408,7 +408,7 @@ bool Parser::Finish() {
   }
   if (actuators == 0) return Fail("no actuator lines");
   if (actuators > hal::kMaxJoints) return Fail("more than %zu actuators", hal::kMaxJoints);
-  if (drivers::ValidateWiring(out_->wiring()) != hal::HalStatus::kOk) return Fail("the wiring does not validate");
+  if (drivers::ValidateWiring(out_->wiring()) != Status::kOk) return Fail("the wiring does not validate");
   return true;
 }
 

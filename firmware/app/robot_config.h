@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "drivers/wiring.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/can_frame.h"
 #include "hal/robot_io_limits.h"
 #include "hal/time.h"

@@ -20,7 +20,7 @@
 #include "firmware/app/robot_runtime.h"
 #include "firmware/behaviour/standing_balance.h"
 #include "firmware/controller/controller.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/probe/tick_probe.h"
 
 namespace fw::app {

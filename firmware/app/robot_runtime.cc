@@ -44,10 +44,10 @@ Status RobotRuntime::Init(const RobotConfig& config, std::span<const char* const
     safety.damping_kd_Nms_per_rad[i] = config.damping_kd[static_cast<std::size_t>(d)];
   }
   if (safety_.Configure(safety) != Status::kOk) return Status::kInvalidInput;
-  const hal::HalStatus io = io_.Init(config.wiring(), std::span<hal::CanBus* const>(staged_ptrs_.data(), num_buses_),
+  const Status io = io_.Init(config.wiring(), std::span<hal::CanBus* const>(staged_ptrs_.data(), num_buses_),
                                      joint_names);
-  if (io == hal::HalStatus::kNotFound) return Status::kNotFound;
-  if (io != hal::HalStatus::kOk) return Status::kInvalidInput;
+  if (io == Status::kNotFound) return Status::kNotFound;
+  if (io != Status::kOk) return Status::kInvalidInput;
   period_ns_ = static_cast<hal::TimeNs>(1e9 / config.loop.rate_hz + 0.5);
   state_ = StartupState::kWaitingForActuators;
   sensors_ = hal::SensorFrame{};
@@ -132,7 +132,7 @@ Status RobotRuntime::Cycle() {
   last_start_ns_ = start;
 
   // 1. Receive: the drivers drain every bus and close the cycle (freshness).
-  if (io_.Receive(start, &sensors_) != hal::HalStatus::kOk) ++stats_.receive_errors;
+  if (io_.Receive(start, &sensors_) != Status::kOk) ++stats_.receive_errors;
   for (std::size_t b = 0; b < num_buses_; ++b) {
     bus_states_[b] = staging_[b].Counters().state;
     if (bus_states_[b] == hal::BusState::kBusOff && stats_.first_bus_off_cycle[b] == 0) {
@@ -188,7 +188,7 @@ Status RobotRuntime::Cycle() {
   }
 
   // 4. Send, then wait for the next cycle.
-  if (io_.Send(cmd_) != hal::HalStatus::kOk) ++stats_.send_errors;
+  if (io_.Send(cmd_) != Status::kOk) ++stats_.send_errors;
   const hal::TimeNs work = clock_->Now() - start;
   stats_.sum_work_ns += work;
   if (work > stats_.max_work_ns) stats_.max_work_ns = work;
@@ -198,7 +198,7 @@ Status RobotRuntime::Cycle() {
     SetExpectations();
     WaitForReplies();
   } else {
-    clock_->SleepUntil(schedule_.Finish(clock_->Now()));
+    if (clock_->SleepUntil(schedule_.Finish(clock_->Now())) != Status::kOk) ++stats_.clock_errors;
   }
   return Status::kOk;
 }

@@ -12,7 +12,7 @@
 #include "firmware/app/robot_config.h"
 #include "firmware/app/safety_monitor.h"
 #include "firmware/app/staging_bus.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/can_bus.h"
 #include "hal/clock.h"
 #include "hal/command_frame.h"
@@ -77,6 +77,7 @@ struct RuntimeStats {
   std::uint64_t receive_errors = 0;         // cycles whose drivers receive was not kOk
   std::uint64_t send_errors = 0;
   std::uint64_t controller_errors = 0;
+  std::uint64_t clock_errors = 0;           // cycles whose SleepUntil failed (the next started early)
   std::uint64_t damping_cycles = 0;         // cycles that sent the damping command
   std::uint64_t first_damping_cycle = 0;    // 0: never
   // For a stale-actuator trip: the first cycle of the tripping joint's run of missed replies.

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/can_bus.h"
 #include "hal/command_frame.h"
 #include "hal/robot_io_limits.h"

@@ -19,7 +19,7 @@ class SocketCanWaiter final : public ActivityWaiter {
   std::uint32_t WaitActivity(hal::TimeNs deadline_ns) override {
     std::uint32_t mask = 0;
     if (hal::socketcan::WaitReadable(std::span<const hal::socketcan::SocketCanBus* const>(buses_.data(), count_),
-                                     deadline_ns, &mask) != hal::HalStatus::kOk) {
+                                     deadline_ns, &mask) != Status::kOk) {
       return ~0u;
     }
     return mask;

@@ -5,11 +5,11 @@ namespace fw::app {
 namespace {
 
 // Which status to keep when several arrive before the next Receive (the gravest).
-int Gravity(hal::HalStatus s) {
+int Gravity(Status s) {
   switch (s) {
-    case hal::HalStatus::kUnavailable: return 3;
-    case hal::HalStatus::kBusOff: return 2;
-    case hal::HalStatus::kOverflow: return 1;
+    case Status::kUnavailable: return 3;
+    case Status::kBusOff: return 2;
+    case Status::kOverflow: return 1;
     default: return 0;
   }
 }
@@ -65,12 +65,12 @@ bool StagingBus::Complete() const {
 }
 
 hal::IoResult StagingBus::Send(std::span<const hal::CanFrame> frames) {
-  if (inner_ == nullptr) return hal::IoResult{hal::HalStatus::kUnavailable, 0};
+  if (inner_ == nullptr) return hal::IoResult{Status::kUnavailable, 0};
   return inner_->Send(frames);
 }
 
 hal::IoResult StagingBus::Receive(std::span<hal::CanFrame> out) {
-  if (inner_ == nullptr) return hal::IoResult{hal::HalStatus::kUnavailable, 0};
+  if (inner_ == nullptr) return hal::IoResult{Status::kUnavailable, 0};
   Pull();
   std::size_t n = 0;
   while (n < out.size() && size_ > 0) {
@@ -82,8 +82,8 @@ hal::IoResult StagingBus::Receive(std::span<hal::CanFrame> out) {
   sensor_seen_ = {};
   // Frames left in the stage (a caller with a small span) still belong to this cycle's count.
   for (std::size_t i = 0; i < size_; ++i) Count(stage_[(head_ + i) % kCapacity]);
-  const hal::HalStatus status = pending_status_;
-  pending_status_ = hal::HalStatus::kOk;
+  const Status status = pending_status_;
+  pending_status_ = Status::kOk;
   return hal::IoResult{status, n};
 }
 

@@ -60,7 +60,7 @@ class StagingBus final : public hal::CanBus {
   std::size_t size_ = 0;
   std::array<std::uint64_t, 4> replied_{};  // bit per actuator id seen since the last Receive
   std::array<bool, 4> sensor_seen_{};
-  hal::HalStatus pending_status_ = hal::HalStatus::kOk;
+  Status pending_status_ = Status::kOk;
   std::array<hal::CanFrame, 32> pull_buf_{};
 };
 

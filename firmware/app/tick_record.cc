@@ -98,7 +98,7 @@ static_assert(8 + 8 + 8 + 2 + hal::kMaxJoints * kJointBytes + kImuBytes + hal::k
               "tick record buffer too small");
 
 Status TickWriter::Open(const char* path, const TickFileHeader& header) {
-  Close();
+  IgnoreStatus(Close(), "the file open before was the caller's to close and check");
   if (!HeaderValid(header)) return Status::kInvalidInput;
   file_ = std::fopen(path, "wb");
   if (file_ == nullptr) return Status::kUnavailable;

@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/command_frame.h"
 #include "hal/sensor_frame.h"
 #include "hal/time.h"
@@ -72,7 +72,7 @@ class TickWriter {
   TickWriter() = default;
   TickWriter(const TickWriter&) = delete;
   TickWriter& operator=(const TickWriter&) = delete;
-  ~TickWriter() { Close(); }
+  ~TickWriter() { IgnoreStatus(Close(), "a destructor cannot report: callers Close() to see write errors"); }
 
  private:
   std::FILE* file_ = nullptr;

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/command_frame.h"
 #include "hal/robot_io_limits.h"
 #include "hal/sensor_frame.h"

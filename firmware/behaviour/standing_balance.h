@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/id_params.h"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "firmware/behaviour/hold_posture.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw::behaviour {
 

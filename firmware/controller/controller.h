@@ -24,7 +24,7 @@
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/behaviour/standing_balance.h"
 #include "firmware/controller/joint_stage.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/inverse_dynamics.h"

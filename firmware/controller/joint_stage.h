@@ -8,7 +8,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/joint/servo_law.h"
 #include "firmware/wbc/id_sizes.h"
 #include "hal/command_frame.h"

@@ -4,7 +4,7 @@
 #include <array>
 #include <cstddef>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw {
 

@@ -2,7 +2,7 @@
 // the cut-off pre-warped (thesis 3.8.2 / Table 3.5: joint velocity filters).
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw::estimation {
 

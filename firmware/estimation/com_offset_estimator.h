@@ -3,7 +3,7 @@
 // measured CoP implies as an offset x_err, or equivalently a horizontal force F_err at the CoM.
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/steady_state_kalman.h"
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/com_offset_estimator.h"
 #include "firmware/estimation/contact_state.h"

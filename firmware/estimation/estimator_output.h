@@ -9,7 +9,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/contact_state.h"
 #include "firmware/model/robot.h"

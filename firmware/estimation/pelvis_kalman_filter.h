@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/contact_state.h"
 #include "firmware/estimation/steady_state_kalman.h"

@@ -19,7 +19,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/butterworth.h"
 #include "firmware/estimation/com_offset_estimator.h"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 
 namespace fw::estimation {

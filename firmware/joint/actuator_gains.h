@@ -3,7 +3,7 @@
 // diagonal gains plus cross-coupling torques (Eq. 3.52).
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 
 namespace fw::joint {

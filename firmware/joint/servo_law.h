@@ -3,7 +3,7 @@
 // velocity integration of Eq. 4.1.
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "hal/command_frame.h"
 
 namespace fw::joint {

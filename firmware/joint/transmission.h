@@ -12,7 +12,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 
 namespace fw::joint {

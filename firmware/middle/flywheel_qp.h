@@ -5,7 +5,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/planner/lip_flywheel_model.h"
 #include "firmware/planner/nominal_plan.h"

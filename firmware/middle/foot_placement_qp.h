@@ -1,7 +1,7 @@
 // foot_placement_qp.h: the receding-horizon foot placement QP of thesis 5.2.1 (Eq. 5.1-5.3).
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/middle/stepping_region.h"
 #include "firmware/middle/value_samples.h"

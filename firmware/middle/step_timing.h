@@ -2,7 +2,7 @@
 // by a bounded 1-D search over the time with the foot placement QP inside.
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/middle/foot_placement_qp.h"
 
 namespace fw::middle {

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/middle/step_timing.h"
 #include "firmware/middle/value_samples.h"
 #include "firmware/planner/footstep.h"

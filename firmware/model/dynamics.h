@@ -23,7 +23,7 @@
 #include <array>
 #include <cmath>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/model/configuration.h"
 #include "firmware/model/model_types.h"

@@ -4,7 +4,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/planner/small_solve.h"
 

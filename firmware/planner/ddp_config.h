@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw::planner {
 

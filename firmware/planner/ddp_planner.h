@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/planner/dare.h"
 #include "firmware/planner/ddp_config.h"
 #include "firmware/planner/lip_flywheel_model.h"

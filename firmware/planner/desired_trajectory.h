@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/planner/nominal_plan.h"
 #include "firmware/planner/reference_trajectory.h"
 

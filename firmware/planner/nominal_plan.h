@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/planner/plan_request.h"
 

@@ -1,7 +1,7 @@
 // reference_trajectory.h: the desired CoP / CoM-height reference built from a footstep sequence.
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/planner/plan_request.h"
 
 namespace fw::planner {

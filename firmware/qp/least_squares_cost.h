@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/qp/qp_problem.h"
 

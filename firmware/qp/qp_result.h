@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/qp/qp_problem.h"
 

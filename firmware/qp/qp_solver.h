@@ -21,7 +21,7 @@
 #include <initializer_list>
 #include <limits>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/qp/detail/cholesky.h"
 #include "firmware/qp/detail/kernels.h"

@@ -8,7 +8,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/wbc/id_sizes.h"
 

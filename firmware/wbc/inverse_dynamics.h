@@ -30,7 +30,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/id_params.h"

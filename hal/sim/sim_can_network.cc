@@ -21,12 +21,12 @@ SimCanPort* SimCanNetwork::Port(BusId bus, Side side) {
   return &buses_[bus].ports[static_cast<std::size_t>(side)];
 }
 
-HalStatus SimCanNetwork::SetBitRates(BusId bus, const BusBitRates& rates) {
+Status SimCanNetwork::SetBitRates(BusId bus, const BusBitRates& rates) {
   if (bus >= num_buses_ || rates.nominal_bps == 0 || rates.data_bps == 0) {
-    return HalStatus::kInvalidArgument;
+    return Status::kInvalidInput;
   }
   buses_[bus].rates = rates;
-  return HalStatus::kOk;
+  return Status::kOk;
 }
 
 TimeNs SimCanNetwork::busy_ns(BusId bus) const { return bus < num_buses_ ? buses_[bus].busy_ns : 0; }
@@ -35,8 +35,8 @@ void SimCanNetwork::ResetLoad() {
   for (Bus& bus : buses_) bus.busy_ns = 0;
 }
 
-HalStatus SimCanNetwork::SetBusOff(BusId bus, bool off) {
-  if (bus >= num_buses_) return HalStatus::kInvalidArgument;
+Status SimCanNetwork::SetBusOff(BusId bus, bool off) {
+  if (bus >= num_buses_) return Status::kInvalidInput;
   Bus& b = buses_[bus];
   if (off && !b.bus_off) {
     for (SimCanPort& port : b.ports) {
@@ -48,13 +48,13 @@ HalStatus SimCanNetwork::SetBusOff(BusId bus, bool off) {
     for (SimCanPort& port : b.ports) port.counters_.state = BusState::kErrorActive;
   }
   b.bus_off = off;
-  return HalStatus::kOk;
+  return Status::kOk;
 }
 
-HalStatus SimCanNetwork::DropNext(BusId bus, Side from, std::uint32_t can_id, std::uint32_t count) {
-  if (bus >= num_buses_) return HalStatus::kInvalidArgument;
+Status SimCanNetwork::DropNext(BusId bus, Side from, std::uint32_t can_id, std::uint32_t count) {
+  if (bus >= num_buses_) return Status::kInvalidInput;
   buses_[bus].drop[static_cast<std::size_t>(from)] = DropRule{can_id, count};
-  return HalStatus::kOk;
+  return Status::kOk;
 }
 
 void SimCanNetwork::Deliver(Bus& bus, Side from, const CanFrame& frame) {
@@ -75,25 +75,25 @@ void SimCanNetwork::Deliver(Bus& bus, Side from, const CanFrame& frame) {
 
 IoResult SimCanPort::Send(std::span<const CanFrame> frames) {
   SimCanNetwork::Bus& bus = network_->buses_[bus_];
-  if (bus.bus_off) return IoResult{HalStatus::kBusOff, 0};
+  if (bus.bus_off) return IoResult{Status::kBusOff, 0};
   std::size_t sent = 0;
   for (const CanFrame& frame : frames) {
-    if (!IsValidFrame(frame)) return IoResult{HalStatus::kInvalidArgument, sent};
+    if (!IsValidFrame(frame)) return IoResult{Status::kInvalidInput, sent};
     network_->Deliver(bus, side_, frame);
     ++counters_.tx_frames;
     ++sent;
   }
-  return IoResult{HalStatus::kOk, sent};
+  return IoResult{Status::kOk, sent};
 }
 
 IoResult SimCanPort::Receive(std::span<CanFrame> out) {
-  if (network_->buses_[bus_].bus_off) return IoResult{HalStatus::kBusOff, 0};
+  if (network_->buses_[bus_].bus_off) return IoResult{Status::kBusOff, 0};
   std::size_t n = 0;
   while (n < out.size() && rx_.Pop(&out[n])) ++n;  // bounded by out.size()
   counters_.rx_frames += n;
-  HalStatus status = HalStatus::kOk;
+  Status status = Status::kOk;
   if (overflow_pending_) {
-    status = HalStatus::kOverflow;
+    status = Status::kOverflow;
     overflow_pending_ = false;
   }
   return IoResult{status, n};

@@ -59,8 +59,8 @@ class SimCanNetwork {
   std::size_t num_buses() const { return num_buses_; }
   // The port of `side` on `bus`; nullptr when bus >= num_buses().
   SimCanPort* Port(BusId bus, Side side);
-  // Rates used for bus-time accounting. kInvalidArgument for an unknown bus or a zero rate.
-  HalStatus SetBitRates(BusId bus, const BusBitRates& rates);
+  // Rates used for bus-time accounting. kInvalidInput for an unknown bus or a zero rate.
+  Status SetBitRates(BusId bus, const BusBitRates& rates);
 
   // Worst-case time the bus was busy with frames sent since construction or ResetLoad(), ns
   // (hal/can_timing.h); divide by elapsed time for the load. 0 for an unknown bus.
@@ -69,10 +69,10 @@ class SimCanNetwork {
 
   // Fault injection. Bus off: both ports' Send/Receive return kBusOff and move nothing, and
   // frames in flight are dropped; clearing it returns the bus to error-active.
-  HalStatus SetBusOff(BusId bus, bool off);
+  Status SetBusOff(BusId bus, bool off);
   // Drops the next `count` frames with identifier `can_id` sent from `from` on `bus`
   // (count 0 clears the rule). One rule per bus and side.
-  HalStatus DropNext(BusId bus, Side from, std::uint32_t can_id, std::uint32_t count);
+  Status DropNext(BusId bus, Side from, std::uint32_t can_id, std::uint32_t count);
 
  private:
   friend class SimCanPort;

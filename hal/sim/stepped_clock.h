@@ -10,9 +10,9 @@ class SteppedClock final : public Clock {
   explicit SteppedClock(TimeNs start_ns = 0) : now_ns_(start_ns) {}
   TimeNs Now() const override { return now_ns_; }
   // Lockstep semantics: "sleeping" jumps the time to the deadline (never backwards).
-  HalStatus SleepUntil(TimeNs deadline_ns) override {
+  Status SleepUntil(TimeNs deadline_ns) override {
     if (deadline_ns > now_ns_) now_ns_ = deadline_ns;
-    return HalStatus::kOk;
+    return Status::kOk;
   }
   // Moves the time forward by dt_ns; a negative dt_ns is ignored (the clock is monotonic).
   void Advance(TimeNs dt_ns) {

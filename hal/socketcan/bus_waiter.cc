@@ -13,16 +13,16 @@ TimeNs MonotonicNowNs(const SocketApi& api) {
   return static_cast<TimeNs>(ts.tv_sec) * kNsPerS + static_cast<TimeNs>(ts.tv_nsec);
 }
 
-HalStatus WaitReadable(std::span<const SocketCanBus* const> buses, TimeNs deadline_ns,
+Status WaitReadable(std::span<const SocketCanBus* const> buses, TimeNs deadline_ns,
                        std::uint32_t* ready_mask, const SocketApi& api) {
   constexpr std::size_t kMaxWait = 32;
-  if (ready_mask == nullptr || buses.size() > kMaxWait) return HalStatus::kInvalidArgument;
+  if (ready_mask == nullptr || buses.size() > kMaxWait) return Status::kInvalidInput;
   *ready_mask = 0;
   std::array<pollfd, kMaxWait> fds{};
   std::array<std::uint8_t, kMaxWait> owner{};
   nfds_t count = 0;
   for (std::size_t i = 0; i < buses.size(); ++i) {
-    if (buses[i] == nullptr) return HalStatus::kInvalidArgument;
+    if (buses[i] == nullptr) return Status::kInvalidInput;
     if (buses[i]->socket_fd() < 0) continue;
     fds[count].fd = buses[i]->socket_fd();
     fds[count].events = POLLIN;
@@ -36,14 +36,14 @@ HalStatus WaitReadable(std::span<const SocketCanBus* const> buses, TimeNs deadli
     const int r = api.ppoll(fds.data(), count, &timeout, nullptr);
     if (r < 0) {
       if (errno == EINTR) continue;
-      return HalStatus::kUnavailable;
+      return Status::kUnavailable;
     }
     for (nfds_t k = 0; k < count; ++k) {
       if ((fds[k].revents & (POLLIN | POLLERR | POLLHUP)) != 0) *ready_mask |= 1u << owner[k];
     }
-    return HalStatus::kOk;
+    return Status::kOk;
   }
-  return HalStatus::kOk;  // interrupted throughout: report a timeout, the caller re-checks time
+  return Status::kOk;  // interrupted throughout: report a timeout, the caller re-checks time
 }
 
 }  // namespace fw::hal::socketcan

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <span>
 
-#include "hal/hal_status.h"
+#include "hal/status.h"
 #include "hal/socketcan/socketcan_bus.h"
 #include "hal/time.h"
 
@@ -15,10 +15,10 @@ namespace fw::hal::socketcan {
 // readable buses[i] (0 on timeout); closed buses are skipped. This is the only blocking call of
 // the back end; the free-running loop uses it to wait for replies with a deadline. Note that
 // the timeout is rounded up to the kernel tick (10 ms in the user-mode Linux bench kernel).
-// Returns kOk (ready or timed out), kInvalidArgument for more than 32 buses or a null pointer,
+// Returns kOk (ready or timed out), kInvalidInput for more than 32 buses or a null pointer,
 // kUnavailable when ppoll fails for another reason than EINTR (EINTR restarts it, at most 8
 // times).
-HalStatus WaitReadable(std::span<const SocketCanBus* const> buses, TimeNs deadline_ns,
+Status WaitReadable(std::span<const SocketCanBus* const> buses, TimeNs deadline_ns,
                        std::uint32_t* ready_mask, const SocketApi& api = SystemSocketApi());
 
 // CLOCK_MONOTONIC now, ns, through `api` (the clock the deadlines above use).

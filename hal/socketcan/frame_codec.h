@@ -6,7 +6,7 @@
 #include <cstddef>
 
 #include "hal/can_frame.h"
-#include "hal/hal_status.h"
+#include "hal/status.h"
 
 namespace fw::hal::socketcan {
 

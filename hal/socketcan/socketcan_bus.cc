@@ -25,15 +25,15 @@ bool IsWouldBlock(int err) { return err == EAGAIN || err == EWOULDBLOCK || err =
 
 }  // namespace
 
-HalStatus SocketCanBus::Open(const SocketCanOptions& options) {
+Status SocketCanBus::Open(const SocketCanOptions& options) {
   Close();
   const std::size_t name_len = options.ifname != nullptr ? std::strlen(options.ifname) : 0;
-  if (name_len == 0 || name_len >= kIfNameCapacity) return HalStatus::kInvalidArgument;
-  if (options.filters.size() > kMaxFilters) return HalStatus::kInvalidArgument;
+  if (name_len == 0 || name_len >= kIfNameCapacity) return Status::kInvalidInput;
+  if (options.filters.size() > kMaxFilters) return Status::kInvalidInput;
   for (std::size_t i = 0; i < options.filters.size(); ++i) {
     const IdFilter& f = options.filters[i];
     const std::uint32_t id_mask = f.extended ? kCanExtIdMask : kCanStdIdMask;
-    if ((f.id & ~id_mask) != 0 || (f.mask & ~id_mask) != 0) return HalStatus::kInvalidArgument;
+    if ((f.id & ~id_mask) != 0 || (f.mask & ~id_mask) != 0) return Status::kInvalidInput;
     // The format bit and the RTR bit take part in the match: only data frames of this format.
     filters_[i].can_id = f.id | (f.extended ? CAN_EFF_FLAG : 0u);
     filters_[i].can_mask = f.mask | CAN_EFF_FLAG | CAN_RTR_FLAG;
@@ -52,10 +52,10 @@ HalStatus SocketCanBus::Open(const SocketCanOptions& options) {
   overflow_pending_ = false;
   offset_valid_ = false;
   configured_ = true;
-  const HalStatus s = OpenSocket();
+  const Status s = OpenSocket();
   // A classic interface where FD is required is a wiring error, not a transient: give up.
-  if (s == HalStatus::kUnavailable && stats_.last_errno == EPROTONOSUPPORT) configured_ = false;
-  if (s == HalStatus::kInvalidArgument) configured_ = false;
+  if (s == Status::kUnavailable && stats_.last_errno == EPROTONOSUPPORT) configured_ = false;
+  if (s == Status::kInvalidInput) configured_ = false;
   return s;
 }
 
@@ -73,48 +73,48 @@ void SocketCanBus::CloseSocket() {
   last_drop_count_ = 0;
 }
 
-HalStatus SocketCanBus::OpenSocket() {
+Status SocketCanBus::OpenSocket() {
   CloseSocket();
   const int fd = api_->socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd < 0) {
     stats_.last_errno = errno;
-    return HalStatus::kUnavailable;  // no CAN support in this kernel (EAFNOSUPPORT)
+    return Status::kUnavailable;  // no CAN support in this kernel (EAFNOSUPPORT)
   }
   ifreq ifr;
   std::memset(&ifr, 0, sizeof(ifr));
   std::memcpy(ifr.ifr_name, ifname_.data(), kIfNameCapacity - 1);
-  auto fail = [&](int err, HalStatus status) {
+  auto fail = [&](int err, Status status) {
     stats_.last_errno = err;
     api_->close(fd);
     return status;
   };
-  if (api_->ioctl(fd, SIOCGIFINDEX, &ifr) != 0) return fail(errno, HalStatus::kUnavailable);
+  if (api_->ioctl(fd, SIOCGIFINDEX, &ifr) != 0) return fail(errno, Status::kUnavailable);
   const int ifindex = ifr.ifr_ifindex;
   // MTU 72 (CANFD_MTU) means the interface takes FD frames; 16 (CAN_MTU) classic only.
   std::memset(&ifr, 0, sizeof(ifr));
   std::memcpy(ifr.ifr_name, ifname_.data(), kIfNameCapacity - 1);
-  if (api_->ioctl(fd, SIOCGIFMTU, &ifr) != 0) return fail(errno, HalStatus::kUnavailable);
+  if (api_->ioctl(fd, SIOCGIFMTU, &ifr) != 0) return fail(errno, Status::kUnavailable);
   const bool fd_capable = ifr.ifr_mtu == static_cast<int>(CANFD_MTU);
-  if (require_fd_ && !fd_capable) return fail(EPROTONOSUPPORT, HalStatus::kUnavailable);
+  if (require_fd_ && !fd_capable) return fail(EPROTONOSUPPORT, Status::kUnavailable);
 
   const int one = 1;
   // Classic frames work on an FD socket too; without FD required a refusal is not fatal.
   const bool fd_on =
       fd_capable && api_->setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &one, sizeof(one)) == 0;
-  if (require_fd_ && !fd_on) return fail(errno, HalStatus::kUnavailable);
+  if (require_fd_ && !fd_on) return fail(errno, Status::kUnavailable);
   if (!receive_all_) {
     const socklen_t len = static_cast<socklen_t>(num_filters_ * sizeof(can_filter));
     if (api_->setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters_.data(), len) != 0) {
-      return fail(errno, HalStatus::kUnavailable);
+      return fail(errno, Status::kUnavailable);
     }
   }
   const can_err_mask_t err_mask = error_mask_;
   if (api_->setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof(err_mask)) != 0) {
-    return fail(errno, HalStatus::kUnavailable);
+    return fail(errno, Status::kUnavailable);
   }
   if (api_->setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof(one)) != 0 ||
       api_->setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof(one)) != 0) {
-    return fail(errno, HalStatus::kUnavailable);
+    return fail(errno, Status::kUnavailable);
   }
   if (rcvbuf_bytes_ > 0) {
     // SO_RCVBUFFORCE passes net.core.rmem_max when privileged; otherwise the capped SO_RCVBUF.
@@ -130,14 +130,14 @@ HalStatus SocketCanBus::OpenSocket() {
   addr.can_family = AF_CAN;
   addr.can_ifindex = ifindex;
   if (api_->bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) != 0) {
-    return fail(errno, HalStatus::kUnavailable);
+    return fail(errno, Status::kUnavailable);
   }
   fd_ = fd;
   ifindex_ = ifindex;
   fd_enabled_ = fd_on;
   last_drop_count_ = 0;
   counters_.state = BusState::kErrorActive;  // a (re)bound interface starts error-active
-  return HalStatus::kOk;
+  return Status::kOk;
 }
 
 void SocketCanBus::NoteReopenTick() {
@@ -145,10 +145,10 @@ void SocketCanBus::NoteReopenTick() {
   if (++calls_since_reopen_ < reopen_interval_) return;
   calls_since_reopen_ = 0;
   ++stats_.reopen_attempts;
-  if (OpenSocket() == HalStatus::kOk) ++stats_.reopens;
+  if (OpenSocket() == Status::kOk) ++stats_.reopens;
 }
 
-HalStatus SocketCanBus::OnSocketError(int err) {
+Status SocketCanBus::OnSocketError(int err) {
   stats_.last_errno = err;
   if (err == ENETDOWN) {
     if (!link_down_) ++stats_.link_down_events;
@@ -160,7 +160,7 @@ HalStatus SocketCanBus::OnSocketError(int err) {
   } else {
     ++stats_.other_errors;
   }
-  return HalStatus::kUnavailable;
+  return Status::kUnavailable;
 }
 
 void SocketCanBus::HandleErrorFrame(const canfd_frame& wire) {
@@ -202,25 +202,25 @@ std::int64_t SocketCanBus::MonoMinusRealNs() {
 }
 
 IoResult SocketCanBus::Send(std::span<const CanFrame> frames) {
-  if (!configured_) return IoResult{HalStatus::kUnavailable, 0};
+  if (!configured_) return IoResult{Status::kUnavailable, 0};
   if (fd_ < 0) {
     NoteReopenTick();
-    if (fd_ < 0) return IoResult{HalStatus::kUnavailable, 0};
+    if (fd_ < 0) return IoResult{Status::kUnavailable, 0};
   }
-  if (counters_.state == BusState::kBusOff) return IoResult{HalStatus::kBusOff, 0};
+  if (counters_.state == BusState::kBusOff) return IoResult{Status::kBusOff, 0};
   std::size_t valid = 0;
   while (valid < frames.size()) {
     const CanFrame& f = frames[valid];
     if ((f.flags & kCanFlagError) != 0 || !IsValidFrame(f) || (f.fd() && !fd_enabled_)) break;
     ++valid;
   }
-  HalStatus end = valid < frames.size() ? HalStatus::kInvalidArgument : HalStatus::kOk;
+  Status end = valid < frames.size() ? Status::kInvalidInput : Status::kOk;
   std::size_t sent = 0;
   // Each round sends at least one frame or stops; EINTR retries are bounded by the same cap.
   const std::size_t max_rounds = 2 * (valid / kSocketBatch + 1) + 2;
   for (std::size_t round = 0; sent < valid; ++round) {
     if (round == max_rounds) {
-      end = HalStatus::kWouldBlock;
+      end = Status::kWouldBlock;
       ++stats_.would_block_calls;
       counters_.tx_refused += valid - sent;
       break;
@@ -240,7 +240,7 @@ IoResult SocketCanBus::Send(std::span<const CanFrame> frames) {
       if (err == EINTR) continue;
       if (IsWouldBlock(err)) {
         stats_.last_errno = err;
-        end = HalStatus::kWouldBlock;
+        end = Status::kWouldBlock;
         ++stats_.would_block_calls;
         counters_.tx_refused += valid - sent;
       } else {
@@ -256,13 +256,13 @@ IoResult SocketCanBus::Send(std::span<const CanFrame> frames) {
 }
 
 IoResult SocketCanBus::Receive(std::span<CanFrame> out) {
-  if (!configured_) return IoResult{HalStatus::kUnavailable, 0};
+  if (!configured_) return IoResult{Status::kUnavailable, 0};
   if (fd_ < 0) {
     NoteReopenTick();
-    if (fd_ < 0) return IoResult{HalStatus::kUnavailable, 0};
+    if (fd_ < 0) return IoResult{Status::kUnavailable, 0};
   }
   std::size_t n = 0;
-  HalStatus link = HalStatus::kOk;
+  Status link = Status::kOk;
   bool have_offset = false;
   std::int64_t mono_minus_real_ns = 0;
   for (std::size_t round = 0; round < kMaxReceiveRounds && n < out.size(); ++round) {
@@ -334,14 +334,14 @@ IoResult SocketCanBus::Receive(std::span<CanFrame> out) {
     if (static_cast<std::size_t>(r) < want) break;
   }
   counters_.rx_frames += n;
-  if (link == HalStatus::kOk && link_down_ && n == 0) link = HalStatus::kUnavailable;
-  if (link != HalStatus::kOk) return IoResult{link, n};
-  if (counters_.state == BusState::kBusOff) return IoResult{HalStatus::kBusOff, n};
+  if (link == Status::kOk && link_down_ && n == 0) link = Status::kUnavailable;
+  if (link != Status::kOk) return IoResult{link, n};
+  if (counters_.state == BusState::kBusOff) return IoResult{Status::kBusOff, n};
   if (overflow_pending_) {
     overflow_pending_ = false;
-    return IoResult{HalStatus::kOverflow, n};
+    return IoResult{Status::kOverflow, n};
   }
-  return IoResult{HalStatus::kOk, n};
+  return IoResult{Status::kOk, n};
 }
 
 }  // namespace fw::hal::socketcan

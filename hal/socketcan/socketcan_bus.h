@@ -70,7 +70,7 @@ struct SocketCanStats {
 //   Send: {kWouldBlock, k} when the socket's transmit queue is full (EAGAIN/ENOBUFS): frames
 //     from k on are dropped, counted in tx_refused; the caller sends fresh data next tick.
 //     {kBusOff, 0} while the controller is bus-off (from error frames, until a restart/active
-//     report). {kInvalidArgument, k} for an invalid frame, or an FD frame on a classic socket.
+//     report). {kInvalidInput, k} for an invalid frame, or an FD frame on a classic socket.
 //   Receive: error frames are consumed here (counted, state updated), never returned.
 //     {kOverflow, n} when the kernel dropped frames for this socket since the last call
 //     (SO_RXQ_OVFL; the number lost is added to rx_overflow). {kBusOff, n} while bus-off.
@@ -87,11 +87,11 @@ class SocketCanBus final : public CanBus {
   SocketCanBus(const SocketCanBus&) = delete;
   SocketCanBus& operator=(const SocketCanBus&) = delete;
 
-  // Opens and binds the socket. kInvalidArgument: empty or too long name, too many filters, an
+  // Opens and binds the socket. kInvalidInput: empty or too long name, too many filters, an
   // invalid filter; kUnavailable: no CAN support, no such interface (the options are kept, so
   // later calls retry), or FD required on a classic interface (options not kept). On kOk, or
   // kUnavailable for a missing interface, the bus is configured and counts from zero.
-  HalStatus Open(const SocketCanOptions& options);
+  Status Open(const SocketCanOptions& options);
   void Close();
 
   IoResult Send(std::span<const CanFrame> frames) override;
@@ -112,10 +112,10 @@ class SocketCanBus final : public CanBus {
     canfd_frame wire;
     alignas(cmsghdr) std::array<unsigned char, 64> control;
   };
-  HalStatus OpenSocket();
+  Status OpenSocket();
   void CloseSocket();
   void NoteReopenTick();
-  HalStatus OnSocketError(int err);
+  Status OnSocketError(int err);
   void HandleErrorFrame(const canfd_frame& wire);
   // Monotonic minus realtime clock, ns (re-read every kOffsetRefreshReceives receives).
   std::int64_t MonoMinusRealNs();

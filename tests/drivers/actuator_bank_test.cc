@@ -50,24 +50,24 @@ TEST(ActuatorBank, InitRejectsUnknownJointsAndBusMismatch) {
   Rig rig;
   ActuatorBank bank;
   const std::array<const char*, 2> bad = {"l_leg_kny", "tail_joint"};
-  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses(), bad), hal::HalStatus::kNotFound);
-  EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kNotReady);
-  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses().first(2), kJoints), hal::HalStatus::kInvalidArgument);
-  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses(), bad), Status::kNotFound);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), Status::kNotReady);
+  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses().first(2), kJoints), Status::kInvalidInput);
+  EXPECT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   EXPECT_EQ(bank.num_actuators(), 30u);
 }
 
 TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
   Rig rig;
   ActuatorBank bank;
-  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   const hal::CommandFrame cmd = Commands(true);
 
   // Tick 0: nothing received yet; every actuator is stale and gets enter-motor-mode.
-  EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), Status::kOk);
   EXPECT_EQ(bank.num_stale(), 30u);
   EXPECT_FALSE(bank.joint(0).freshness.valid);
-  EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.SendCommands(cmd), Status::kOk);
   rig.devices.Cycle();
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     const DeviceWiring& w = bank.wiring_of(i);
@@ -75,7 +75,7 @@ TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
   }
   // Tick 1: the replies confirm motor mode; commands go out.
   rig.devices.stream_sensors = false;
-  EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), Status::kOk);
   EXPECT_EQ(bank.num_stale(), 0u);
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     EXPECT_EQ(bank.motor_state(i), MotorState::kOn);
@@ -83,9 +83,9 @@ TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
     // The fake actuator reports q = 0.01 * its id: the reply landed on the right joint.
     EXPECT_NEAR(bank.joint(i).q_rad, 0.01 * bank.wiring_of(i).can_id, 25.0 / 65535.0) << kJoints[i];
   }
-  EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.SendCommands(cmd), Status::kOk);
   rig.devices.Cycle();
-  EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), Status::kOk);
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     const DeviceWiring& w = bank.wiring_of(i);
     ASSERT_EQ(rig.devices.last_kind[w.bus][w.can_id], MitFrameKind::kCommand);
@@ -104,14 +104,14 @@ TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
 TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence) {
   Rig rig;
   ActuatorBank bank;
-  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   const hal::CommandFrame cmd = Commands(true);
   for (int tick = 0; tick < 3; ++tick) {
-    bank.ReceiveReplies(nullptr);
-    bank.SendCommands(cmd);
+    EXPECT_EQ(bank.ReceiveReplies(nullptr), fw::Status::kOk);
+    EXPECT_EQ(bank.SendCommands(cmd), fw::Status::kOk);
     rig.devices.Cycle();
   }
-  bank.ReceiveReplies(nullptr);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), fw::Status::kOk);
   ASSERT_EQ(bank.num_stale(), 0u);
   // l_leg_kny (bus 0, id 4) falls silent.
   const std::size_t knee = 21;
@@ -119,9 +119,9 @@ TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence
   rig.devices.silent[0][4] = true;
   const double q_before = bank.joint(knee).q_rad;
   for (int tick = 1; tick <= ActuatorBank::kReenterAfterCycles; ++tick) {
-    bank.SendCommands(cmd);
+    EXPECT_EQ(bank.SendCommands(cmd), fw::Status::kOk);
     rig.devices.Cycle();
-    bank.ReceiveReplies(nullptr);
+    EXPECT_EQ(bank.ReceiveReplies(nullptr), fw::Status::kOk);
     EXPECT_EQ(bank.num_stale(), 1u);
     EXPECT_TRUE(bank.joint(knee).freshness.stale);
     EXPECT_TRUE(bank.joint(knee).freshness.valid) << "old data is still valid, only stale";
@@ -130,13 +130,13 @@ TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence
     EXPECT_FALSE(bank.joint(knee - 1).freshness.stale);
   }
   // After kReenterAfterCycles silent cycles the bank sends enter-motor-mode again.
-  bank.SendCommands(cmd);
+  EXPECT_EQ(bank.SendCommands(cmd), fw::Status::kOk);
   EXPECT_EQ(bank.counters().reenters, 1u);
   EXPECT_EQ(bank.motor_state(knee), MotorState::kEntering);
   rig.devices.silent[0][4] = false;
   rig.devices.Cycle();
   EXPECT_EQ(rig.devices.last_kind[0][4], MitFrameKind::kEnterMotorMode);
-  bank.ReceiveReplies(nullptr);
+  EXPECT_EQ(bank.ReceiveReplies(nullptr), fw::Status::kOk);
   EXPECT_FALSE(bank.joint(knee).freshness.stale);
   EXPECT_EQ(bank.motor_state(knee), MotorState::kOn);
 }
@@ -144,14 +144,14 @@ TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence
 TEST(ActuatorBank, DisabledOrMalformedCommandsSendExitMotorMode) {
   Rig rig;
   ActuatorBank bank;
-  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  ASSERT_EQ(bank.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   hal::CommandFrame cmd = Commands(false);
-  EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kOk);
+  EXPECT_EQ(bank.SendCommands(cmd), Status::kOk);
   rig.devices.Cycle();
   EXPECT_EQ(rig.devices.last_kind[2][1], MitFrameKind::kExitMotorMode);
   cmd = Commands(true);
   cmd.num_joints = 29;
-  EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kInvalidArgument);
+  EXPECT_EQ(bank.SendCommands(cmd), Status::kInvalidInput);
   rig.devices.Cycle();
   EXPECT_EQ(rig.devices.last_kind[2][1], MitFrameKind::kExitMotorMode);
   EXPECT_EQ(bank.motor_state(0), MotorState::kOff);
@@ -160,15 +160,15 @@ TEST(ActuatorBank, DisabledOrMalformedCommandsSendExitMotorMode) {
 TEST(RobotIo, FillsJointsImuAndFootWrenchesAndFlagsStaleSensors) {
   Rig rig;
   RobotIo io;
-  ASSERT_EQ(io.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  ASSERT_EQ(io.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   hal::SensorFrame s;
   const hal::CommandFrame cmd = Commands(true);
   for (int tick = 0; tick < 2; ++tick) {
-    io.Receive(tick * hal::kNsPerMs, &s);
-    io.Send(cmd);
+    EXPECT_EQ(io.Receive(tick * hal::kNsPerMs, &s), fw::Status::kOk);
+    EXPECT_EQ(io.Send(cmd), fw::Status::kOk);
     rig.devices.Cycle();
   }
-  ASSERT_EQ(io.Receive(2 * hal::kNsPerMs, &s), hal::HalStatus::kOk);
+  ASSERT_EQ(io.Receive(2 * hal::kNsPerMs, &s), Status::kOk);
   EXPECT_EQ(s.t_ns, 2 * hal::kNsPerMs);
   EXPECT_EQ(s.num_joints, 30);
   EXPECT_FALSE(s.imu.freshness.stale);
@@ -179,9 +179,9 @@ TEST(RobotIo, FillsJointsImuAndFootWrenchesAndFlagsStaleSensors) {
   EXPECT_EQ(io.bank().counters().unknown_frames, 0u);
   // Sensors stop streaming: they go stale, keep their last value, joints stay fresh.
   rig.devices.stream_sensors = false;
-  io.Send(cmd);
+  EXPECT_EQ(io.Send(cmd), fw::Status::kOk);
   rig.devices.Cycle();
-  io.Receive(3 * hal::kNsPerMs, &s);
+  EXPECT_EQ(io.Receive(3 * hal::kNsPerMs, &s), fw::Status::kOk);
   EXPECT_TRUE(s.imu.freshness.stale);
   EXPECT_EQ(s.imu.freshness.missed_cycles, 1);
   EXPECT_TRUE(s.foot_wrench[hal::kRightFoot].freshness.stale);
@@ -192,13 +192,13 @@ TEST(RobotIo, FillsJointsImuAndFootWrenchesAndFlagsStaleSensors) {
 TEST(RobotIo, CycleDoesNotAllocate) {
   Rig rig;
   RobotIo io;
-  ASSERT_EQ(io.Init(DefaultWiring(), rig.buses(), kJoints), hal::HalStatus::kOk);
+  ASSERT_EQ(io.Init(DefaultWiring(), rig.buses(), kJoints), Status::kOk);
   hal::SensorFrame s;
   const hal::CommandFrame cmd = Commands(true);
   test_support::AllocationCounter counter;
   for (int tick = 0; tick < 2000; ++tick) {
-    io.Receive(tick, &s);
-    io.Send(cmd);
+    EXPECT_EQ(io.Receive(tick, &s), fw::Status::kOk);
+    EXPECT_EQ(io.Send(cmd), fw::Status::kOk);
     rig.devices.Cycle();
   }
   EXPECT_EQ(counter.allocations(), 0);

@@ -44,21 +44,21 @@ TEST(MitProtocol, CommandBytesMatchReferenceVectors) {
   };
   for (const Case& c : cases) {
     Bytes8 out{};
-    EXPECT_EQ(EncodeMitCommand(c.cmd, c.ranges, &out), hal::HalStatus::kOk);
+    EXPECT_EQ(EncodeMitCommand(c.cmd, c.ranges, &out), Status::kOk);
     EXPECT_EQ(out, c.bytes);
   }
 }
 
 TEST(MitProtocol, SaturatedCommandClampsBelowTheMaximumAndNeverLooksSpecial) {
   Bytes8 out{};
-  EXPECT_EQ(EncodeMitCommand(Cmd(99, 99, 9999, 99, 99), MiniCheetah(), &out), hal::HalStatus::kOk);
+  EXPECT_EQ(EncodeMitCommand(Cmd(99, 99, 9999, 99, 99), MiniCheetah(), &out), Status::kOk);
   const Bytes8 expected = {0xFF, 0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
   EXPECT_EQ(out, expected);
   for (MitFrameKind kind : {MitFrameKind::kEnterMotorMode, MitFrameKind::kExitMotorMode, MitFrameKind::kSetZero}) {
     EXPECT_NE(out, EncodeMitSpecial(kind, MiniCheetah()));
   }
   MitDecodedCommand decoded;
-  ASSERT_EQ(DecodeMitCommand(out.data(), 8, MiniCheetah(), &decoded), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(out.data(), 8, MiniCheetah(), &decoded), Status::kOk);
   EXPECT_EQ(decoded.kind, MitFrameKind::kCommand);
   // One position code below 12.5 rad: 12.5 - 25/65535.
   EXPECT_NEAR(decoded.cmd.q_rad, 12.5 - 25.0 / 65535.0, 1e-12);
@@ -72,15 +72,15 @@ TEST(MitProtocol, SpecialFramesAreTheMiniCheetahBytes) {
   EXPECT_EQ(EncodeMitSpecial(MitFrameKind::kExitMotorMode, MiniCheetah()), exit);
   EXPECT_EQ(EncodeMitSpecial(MitFrameKind::kSetZero, MiniCheetah()), zero);
   MitDecodedCommand d;
-  ASSERT_EQ(DecodeMitCommand(enter.data(), 8, MiniCheetah(), &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(enter.data(), 8, MiniCheetah(), &d), Status::kOk);
   EXPECT_EQ(d.kind, MitFrameKind::kEnterMotorMode);
-  ASSERT_EQ(DecodeMitCommand(exit.data(), 8, MiniCheetah(), &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(exit.data(), 8, MiniCheetah(), &d), Status::kOk);
   EXPECT_EQ(d.kind, MitFrameKind::kExitMotorMode);
-  ASSERT_EQ(DecodeMitCommand(zero.data(), 8, MiniCheetah(), &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(zero.data(), 8, MiniCheetah(), &d), Status::kOk);
   EXPECT_EQ(d.kind, MitFrameKind::kSetZero);
   // FF..FF (not produced by the encoder) is an ordinary command.
   const Bytes8 all = {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
-  ASSERT_EQ(DecodeMitCommand(all.data(), 8, MiniCheetah(), &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(all.data(), 8, MiniCheetah(), &d), Status::kOk);
   EXPECT_EQ(d.kind, MitFrameKind::kCommand);
 }
 
@@ -88,9 +88,9 @@ TEST(MitProtocol, CommandRoundTripIsWithinHalfACode) {
   const MitRanges r = T900();
   const hal::JointCommand c = Cmd(-0.83, 4.2, 1234.5, 17.25, 333.3);
   Bytes8 bytes{};
-  ASSERT_EQ(EncodeMitCommand(c, r, &bytes), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeMitCommand(c, r, &bytes), Status::kOk);
   MitDecodedCommand d;
-  ASSERT_EQ(DecodeMitCommand(bytes.data(), 8, r, &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(bytes.data(), 8, r, &d), Status::kOk);
   EXPECT_NEAR(d.cmd.q_rad, c.q_rad, 0.5 * 25.0 / 65535.0 + 1e-12);
   EXPECT_NEAR(d.cmd.qd_radps, c.qd_radps, 0.5 * 60.0 / 4095.0 + 1e-12);
   EXPECT_NEAR(d.cmd.kp_Nm_per_rad, c.kp_Nm_per_rad, 0.5 * 10000.0 / 4095.0 + 1e-9);
@@ -101,9 +101,9 @@ TEST(MitProtocol, CommandRoundTripIsWithinHalfACode) {
 TEST(MitProtocol, NonFiniteCommandGivesTheLimpFrame) {
   Bytes8 out{};
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(EncodeMitCommand(Cmd(0.1, 0, 100, 1, nan), MiniCheetah(), &out), hal::HalStatus::kInvalidArgument);
+  EXPECT_EQ(EncodeMitCommand(Cmd(0.1, 0, 100, 1, nan), MiniCheetah(), &out), Status::kInvalidInput);
   MitDecodedCommand d;
-  ASSERT_EQ(DecodeMitCommand(out.data(), 8, MiniCheetah(), &d), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitCommand(out.data(), 8, MiniCheetah(), &d), Status::kOk);
   EXPECT_EQ(d.cmd.kp_Nm_per_rad, 0.0);
   EXPECT_EQ(d.cmd.kd_Nms_per_rad, 0.0);
   EXPECT_NEAR(d.cmd.tau_ff_Nm, 0.0, 18.0 / 4095.0) << "zero torque within one code";
@@ -124,15 +124,15 @@ TEST(MitProtocol, ReplyBytesMatchReferenceVectors) {
   };
   for (const Case& c : cases) {
     Bytes6 out{};
-    EXPECT_EQ(EncodeMitReply(c.reply, c.ranges, &out), hal::HalStatus::kOk);
+    EXPECT_EQ(EncodeMitReply(c.reply, c.ranges, &out), Status::kOk);
     EXPECT_EQ(out, c.bytes);
     MitReply back;
-    ASSERT_EQ(DecodeMitReply(c.bytes.data(), 6, c.ranges, &back), hal::HalStatus::kOk);
+    ASSERT_EQ(DecodeMitReply(c.bytes.data(), 6, c.ranges, &back), Status::kOk);
     EXPECT_EQ(back.actuator_id, c.reply.actuator_id);
   }
   MitReply back;
   const Bytes6 b = {0x05, 0x86, 0x24, 0x79, 0x9B, 0xFF};
-  ASSERT_EQ(DecodeMitReply(b.data(), 6, T900(), &back), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeMitReply(b.data(), 6, T900(), &back), Status::kOk);
   EXPECT_NEAR(back.q_rad, 0.6, 0.5 * 25.0 / 65535.0);
   EXPECT_NEAR(back.qd_radps, -1.5, 0.5 * 60.0 / 4095.0);
   EXPECT_NEAR(back.tau_Nm, 450.0, 0.5 * 1800.0 / 4095.0);
@@ -142,9 +142,9 @@ TEST(MitProtocol, WrongLengthsAreParseErrors) {
   const Bytes8 b{};
   MitReply r;
   MitDecodedCommand c;
-  EXPECT_EQ(DecodeMitReply(b.data(), 5, MiniCheetah(), &r), hal::HalStatus::kParseError);
-  EXPECT_EQ(DecodeMitReply(b.data(), 8, MiniCheetah(), &r), hal::HalStatus::kParseError);
-  EXPECT_EQ(DecodeMitCommand(b.data(), 6, MiniCheetah(), &c), hal::HalStatus::kParseError);
+  EXPECT_EQ(DecodeMitReply(b.data(), 5, MiniCheetah(), &r), Status::kParseError);
+  EXPECT_EQ(DecodeMitReply(b.data(), 8, MiniCheetah(), &r), Status::kParseError);
+  EXPECT_EQ(DecodeMitCommand(b.data(), 6, MiniCheetah(), &c), Status::kParseError);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ TEST(ImuCodec, FrameBytesMatchHandComputedVector) {
   s.gyro_radps = {0.1, -0.2, 1.5};      // 100, -200, 1500 mrad/s
   s.accel_mps2 = {-1.0, 0.5, 9.8};      // -250, 125, 2450 x 4 mm/s^2
   std::array<std::uint8_t, kImuFrameLen> b{};
-  ASSERT_EQ(EncodeImuFrame(s, &b), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeImuFrame(s, &b), Status::kOk);
   const std::array<std::uint8_t, 24> expected = {
       0x2A, 0x01, 0x12, 0x34,                          // sequence, status (valid), time
       0x7F, 0xFF, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // qw = 32767/32767, qx = qy = qz = 0
@@ -36,14 +36,14 @@ TEST(ImuCodec, RoundTripRenormalisesTheQuaternion) {
   s.gyro_radps = {0.0123, 0.0, -32.0};
   s.accel_mps2 = {0.0, 0.0, 9.80665};
   std::array<std::uint8_t, kImuFrameLen> b{};
-  ASSERT_EQ(EncodeImuFrame(s, &b), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeImuFrame(s, &b), Status::kOk);
   EXPECT_EQ(b[4], 0x5A);
   EXPECT_EQ(b[5], 0x82);
   EXPECT_EQ(b[10], 0x5A);
   EXPECT_EQ(b[11], 0x82);
   ImuSample d;
   std::uint8_t status = 0;
-  ASSERT_EQ(DecodeImuFrame(b.data(), kImuFrameLen, &d, &status), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeImuFrame(b.data(), kImuFrameLen, &d, &status), Status::kOk);
   EXPECT_EQ(status, kImuStatusOrientationValid);
   const double n = std::sqrt(d.quat_wxyz[0] * d.quat_wxyz[0] + d.quat_wxyz[3] * d.quat_wxyz[3]);
   EXPECT_NEAR(n, 1.0, 1e-15);
@@ -58,17 +58,17 @@ TEST(ImuCodec, ClampsFlagsAndRejectsBadFrames) {
   s.gyro_radps = {40.0, 0.0, 0.0};     // beyond +-32.767 rad/s
   s.accel_mps2 = {0.0, -200.0, 0.0};   // beyond +-131 m/s^2
   std::array<std::uint8_t, kImuFrameLen> b{};
-  ASSERT_EQ(EncodeImuFrame(s, &b), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeImuFrame(s, &b), Status::kOk);
   EXPECT_EQ(b[1], kImuStatusOrientationValid | kImuStatusGyroClamped | kImuStatusAccelClamped);
   EXPECT_EQ(b[12], 0x7F);
   EXPECT_EQ(b[13], 0xFF);
   s.quat_wxyz[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(EncodeImuFrame(s, &b), hal::HalStatus::kInvalidArgument);
+  EXPECT_EQ(EncodeImuFrame(s, &b), Status::kInvalidInput);
   EXPECT_EQ(b[1] & kImuStatusOrientationValid, 0);
   ImuSample d;
-  EXPECT_EQ(DecodeImuFrame(b.data(), 16, &d, nullptr), hal::HalStatus::kParseError);
+  EXPECT_EQ(DecodeImuFrame(b.data(), 16, &d, nullptr), Status::kParseError);
   std::array<std::uint8_t, kImuFrameLen> zeros{};
-  EXPECT_EQ(DecodeImuFrame(zeros.data(), kImuFrameLen, &d, nullptr), hal::HalStatus::kParseError)
+  EXPECT_EQ(DecodeImuFrame(zeros.data(), kImuFrameLen, &d, nullptr), Status::kParseError)
       << "a zero quaternion is not a rotation";
 }
 
@@ -79,13 +79,13 @@ TEST(FootFtCodec, FrameBytesMatchHandComputedVector) {
   s.force_N = {10.0, -20.5, 850.0};    // 40, -82, 3400 x 0.25 N
   s.torque_Nm = {1.5, -3.0, 0.1};      // 75, -150, 5 x 0.02 Nm
   std::array<std::uint8_t, kFootFtFrameLen> b{};
-  ASSERT_EQ(EncodeFootFtFrame(s, &b), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeFootFtFrame(s, &b), Status::kOk);
   const std::array<std::uint8_t, 16> expected = {0x07, 0x01, 0xBE, 0xEF, 0x00, 0x28, 0xFF, 0xAE,
                                                  0x0D, 0x48, 0x00, 0x4B, 0xFF, 0x6A, 0x00, 0x05};
   EXPECT_EQ(b, expected);
   FootFtSample d;
   std::uint8_t status = 0;
-  ASSERT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, &status), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, &status), Status::kOk);
   EXPECT_EQ(status, kFootFtStatusValid);
   EXPECT_EQ(d.sequence, 7);
   EXPECT_EQ(d.sample_time_us, 0xBEEF);
@@ -98,15 +98,15 @@ TEST(FootFtCodec, ClampsFlagsAndRejectsBadInput) {
   FootFtSample s;
   s.force_N = {0.0, 0.0, 10000.0};
   std::array<std::uint8_t, kFootFtFrameLen> b{};
-  ASSERT_EQ(EncodeFootFtFrame(s, &b), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeFootFtFrame(s, &b), Status::kOk);
   EXPECT_EQ(b[1], kFootFtStatusValid | kFootFtStatusForceClamped);
   EXPECT_EQ(b[8], 0x7F);
   EXPECT_EQ(b[9], 0xFF);
   s.torque_Nm[0] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(EncodeFootFtFrame(s, &b), hal::HalStatus::kInvalidArgument);
+  EXPECT_EQ(EncodeFootFtFrame(s, &b), Status::kInvalidInput);
   EXPECT_EQ(b[1] & kFootFtStatusValid, 0);
   FootFtSample d;
-  EXPECT_EQ(DecodeFootFtFrame(b.data(), 8, &d, nullptr), hal::HalStatus::kParseError);
+  EXPECT_EQ(DecodeFootFtFrame(b.data(), 8, &d, nullptr), Status::kParseError);
 }
 
 }  // namespace

@@ -32,14 +32,14 @@ class FakeDevices {
         for (const DeviceWiring& d : wiring_.devices) {
           if (d.kind != DeviceKind::kActuator || d.bus != b || d.can_id != rx[k].id) continue;
           MitDecodedCommand cmd;
-          if (DecodeMitCommand(rx[k].data.data(), rx[k].len, d.ranges, &cmd) != hal::HalStatus::kOk) continue;
+          if (DecodeMitCommand(rx[k].data.data(), rx[k].len, d.ranges, &cmd) != Status::kOk) continue;
           last_kind[b][d.can_id] = cmd.kind;
           last_cmd[b][d.can_id] = cmd.cmd;
           if (silent[b][d.can_id]) continue;
           std::array<std::uint8_t, kMitReplyLen> payload{};
-          EncodeMitReply(MitReply{static_cast<std::uint8_t>(d.can_id), 0.01 * d.can_id, 0.0,
+          IgnoreStatus(EncodeMitReply(MitReply{static_cast<std::uint8_t>(d.can_id), 0.01 * d.can_id, 0.0,
                                   cmd.kind == MitFrameKind::kCommand ? cmd.cmd.kp_Nm_per_rad : 0.0},
-                         d.ranges, &payload);
+                         d.ranges, &payload), "the fake sends finite constants");
           hal::CanFrame f = FrameForBus(wiring_.buses[b], wiring_.reply_id, kMitReplyLen);
           std::memcpy(f.data.data(), payload.data(), payload.size());
           port->Send(std::span<const hal::CanFrame>(&f, 1));
@@ -55,7 +55,7 @@ class FakeDevices {
         s.sequence = sequence_;
         s.accel_mps2 = {0.0, 0.0, 9.8};
         std::array<std::uint8_t, kImuFrameLen> p{};
-        EncodeImuFrame(s, &p);
+        IgnoreStatus(EncodeImuFrame(s, &p), "the fake sends finite constants");
         f = FrameForBus(wiring_.buses[d.bus], d.can_id, kImuFrameLen);
         std::memcpy(f.data.data(), p.data(), p.size());
       } else {
@@ -63,7 +63,7 @@ class FakeDevices {
         s.sequence = sequence_;
         s.force_N = {0.0, 0.0, 100.0 * (d.foot + 1)};
         std::array<std::uint8_t, kFootFtFrameLen> p{};
-        EncodeFootFtFrame(s, &p);
+        IgnoreStatus(EncodeFootFtFrame(s, &p), "the fake sends finite constants");
         f = FrameForBus(wiring_.buses[d.bus], d.can_id, kFootFtFrameLen);
         std::memcpy(f.data.data(), p.data(), p.size());
       }

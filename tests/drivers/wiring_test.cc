@@ -16,7 +16,7 @@ namespace {
 
 TEST(Wiring, DefaultWiringIsValidAndComplete) {
   const Wiring& w = DefaultWiring();
-  EXPECT_EQ(ValidateWiring(w), hal::HalStatus::kOk);
+  EXPECT_EQ(ValidateWiring(w), Status::kOk);
   int actuators = 0, imus = 0, fts = 0;
   for (const DeviceWiring& d : w.devices) {
     actuators += d.kind == DeviceKind::kActuator;
@@ -37,28 +37,28 @@ TEST(Wiring, ValidationCatchesDuplicatesAndBadIds) {
   dev[0].can_id = 1;
   dev[1].name = "b";
   dev[1].can_id = 2;
-  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), hal::HalStatus::kOk);
+  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), Status::kOk);
   dev[1].can_id = 1;
-  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), hal::HalStatus::kInvalidArgument) << "duplicate id";
+  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), Status::kInvalidInput) << "duplicate id";
   dev[1].can_id = 0;
-  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), hal::HalStatus::kInvalidArgument) << "id = reply id";
+  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), Status::kInvalidInput) << "id = reply id";
   dev[1].can_id = 2;
   dev[1].bus = 1;
-  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), hal::HalStatus::kInvalidArgument) << "missing bus";
+  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), Status::kInvalidInput) << "missing bus";
   dev[1].bus = 0;
   dev[1].kind = DeviceKind::kImu;
-  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), hal::HalStatus::kInvalidArgument)
+  EXPECT_EQ(ValidateWiring(Wiring{buses, dev, 0}), Status::kInvalidInput)
       << "a 24-byte IMU frame does not fit a classic bus";
 }
 
 TEST(BusLoad, DefaultWiringStaysUnder70PercentAt1kHz) {
   std::array<BusLoad, hal::kMaxBuses> load{};
-  ASSERT_EQ(ComputeBusLoad(DefaultWiring(), kDefaultCycleRate_Hz, &load), hal::HalStatus::kOk);
+  ASSERT_EQ(ComputeBusLoad(DefaultWiring(), kDefaultCycleRate_Hz, &load), Status::kOk);
   for (std::size_t b = 0; b < DefaultWiring().buses.size(); ++b) {
     EXPECT_LT(load[b].load, 0.70) << DefaultWiring().buses[b].name;
     EXPECT_GT(load[b].load, 0.30) << "buses are used, not idle";
   }
-  EXPECT_EQ(ComputeBusLoad(DefaultWiring(), 0.0, &load), hal::HalStatus::kInvalidArgument);
+  EXPECT_EQ(ComputeBusLoad(DefaultWiring(), 0.0, &load), Status::kInvalidInput);
 }
 
 TEST(BusLoad, ClassicCanCarriesAboutTwoActuatorsPerBusAt1kHz) {
@@ -69,9 +69,9 @@ TEST(BusLoad, ClassicCanCarriesAboutTwoActuatorsPerBusAt1kHz) {
   for (std::size_t i = 0; i < dev.size(); ++i) dev[i].can_id = static_cast<std::uint16_t>(i + 1);
   std::array<BusLoad, hal::kMaxBuses> load{};
   ASSERT_EQ(ComputeBusLoad(Wiring{classic, std::span<const DeviceWiring>(dev.data(), 2), 0}, 1000.0, &load),
-            hal::HalStatus::kOk);
+            Status::kOk);
   EXPECT_DOUBLE_EQ(load[0].load, 0.5);
-  ASSERT_EQ(ComputeBusLoad(Wiring{classic, dev, 0}, 1000.0, &load), hal::HalStatus::kOk);
+  ASSERT_EQ(ComputeBusLoad(Wiring{classic, dev, 0}, 1000.0, &load), Status::kOk);
   EXPECT_DOUBLE_EQ(load[0].load, 0.75);
 }
 
@@ -80,7 +80,7 @@ TEST(BusLoad, ModelMatchesTheBusTimeOfRealTraffic) {
   hal::sim::SimCanNetwork net(w.buses.size(), nullptr);
   std::array<hal::CanBus*, hal::kMaxBuses> ports{};
   for (std::size_t b = 0; b < w.buses.size(); ++b) {
-    ASSERT_EQ(net.SetBitRates(static_cast<hal::BusId>(b), w.buses[b].rates), hal::HalStatus::kOk);
+    ASSERT_EQ(net.SetBitRates(static_cast<hal::BusId>(b), w.buses[b].rates), Status::kOk);
     ports[b] = net.Port(static_cast<hal::BusId>(b), hal::sim::Side::kController);
   }
   std::array<const char*, 30> joints{};
@@ -89,7 +89,7 @@ TEST(BusLoad, ModelMatchesTheBusTimeOfRealTraffic) {
     if (d.kind == DeviceKind::kActuator) joints[n++] = d.name;
   }
   RobotIo io;
-  ASSERT_EQ(io.Init(w, std::span<hal::CanBus* const>(ports.data(), w.buses.size()), joints), hal::HalStatus::kOk);
+  ASSERT_EQ(io.Init(w, std::span<hal::CanBus* const>(ports.data(), w.buses.size()), joints), Status::kOk);
   testing::FakeDevices devices(w, &net);
   hal::CommandFrame cmd;
   cmd.motors_enabled = true;
@@ -97,12 +97,12 @@ TEST(BusLoad, ModelMatchesTheBusTimeOfRealTraffic) {
   hal::SensorFrame s;
   constexpr int kCycles = 50;
   for (int tick = 0; tick < kCycles; ++tick) {
-    io.Receive(tick, &s);
-    io.Send(cmd);
+    EXPECT_EQ(io.Receive(tick, &s), fw::Status::kOk);
+    EXPECT_EQ(io.Send(cmd), fw::Status::kOk);
     devices.Cycle();
   }
   std::array<BusLoad, hal::kMaxBuses> load{};
-  ASSERT_EQ(ComputeBusLoad(w, 1000.0, &load), hal::HalStatus::kOk);
+  ASSERT_EQ(ComputeBusLoad(w, 1000.0, &load), Status::kOk);
   for (std::size_t b = 0; b < w.buses.size(); ++b) {
     EXPECT_EQ(net.busy_ns(static_cast<hal::BusId>(b)), kCycles * load[b].busy_ns_per_cycle) << w.buses[b].name;
   }

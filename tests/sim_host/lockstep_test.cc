@@ -104,7 +104,7 @@ TEST(Lockstep, HoldPostureStandsTenSecondsOnFlatGround) {
   EXPECT_LT(std::abs(com.x() - 0.5 * (l.translation().x() + rs.translation().x())), 0.13) << "half a foot length";
   // Measured bus load = the worst-case model of drivers/bus_load for the same wiring and rate.
   std::array<drivers::BusLoad, hal::kMaxBuses> load{};
-  ASSERT_EQ(drivers::ComputeBusLoad(drivers::DefaultWiring(), 1000.0, &load), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::ComputeBusLoad(drivers::DefaultWiring(), 1000.0, &load), Status::kOk);
   for (std::size_t b = 0; b < s.num_buses; ++b) EXPECT_NEAR(s.bus_load[b], load[b].load, 1e-9) << b;
 }
 

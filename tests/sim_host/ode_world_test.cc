@@ -157,7 +157,7 @@ PendulumResult RunPendulum(bool implicit_law, int latency_ticks) {
     if (tick == 0) {
       payload = drivers::EncodeMitSpecial(drivers::MitFrameKind::kEnterMotorMode, dw.ranges);
     } else {
-      drivers::EncodeMitCommand(cmd, dw.ranges, &payload);
+      EXPECT_EQ(drivers::EncodeMitCommand(cmd, dw.ranges, &payload), fw::Status::kOk);
     }
     std::memcpy(f.data.data(), payload.data(), 8);
     EXPECT_TRUE(act.Receive(f));
@@ -177,9 +177,9 @@ PendulumResult RunPendulum(bool implicit_law, int latency_ticks) {
     EXPECT_EQ(replies.size(), 1u) << "one reply per received frame";
   }
   drivers::MitDecodedCommand dec;
-  drivers::DecodeMitCommand(payload.data(), 8, dw.ranges, &dec);
+  EXPECT_EQ(drivers::DecodeMitCommand(payload.data(), 8, dw.ranges, &dec), fw::Status::kOk);
   drivers::MitReply rep;
-  EXPECT_EQ(drivers::DecodeMitReply(replies[0].data.data(), replies[0].len, dw.ranges, &rep), hal::HalStatus::kOk);
+  EXPECT_EQ(drivers::DecodeMitReply(replies[0].data.data(), replies[0].len, dw.ranges, &rep), Status::kOk);
   EXPECT_EQ(rep.actuator_id, 3);
   r.q = w.JointPosition(joint);
   r.q_reported = rep.q_rad;

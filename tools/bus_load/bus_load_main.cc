@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   }
   const fw::drivers::Wiring wiring{buses, devices, base.reply_id};
   std::array<fw::drivers::BusLoad, fw::hal::kMaxBuses> load{};
-  if (fw::drivers::ComputeBusLoad(wiring, rate, &load) != fw::hal::HalStatus::kOk) {
+  if (fw::drivers::ComputeBusLoad(wiring, rate, &load) != fw::Status::kOk) {
     std::fprintf(stderr, "bus_load: invalid wiring or rate\n");
     return 2;
   }

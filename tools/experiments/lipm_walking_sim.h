@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/middle/stepping_controller.h"
 #include "firmware/planner/com_planner.h"
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/qp/qp_solver.h"
 #include "tools/qpsolve/qp_kkt.h"
 #include "tools/qpsolve/qps_reader.h"

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw::timing {
 

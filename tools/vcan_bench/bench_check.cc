@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
       const auto& dev = g_config.devices[static_cast<std::size_t>(actuator_of_id[f.id])];
       fw::drivers::MitDecodedCommand cmd;
       const bool decoded = fw::drivers::DecodeMitCommand(f.data.data(), static_cast<std::uint8_t>(f.data.size()),
-                                                         dev.ranges, &cmd) == fw::hal::HalStatus::kOk;
+                                                         dev.ranges, &cmd) == fw::Status::kOk;
       const bool damping = decoded && cmd.kind == fw::drivers::MitFrameKind::kCommand && cmd.cmd.kp_Nm_per_rad == 0.0 &&
                            cmd.cmd.kd_Nms_per_rad > 0.0;
       if (damping_cycle > 0 && index >= damping_cycle) {

@@ -55,7 +55,7 @@ void EmulatedActuator::Step(const hal::JointCommand& cmd) {
 bool EmulatedActuator::Handle(const hal::CanFrame& frame, hal::CanFrame* reply) {
   ++frames_;
   drivers::MitDecodedCommand decoded;
-  if (drivers::DecodeMitCommand(frame.data.data(), frame.len, wiring_.ranges, &decoded) != hal::HalStatus::kOk) {
+  if (drivers::DecodeMitCommand(frame.data.data(), frame.len, wiring_.ranges, &decoded) != Status::kOk) {
     ++bad_frames_;
     return false;
   }
@@ -84,7 +84,7 @@ bool EmulatedActuator::Handle(const hal::CanFrame& frame, hal::CanFrame* reply) 
   r.qd_radps = qd_radps_;
   r.tau_Nm = tau_Nm_;
   std::array<std::uint8_t, drivers::kMitReplyLen> payload{};
-  drivers::EncodeMitReply(r, wiring_.ranges, &payload);
+  IgnoreStatus(drivers::EncodeMitReply(r, wiring_.ranges, &payload), "the emulated values are finite constants");
   *reply = drivers::FrameForBus(bus_, reply_id_, drivers::kMitReplyLen);
   std::memcpy(reply->data.data(), payload.data(), payload.size());
   ++replies_;
@@ -100,7 +100,7 @@ hal::CanFrame EmulatedImu::Sample(std::uint16_t time_us) {
   s.sample_time_us = time_us;
   s.accel_mps2 = {0.0, 0.0, 9.81};
   std::array<std::uint8_t, drivers::kImuFrameLen> payload{};
-  drivers::EncodeImuFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeImuFrame(s, &payload), "the emulated values are finite constants");
   hal::CanFrame f = drivers::FrameForBus(bus_, wiring_.can_id, drivers::kImuFrameLen);
   std::memcpy(f.data.data(), payload.data(), payload.size());
   return f;
@@ -116,7 +116,7 @@ hal::CanFrame EmulatedFootFt::Sample(std::uint16_t time_us) {
   s.sample_time_us = time_us;
   s.force_N = {0.0, 0.0, fz_N_};
   std::array<std::uint8_t, drivers::kFootFtFrameLen> payload{};
-  drivers::EncodeFootFtFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeFootFtFrame(s, &payload), "the emulated values are finite constants");
   hal::CanFrame f = drivers::FrameForBus(bus_, wiring_.can_id, drivers::kFootFtFrameLen);
   std::memcpy(f.data.data(), payload.data(), payload.size());
   return f;

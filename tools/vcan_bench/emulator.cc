@@ -124,7 +124,7 @@ void Emulator::SendBurst(hal::BusId b) {
   all.insert(all.end(), unknown.begin(), unknown.end());
   const hal::IoResult r = buses_[b]->Send(all);
   stats_[b].tx_frames += r.count;
-  if (r.status != hal::HalStatus::kOk || r.count != all.size()) ++stats_[b].send_errors;
+  if (r.status != Status::kOk || r.count != all.size()) ++stats_[b].send_errors;
   stats_[b].malformed_passing += passing.size();
   stats_[b].malformed_unknown += unknown.size();
 }
@@ -175,7 +175,7 @@ std::size_t Emulator::Service(std::uint32_t mask) {
       if (!out.empty()) {
         const hal::IoResult s = buses_[b]->Send(out);
         stats_[b].tx_frames += s.count;
-        if (s.status != hal::HalStatus::kOk || s.count != out.size()) ++stats_[b].send_errors;
+        if (s.status != Status::kOk || s.count != out.size()) ++stats_[b].send_errors;
       }
       if (r.count < rx.size()) break;
     }

@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
     o.error_mask = 0;
     o.rcvbuf_bytes = 1 << 20;
     auto bus = std::make_unique<SocketCanBus>();
-    if (bus->Open(o) != fw::hal::HalStatus::kOk) {
+    if (bus->Open(o) != fw::Status::kOk) {
       std::fprintf(stderr, "vcan-emulator: cannot open %s: %s\n", o.ifname, std::strerror(bus->stats().last_errno));
       return 3;
     }
@@ -211,7 +211,10 @@ int main(int argc, char** argv) {
   fw::hal::TimeNs last_traffic = fw::hal::socketcan::MonotonicNowNs();
   while (g_stop == 0) {
     std::uint32_t mask = 0;
-    fw::hal::socketcan::WaitReadable(wait_ptrs, fw::hal::socketcan::MonotonicNowNs() + 100 * fw::hal::kNsPerMs, &mask);
+    if (fw::hal::socketcan::WaitReadable(wait_ptrs, fw::hal::socketcan::MonotonicNowNs() + 100 * fw::hal::kNsPerMs, &mask) !=
+        fw::Status::kOk) {
+      mask = ~0u;  // cannot tell: service every bus
+    }
     const std::size_t n = mask != 0 ? emu.Service(mask) : 0;
     const fw::hal::TimeNs now = fw::hal::socketcan::MonotonicNowNs();
     if (n > 0) {

@@ -54,10 +54,10 @@ TEST(MonotonicClock, SleepsUntilTheDeadlineNeverBefore) {
   MonotonicClock clock;
   const hal::TimeNs t0 = clock.Now();
   EXPECT_GT(t0, 0);
-  EXPECT_EQ(clock.SleepUntil(t0 + 2 * kMs), hal::HalStatus::kOk);
+  EXPECT_EQ(clock.SleepUntil(t0 + 2 * kMs), Status::kOk);
   EXPECT_GE(clock.Now(), t0 + 2 * kMs);
   const hal::TimeNs t1 = clock.Now();
-  EXPECT_EQ(clock.SleepUntil(t1 - kMs), hal::HalStatus::kOk) << "a past deadline returns at once";
+  EXPECT_EQ(clock.SleepUntil(t1 - kMs), Status::kOk) << "a past deadline returns at once";
   EXPECT_GE(clock.Now(), t1);
 }
 

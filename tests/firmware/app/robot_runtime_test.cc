@@ -26,8 +26,8 @@ constexpr const char* kConfigPath = "firmware/app/config/atlas_v5.conf";
 class SimInjector final : public vcan_bench::ErrorInjector {
  public:
   explicit SimInjector(hal::sim::SimCanNetwork* net) : net_(net) {}
-  bool InjectBusOff(hal::BusId bus) override { return net_->SetBusOff(bus, true) == hal::HalStatus::kOk; }
-  bool InjectRestarted(hal::BusId bus) override { return net_->SetBusOff(bus, false) == hal::HalStatus::kOk; }
+  bool InjectBusOff(hal::BusId bus) override { return net_->SetBusOff(bus, true) == Status::kOk; }
+  bool InjectRestarted(hal::BusId bus) override { return net_->SetBusOff(bus, false) == Status::kOk; }
 
  private:
   hal::sim::SimCanNetwork* net_;
@@ -44,7 +44,7 @@ class EmulatorWaiter final : public ActivityWaiter {
     const std::size_t n = emu_->Service();
     own_allocations_ += test_support::TotalAllocations() - before;
     const hal::TimeNs step = 50 * hal::kNsPerUs;
-    if (n == 0) clock_->SleepUntil(clock_->Now() + step < deadline_ns ? clock_->Now() + step : deadline_ns);
+    if (n == 0) fw::IgnoreStatus(clock_->SleepUntil(clock_->Now() + step < deadline_ns ? clock_->Now() + step : deadline_ns), "the emulated clock only steps time");
     ++calls_;
     return n > 0 ? ~0u : 0u;
   }
@@ -63,7 +63,7 @@ class EmulatingClock final : public hal::Clock {
  public:
   EmulatingClock(vcan_bench::Emulator* emu, hal::sim::SteppedClock* clock) : emu_(emu), clock_(clock) {}
   hal::TimeNs Now() const override { return clock_->Now(); }
-  hal::HalStatus SleepUntil(hal::TimeNs deadline_ns) override {
+  Status SleepUntil(hal::TimeNs deadline_ns) override {
     emu_->Service();
     return clock_->SleepUntil(deadline_ns);
   }
@@ -245,7 +245,7 @@ TEST(RobotRuntime, BusOffTripsDampingOnTheOtherBusesInTheNextCycle) {
 TEST(RobotRuntime, ABusOffBeforeStartUpRefusesToEnableTheMotors) {
   auto bench = std::make_unique<Bench>();
   ASSERT_TRUE(bench->ok);
-  bench->net->SetBusOff(2, true);
+  EXPECT_EQ(bench->net->SetBusOff(2, true), fw::Status::kOk);
   bench->Run(10);
   EXPECT_EQ(bench->runtime.startup_state(), StartupState::kRefused);
   EXPECT_FALSE(bench->runtime.stats().started);

@@ -90,13 +90,13 @@ TEST_F(StagingBusTest, TheInnerBusStatusReachesTheNextReceive) {
   stage_.Pull();  // the status is kept, not lost in the pull
   std::array<hal::CanFrame, 512> rx{};
   const hal::IoResult r = stage_.Receive(rx);
-  EXPECT_EQ(r.status, hal::HalStatus::kOverflow);
+  EXPECT_EQ(r.status, Status::kOverflow);
   EXPECT_EQ(r.count, StagingBus::kCapacity);
   EXPECT_EQ(stage_.Counters().rx_overflow, 300u - 256u);
-  net_.SetBusOff(0, true);
-  EXPECT_EQ(stage_.Receive(rx).status, hal::HalStatus::kBusOff);
+  EXPECT_EQ(net_.SetBusOff(0, true), fw::Status::kOk);
+  EXPECT_EQ(stage_.Receive(rx).status, Status::kBusOff);
   EXPECT_EQ(stage_.Counters().state, hal::BusState::kBusOff);
-  EXPECT_EQ(stage_.Send(std::span<const hal::CanFrame>(many.data(), 1)).status, hal::HalStatus::kBusOff);
+  EXPECT_EQ(stage_.Send(std::span<const hal::CanFrame>(many.data(), 1)).status, Status::kBusOff);
 }
 
 TEST_F(StagingBusTest, SendPassesStraightThrough) {
@@ -105,8 +105,8 @@ TEST_F(StagingBusTest, SendPassesStraightThrough) {
   std::array<hal::CanFrame, 4> rx{};
   EXPECT_EQ(devices()->Receive(rx).count, 2u);
   StagingBus unattached;
-  EXPECT_EQ(unattached.Send(cmds).status, hal::HalStatus::kUnavailable);
-  EXPECT_EQ(unattached.Receive(rx).status, hal::HalStatus::kUnavailable);
+  EXPECT_EQ(unattached.Send(cmds).status, Status::kUnavailable);
+  EXPECT_EQ(unattached.Receive(rx).status, Status::kUnavailable);
 }
 
 }  // namespace

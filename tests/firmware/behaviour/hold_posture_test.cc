@@ -98,11 +98,11 @@ TEST(HoldPosture, RampsFromTheMeasuredPostureAlongASmoothstepThenHolds) {
   HoldPosture probe;
   ASSERT_EQ(probe.Configure(c), Status::kOk);
   hal::CommandFrame a, b, mid;
-  probe.Step(Sensors(-0.3, -1.4, true), t0, &a);
+  EXPECT_EQ(probe.Step(Sensors(-0.3, -1.4, true), t0, &a), fw::Status::kOk);
   const double t = t0 + 0.7, dt = 1e-5;
-  probe.Step(Sensors(0, 0, true), t - dt, &a);
-  probe.Step(Sensors(0, 0, true), t, &mid);
-  probe.Step(Sensors(0, 0, true), t + dt, &b);
+  EXPECT_EQ(probe.Step(Sensors(0, 0, true), t - dt, &a), fw::Status::kOk);
+  EXPECT_EQ(probe.Step(Sensors(0, 0, true), t, &mid), fw::Status::kOk);
+  EXPECT_EQ(probe.Step(Sensors(0, 0, true), t + dt, &b), fw::Status::kOk);
   for (int j = 0; j < 2; ++j) {
     EXPECT_NEAR(mid.joints[j].qd_radps, (b.joints[j].q_rad - a.joints[j].q_rad) / (2 * dt), 1e-6);
   }
@@ -133,7 +133,7 @@ TEST(HoldPosture, BadInputsGiveDefinedOutputs) {
   EXPECT_EQ(h.Step(wrong, 0.0, &out), Status::kInvalidInput);
   EXPECT_FALSE(out.motors_enabled);
   // After the ramp started: the nominal hold.
-  h.Step(Sensors(0, 0, true), 1.0, &out);
+  EXPECT_EQ(h.Step(Sensors(0, 0, true), 1.0, &out), fw::Status::kOk);
   EXPECT_EQ(h.Step(wrong, 1.5, &out), Status::kInvalidInput);
   EXPECT_TRUE(out.motors_enabled);
   EXPECT_DOUBLE_EQ(out.joints[0].q_rad, 0.5);
@@ -149,7 +149,7 @@ TEST(HoldPosture, StepDoesNotAllocate) {
   hal::CommandFrame out;
   const hal::SensorFrame s = Sensors(0.2, 0.1, true);
   test_support::AllocationCounter counter;
-  for (int i = 0; i < 10000; ++i) h.Step(s, 1e-3 * i, &out);
+  for (int i = 0; i < 10000; ++i) EXPECT_EQ(h.Step(s, 1e-3 * i, &out), fw::Status::kOk);
   EXPECT_EQ(counter.allocations(), 0);
 }
 

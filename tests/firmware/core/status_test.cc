@@ -1,5 +1,5 @@
 // status_test.cc: every Status has a distinct, non-empty name.
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 #include <cstring>
 #include <gtest/gtest.h>

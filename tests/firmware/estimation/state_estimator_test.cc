@@ -60,7 +60,7 @@ hal::SensorFrame MakeFrame(const Scene& s, hal::TimeNs t_ns, RobotDynamics* dyn)
   for (int foot = 0; foot < 2; ++foot) {
     Mat3 rot;
     Vec3 pos;
-    dyn->FramePlacement(RobotModel::kSoles[static_cast<std::size_t>(foot)].frame, &rot, &pos);
+    EXPECT_EQ(dyn->FramePlacement(RobotModel::kSoles[static_cast<std::size_t>(foot)].frame, &rot, &pos), fw::Status::kOk);
     const double fz = share[foot] * RobotModel::kTotalMass_kg * kG;
     // Sole frames are level here (rot = yaw only): CoP at `cop` from the sole torques.
     const Vec3 d = rot.transpose() * Vec3(cop.x() - pos.x(), cop.y() - pos.y(), 0.0);
@@ -115,8 +115,8 @@ TEST_F(StateEstimatorTest, StandingStillIsPlacedOnTheOriginAndStaysThere) {
   (void)MakeFrame(scene_, 0, dyn_.get());
   Mat3 r;
   Vec3 pl, pr;
-  dyn_->FramePlacement(RobotModel::kSoles[0].frame, &r, &pl);
-  dyn_->FramePlacement(RobotModel::kSoles[1].frame, &r, &pr);
+  EXPECT_EQ(dyn_->FramePlacement(RobotModel::kSoles[0].frame, &r, &pl), fw::Status::kOk);
+  EXPECT_EQ(dyn_->FramePlacement(RobotModel::kSoles[1].frame, &r, &pr), fw::Status::kOk);
   EXPECT_LT((out_.base_pos_world_m - (scene_.pelvis_pos - 0.5 * (pl + pr))).norm(), 1e-9);
   EXPECT_LT(out_.base_vel_world_mps.norm(), 1e-9);
   // q, v in the model's conventions: quaternion wxyz of the IMU, joints as measured.
@@ -131,7 +131,7 @@ TEST_F(StateEstimatorTest, StandingStillIsPlacedOnTheOriginAndStaysThere) {
 
 TEST_F(StateEstimatorTest, ComOffsetConvergesToTheCopShiftAndGivesTheLipmForce) {
   scene_.cop_shift = Vec2(0.02, -0.01);
-  Run(8000);
+  EXPECT_EQ(Run(8000), fw::Status::kOk);
   const ComOffsetOutput& c = out_.com_offset;
   ASSERT_TRUE(c.valid);
   // Statically the true CoM is over the CoP: x_err = CoP - model CoM (Eq. 3.43), 0.5 mm.
@@ -146,13 +146,13 @@ TEST_F(StateEstimatorTest, ComOffsetConvergesToTheCopShiftAndGivesTheLipmForce) 
 }
 
 TEST_F(StateEstimatorTest, WithoutContactTheImuAccelerationIsIntegrated) {
-  Run(10);
+  EXPECT_EQ(Run(10), fw::Status::kOk);
   scene_.fz_left = scene_.fz_right = 0.0;  // flight
   scene_.pelvis_rot = Quat::Identity();
   scene_.accel_world = Vec3(1.0, -0.5, 0.25);
-  Run(1);
+  EXPECT_EQ(Run(1), fw::Status::kOk);
   const Vec3 v0 = out_.base_vel_world_mps;
-  Run(100);
+  EXPECT_EQ(Run(100), fw::Status::kOk);
   EXPECT_EQ(out_.contact, ContactState::kNone);
   EXPECT_TRUE(out_.health.flags & kFlagNoContact);
   // Prediction only: dv = (a - b) * 0.1 s with the bias estimate (near zero here).
@@ -163,16 +163,16 @@ TEST_F(StateEstimatorTest, WithoutContactTheImuAccelerationIsIntegrated) {
 }
 
 TEST_F(StateEstimatorTest, SingleSupportOverrideUsesTheStanceFootOnly) {
-  Run(500);
+  EXPECT_EQ(Run(500), fw::Status::kOk);
   const Vec3 p0 = out_.base_pos_world_m;
   est_->SetContactOverride(ContactState::kLeft);
   scene_.fz_left = 1.0;
   scene_.fz_right = 0.0;
-  Run(500);
+  EXPECT_EQ(Run(500), fw::Status::kOk);
   EXPECT_EQ(out_.contact, ContactState::kLeft);
   EXPECT_LT((out_.base_pos_world_m - p0).norm(), 1e-9);
   est_->ClearContactOverride();
-  Run(2);
+  EXPECT_EQ(Run(2), fw::Status::kOk);
   EXPECT_EQ(out_.contact, ContactState::kLeft);  // the detector agrees: right foot unloaded
 }
 
@@ -190,7 +190,7 @@ TEST_F(StateEstimatorTest, NotConfiguredAndNotInitialised) {
 }
 
 TEST_F(StateEstimatorTest, NonFiniteInputsGiveAStatusAndAFiniteOutput) {
-  Run(200);
+  EXPECT_EQ(Run(200), fw::Status::kOk);
   const Vec3 p_before = out_.base_pos_world_m;
   hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
   f.imu.quat_wxyz[1] = std::nan("");
@@ -212,7 +212,7 @@ TEST_F(StateEstimatorTest, NonFiniteInputsGiveAStatusAndAFiniteOutput) {
 }
 
 TEST_F(StateEstimatorTest, StaleAndMismatchedFrames) {
-  Run(10);
+  EXPECT_EQ(Run(10), fw::Status::kOk);
   hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
   t_ns_ += 1000000;
   f.imu.freshness.stale = true;
@@ -230,7 +230,7 @@ TEST_F(StateEstimatorTest, StaleAndMismatchedFrames) {
   EXPECT_TRUE(out_.health.flags & kFlagFrameMismatch);
   // A time step that goes backwards is flagged and the nominal dt used.
   f = MakeFrame(scene_, 0, dyn_.get());
-  est_->Step(f, &out_);
+  fw::IgnoreStatus(est_->Step(f, &out_), "the flag, not the status, is what this checks");
   EXPECT_TRUE(out_.health.flags & kFlagBadTimeStep);
 }
 
@@ -256,8 +256,8 @@ TEST_F(StateEstimatorTest, BitIdenticalForIdenticalInputs) {
   for (int k = 0; k < 300; ++k) {
     scene_.accel_world = Vec3(0.1 * std::sin(0.01 * k), 0.0, 0.0);
     const hal::SensorFrame f = MakeFrame(scene_, static_cast<hal::TimeNs>(k) * 1000000, dyn_.get());
-    est_->Step(f, &a);
-    other->Step(f, &b);
+    EXPECT_EQ(est_->Step(f, &a), fw::Status::kOk);
+    fw::IgnoreStatus(other->Step(f, &b), "compared with the first estimator's status below");
   }
   EXPECT_EQ(std::memcmp(a.q.data(), b.q.data(), sizeof(double) * RobotModel::kNq), 0);
   EXPECT_EQ(std::memcmp(a.v.data(), b.v.data(), sizeof(double) * RobotModel::kNv), 0);
@@ -272,7 +272,7 @@ TEST_F(StateEstimatorTest, NoAllocationsAcrossTenThousandTicks) {
     f.t_ns = static_cast<hal::TimeNs>(k) * 1000000;
     f.foot_wrench[1].force_N[2] = (k / 1000) % 2 ? 0.0 : still.foot_wrench[1].force_N[2];  // contact changes
     f.joints[5].qd_radps = 0.01 * std::sin(0.1 * k);
-    est_->Step(f, &out_);
+    fw::IgnoreStatus(est_->Step(f, &out_), "the feet change contact every second; the allocation count is what this checks");
   }
   EXPECT_EQ(counter.allocations(), 0);
   EXPECT_TRUE(out_.q.allFinite());

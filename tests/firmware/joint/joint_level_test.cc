@@ -53,13 +53,13 @@ TEST(DesiredVelocity, Equation41LeakAndIntegration) {
   EXPECT_NEAR(i.value(), 0.2 + 0.95 * 3.0 * 1.0, 1e-9);
   // Measured rate stuck at 0: converges to the fixed point alpha a dt / (1 - alpha).
   i.Reset(0.0);
-  for (int k = 0; k < 2000; ++k) i.Step(3.0, 0.0, 0.001);
+  for (int k = 0; k < 2000; ++k) EXPECT_EQ(i.Step(3.0, 0.0, 0.001), fw::Status::kOk);
   EXPECT_NEAR(i.value(), 0.95 * 3.0 * 0.001 / 0.05, 1e-12);
   // alpha = 0 follows the measurement, alpha = 1 integrates.
   i.Reset(1.0);
-  i.Step(10.0, 0.5, 0.001, 0.0);
+  EXPECT_EQ(i.Step(10.0, 0.5, 0.001, 0.0), fw::Status::kOk);
   EXPECT_EQ(i.value(), 0.5);
-  i.Step(10.0, 0.5, 0.001, 1.0);
+  EXPECT_EQ(i.Step(10.0, 0.5, 0.001, 1.0), fw::Status::kOk);
   EXPECT_NEAR(i.value(), 0.51, 1e-15);
   EXPECT_EQ(i.Step(std::nan(""), 0.0, 0.001), Status::kInvalidInput);
   EXPECT_EQ(i.Step(0.0, 0.0, 0.001, 1.5), Status::kInvalidInput);

@@ -16,7 +16,7 @@ namespace {
 
 using hal::BusState;
 using hal::CanFrame;
-using hal::HalStatus;
+using fw::Status;
 using hal::IoResult;
 
 // A classic frame whose payload carries a 32-bit sequence number (little-endian) and a pattern.
@@ -46,7 +46,7 @@ void ExpectSameFrame(const CanFrame& got, const CanFrame& want, const char* what
 
 // Receives from `bus` until `want` frames arrived or nothing more comes (bounded).
 std::vector<CanFrame> Drain(BusPair& pair, hal::CanBus& bus, std::size_t want,
-                            std::vector<HalStatus>* statuses = nullptr) {
+                            std::vector<Status>* statuses = nullptr) {
   std::vector<CanFrame> got;
   std::array<CanFrame, 64> buf{};
   auto receive_once = [&]() {
@@ -85,7 +85,7 @@ TEST_P(BusConformance, DeliversFramesInOrderToThePeerOnlyInBothDirections) {
       sent.push_back(tx[i]);
     }
     const IoResult r = pair_->a().Send(tx);
-    ASSERT_EQ(r.status, HalStatus::kOk);
+    ASSERT_EQ(r.status, Status::kOk);
     ASSERT_EQ(r.count, tx.size());
   }
   pair_->Settle(pair_->b());
@@ -130,13 +130,13 @@ TEST_P(BusConformance, ReceiveMovesAtMostTheSpanAndKeepsTheRestInOrder) {
 }
 
 TEST_P(BusConformance, EmptySpansMoveNothingAndKeepPendingFrames) {
-  EXPECT_EQ(pair_->a().Send(std::span<const CanFrame>()).status, HalStatus::kOk);
+  EXPECT_EQ(pair_->a().Send(std::span<const CanFrame>()).status, Status::kOk);
   EXPECT_EQ(pair_->a().Send(std::span<const CanFrame>()).count, 0u);
   const std::array<CanFrame, 1> one = {SeqFrame(42, 0x55)};
   ASSERT_EQ(pair_->a().Send(one).count, 1u);
   pair_->Settle(pair_->b());
   const IoResult empty = pair_->b().Receive(std::span<CanFrame>());
-  EXPECT_EQ(empty.status, HalStatus::kOk);
+  EXPECT_EQ(empty.status, Status::kOk);
   EXPECT_EQ(empty.count, 0u);
   std::array<CanFrame, 4> rx{};
   const IoResult r = pair_->b().Receive(rx);
@@ -150,12 +150,12 @@ TEST_P(BusConformance, OneSendMovesABatchLargerThanAnyInternalChunk) {
   std::vector<CanFrame> tx;
   for (std::uint32_t i = 0; i < 150; ++i) tx.push_back(SeqFrame(i, 0x400 + i % 3));
   const IoResult r = pair_->a().Send(tx);
-  ASSERT_EQ(r.status, HalStatus::kOk);
+  ASSERT_EQ(r.status, Status::kOk);
   ASSERT_EQ(r.count, tx.size());
   pair_->Settle(pair_->b());
   std::vector<CanFrame> rx(200);
   const IoResult got = pair_->b().Receive(rx);
-  EXPECT_EQ(got.status, HalStatus::kOk);
+  EXPECT_EQ(got.status, Status::kOk);
   ASSERT_EQ(got.count, tx.size()) << "one Receive with room for all returns all";
   for (std::size_t i = 0; i < tx.size(); ++i) ASSERT_EQ(SeqOf(rx[i]), i);
 }
@@ -164,12 +164,12 @@ TEST_P(BusConformance, AnInvalidFrameStopsTheBatchAfterTheValidPrefix) {
   std::array<CanFrame, 4> tx = {SeqFrame(0, 0x10), SeqFrame(1, 0x11), SeqFrame(2, 0x12), SeqFrame(3, 0x13)};
   tx[2].len = 9;  // a classic frame carries at most 8 bytes (ISO 11898-1)
   IoResult r = pair_->a().Send(tx);
-  EXPECT_EQ(r.status, HalStatus::kInvalidArgument);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
   EXPECT_EQ(r.count, 2u);
   tx[2].len = 8;
   tx[2].id = 0x800;  // does not fit 11 bits
   r = pair_->a().Send(std::span<const CanFrame>(tx).subspan(2));
-  EXPECT_EQ(r.status, HalStatus::kInvalidArgument);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
   EXPECT_EQ(r.count, 0u);
   pair_->Settle(pair_->b());
   const std::vector<CanFrame> got = Drain(*pair_, pair_->b(), 3);
@@ -191,7 +191,7 @@ TEST_P(BusConformance, AFullQueueNeverBlocksAndAccountsForEveryFrame) {
   for (std::uint32_t base = 0; base < kOffered; base += tx.size()) {
     for (std::uint32_t i = 0; i < tx.size(); ++i) tx[i] = SeqFrame(base + i, 0x123);
     const IoResult r = pair_->a().Send(tx);
-    ASSERT_TRUE(r.status == HalStatus::kOk || r.status == HalStatus::kWouldBlock) << hal::HalStatusName(r.status);
+    ASSERT_TRUE(r.status == Status::kOk || r.status == Status::kWouldBlock) << StatusName(r.status);
     accepted += r.count;
   }
   const hal::BusCounters tx_counters = pair_->a().Counters();
@@ -199,7 +199,7 @@ TEST_P(BusConformance, AFullQueueNeverBlocksAndAccountsForEveryFrame) {
   EXPECT_EQ(tx_counters.tx_frames + tx_counters.tx_refused, kOffered);
 
   pair_->Settle(pair_->b());
-  std::vector<HalStatus> statuses;
+  std::vector<Status> statuses;
   std::vector<CanFrame> got = Drain(*pair_, pair_->b(), kOffered, &statuses);
   EXPECT_LT(got.size(), kOffered) << "the test must overrun the receive queue";
   for (std::size_t i = 1; i < got.size(); ++i) ASSERT_LT(SeqOf(got[i - 1]), SeqOf(got[i])) << i;
@@ -215,9 +215,9 @@ TEST_P(BusConformance, AFullQueueNeverBlocksAndAccountsForEveryFrame) {
   ASSERT_EQ(after.count, more.size());
   EXPECT_EQ(SeqOf(rx[0]), kOffered);
   std::size_t overflow_reports = 0;
-  for (HalStatus s : statuses) {
-    EXPECT_TRUE(s == HalStatus::kOk || s == HalStatus::kOverflow) << hal::HalStatusName(s);
-    overflow_reports += s == HalStatus::kOverflow ? 1 : 0;
+  for (Status s : statuses) {
+    EXPECT_TRUE(s == Status::kOk || s == Status::kOverflow) << StatusName(s);
+    overflow_reports += s == Status::kOverflow ? 1 : 0;
   }
   EXPECT_EQ(overflow_reports, 1u) << "one loss, one report";
   const hal::BusCounters rx_counters = pair_->b().Counters();
@@ -228,7 +228,7 @@ TEST_P(BusConformance, AFullQueueNeverBlocksAndAccountsForEveryFrame) {
   ASSERT_EQ(pair_->a().Send(more).count, more.size());
   pair_->Settle(pair_->b());
   const IoResult r = pair_->b().Receive(rx);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.count, more.size());
   EXPECT_EQ(pair_->b().Counters().rx_overflow, rx_counters.rx_overflow);
 }
@@ -237,14 +237,14 @@ TEST_P(BusConformance, ReceiveOnAnIdleBusReturnsAtOnceAndLaterFramesStillArrive)
   std::array<CanFrame, 8> rx{};
   for (int i = 0; i < 200; ++i) {
     const IoResult r = pair_->b().Receive(rx);
-    ASSERT_EQ(r.status, HalStatus::kOk);
+    ASSERT_EQ(r.status, Status::kOk);
     ASSERT_EQ(r.count, 0u);
   }
   const std::array<CanFrame, 1> one = {SeqFrame(7, 0x77)};
   ASSERT_EQ(pair_->a().Send(one).count, 1u);
   pair_->Settle(pair_->b());
   const IoResult r = pair_->b().Receive(rx);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   ASSERT_EQ(r.count, 1u);
   EXPECT_EQ(SeqOf(rx[0]), 7u);
 }
@@ -262,7 +262,7 @@ TEST_P(BusConformance, ExtendedAndRemoteFramesKeepTheirFormat) {
   tx[4].len = 4;
   tx[4].flags = hal::kCanFlagRtr;  // remote request: a length code, no data
   const IoResult r = pair_->a().Send(tx);
-  ASSERT_EQ(r.status, HalStatus::kOk);
+  ASSERT_EQ(r.status, Status::kOk);
   ASSERT_EQ(r.count, tx.size());
   pair_->Settle(pair_->b());
   const std::vector<CanFrame> got = Drain(*pair_, pair_->b(), tx.size());
@@ -286,13 +286,13 @@ TEST_P(BusConformance, FdFramesOfEveryAllowedLengthRoundTripOrAreRefusedOnClassi
   }
   const IoResult r = pair_->a().Send(tx);
   if (!pair_->supports_fd()) {
-    EXPECT_EQ(r.status, HalStatus::kInvalidArgument) << "an FD frame cannot go on a classic bus";
+    EXPECT_EQ(r.status, Status::kInvalidInput) << "an FD frame cannot go on a classic bus";
     EXPECT_EQ(r.count, 0u);
     const std::array<CanFrame, 1> classic = {SeqFrame(1, 0x501)};
     EXPECT_EQ(pair_->a().Send(classic).count, 1u) << "classic frames still go";
     return;
   }
-  ASSERT_EQ(r.status, HalStatus::kOk);
+  ASSERT_EQ(r.status, Status::kOk);
   ASSERT_EQ(r.count, tx.size());
   pair_->Settle(pair_->b());
   const std::vector<CanFrame> got = Drain(*pair_, pair_->b(), tx.size());
@@ -312,19 +312,19 @@ TEST_P(BusConformance, BusOffIsReportedStopsSendingAndRecoveryRestoresTraffic) {
   std::array<CanFrame, 8> rx{};
   pair_->InjectBusOff();
   const IoResult off = pair_->a().Receive(rx);
-  EXPECT_EQ(off.status, HalStatus::kBusOff);
+  EXPECT_EQ(off.status, Status::kBusOff);
   for (std::size_t i = 0; i < off.count; ++i) EXPECT_EQ(rx[i].flags & hal::kCanFlagError, 0) << "no error frames as data";
   EXPECT_EQ(pair_->a().Counters().state, BusState::kBusOff);
   EXPECT_EQ(pair_->a().Counters().bus_off_events, 1u);
   const std::array<CanFrame, 1> one = {SeqFrame(1, 0x42)};
   const IoResult refused = pair_->a().Send(one);
-  EXPECT_EQ(refused.status, HalStatus::kBusOff);
+  EXPECT_EQ(refused.status, Status::kBusOff);
   EXPECT_EQ(refused.count, 0u);
-  EXPECT_EQ(pair_->a().Receive(rx).status, HalStatus::kBusOff) << "bus-off persists until recovery";
+  EXPECT_EQ(pair_->a().Receive(rx).status, Status::kBusOff) << "bus-off persists until recovery";
 
   pair_->InjectRecovery();
   const IoResult back = pair_->a().Receive(rx);
-  EXPECT_EQ(back.status, HalStatus::kOk);
+  EXPECT_EQ(back.status, Status::kOk);
   EXPECT_EQ(back.count, 0u) << "the recovery report is not a data frame";
   EXPECT_EQ(pair_->a().Counters().state, BusState::kErrorActive);
   // The peer saw the same controller events; drain them, then traffic flows again.
@@ -332,11 +332,11 @@ TEST_P(BusConformance, BusOffIsReportedStopsSendingAndRecoveryRestoresTraffic) {
   EXPECT_EQ(pair_->b().Counters().state, BusState::kErrorActive);
   EXPECT_EQ(pair_->b().Counters().bus_off_events, 1u);
   const IoResult sent = pair_->a().Send(one);
-  EXPECT_EQ(sent.status, HalStatus::kOk);
+  EXPECT_EQ(sent.status, Status::kOk);
   EXPECT_EQ(sent.count, 1u);
   pair_->Settle(pair_->b());
   const IoResult got = pair_->b().Receive(rx);
-  EXPECT_EQ(got.status, HalStatus::kOk);
+  EXPECT_EQ(got.status, Status::kOk);
   ASSERT_EQ(got.count, 1u);
   EXPECT_EQ(SeqOf(rx[0]), 1u);
   EXPECT_EQ(pair_->a().Counters().bus_off_events, 1u);

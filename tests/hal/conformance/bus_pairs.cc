@@ -15,6 +15,7 @@
 #include "hal/sim/stepped_clock.h"
 #include "hal/socketcan/bus_waiter.h"
 #include "hal/socketcan/socketcan_bus.h"
+#include "gtest/gtest.h"
 #include "tests/hal/conformance/bus_pair.h"
 #include "tests/hal/socketcan/fake_can_kernel.h"
 
@@ -32,8 +33,8 @@ class SimPair final : public BusPair {
   bool supports_fd() const override { return true; }
   hal::TimeNs Now() override { return clock_.Now(); }
   void Settle(hal::CanBus&) override {}
-  void InjectBusOff() override { net_.SetBusOff(0, true); }
-  void InjectRecovery() override { net_.SetBusOff(0, false); }
+  void InjectBusOff() override { EXPECT_EQ(net_.SetBusOff(0, true), fw::Status::kOk); }
+  void InjectRecovery() override { EXPECT_EQ(net_.SetBusOff(0, false), fw::Status::kOk); }
 
  private:
   hal::sim::SteppedClock clock_;
@@ -59,7 +60,7 @@ class FakeSocketCanPair final : public BusPair {
     SocketCanOptions o;
     o.ifname = "fcan0";
     o.fd = fd_;
-    return a_.Open(o) == hal::HalStatus::kOk && b_.Open(o) == hal::HalStatus::kOk;
+    return a_.Open(o) == Status::kOk && b_.Open(o) == Status::kOk;
   }
   hal::CanBus& a() override { return a_; }
   hal::CanBus& b() override { return b_; }
@@ -89,7 +90,7 @@ class VcanPair final : public BusPair {
     SocketCanOptions o;
     o.ifname = ifname_.c_str();
     o.fd = require_fd_;
-    if (a_.Open(o) != hal::HalStatus::kOk || b_.Open(o) != hal::HalStatus::kOk) {
+    if (a_.Open(o) != Status::kOk || b_.Open(o) != Status::kOk) {
       std::fprintf(stderr, "vcan pair: cannot open %s (errno %d)\n", ifname_.c_str(), a_.stats().last_errno);
       return false;
     }
@@ -109,7 +110,8 @@ class VcanPair final : public BusPair {
   void Settle(hal::CanBus& rx) override {
     const hal::socketcan::SocketCanBus* bus = &rx == &a_ ? &a_ : &b_;
     std::uint32_t mask = 0;
-    hal::socketcan::WaitReadable(std::span<const SocketCanBus* const>(&bus, 1), Now() + 500 * hal::kNsPerMs, &mask);
+    fw::IgnoreStatus(hal::socketcan::WaitReadable(std::span<const SocketCanBus* const>(&bus, 1), Now() + 500 * hal::kNsPerMs, &mask),
+                     "a timeout is fine: the caller pulls whatever arrived");
   }
   void InjectBusOff() override { Inject(ErrorFrame(CAN_ERR_BUSOFF)); }
   void InjectRecovery() override { Inject(ErrorFrame(CAN_ERR_RESTARTED)); }

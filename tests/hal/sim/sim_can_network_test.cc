@@ -24,7 +24,7 @@ TEST(SimCanNetwork, FramesCrossFromControllerToDevicesInOrderOnTheirOwnBus) {
   SimCanNetwork net(3, &clock);
   std::array<CanFrame, 3> tx = {MakeFrame(1, 8, 10), MakeFrame(2, 8, 20), MakeFrame(3, 2, 30)};
   const IoResult sent = net.Port(1, Side::kController)->Send(tx);
-  EXPECT_EQ(sent.status, HalStatus::kOk);
+  EXPECT_EQ(sent.status, Status::kOk);
   EXPECT_EQ(sent.count, 3u);
 
   std::array<CanFrame, 8> rx{};
@@ -34,7 +34,7 @@ TEST(SimCanNetwork, FramesCrossFromControllerToDevicesInOrderOnTheirOwnBus) {
   EXPECT_EQ(net.Port(1, Side::kController)->Receive(rx).count, 0u);
 
   const IoResult got = net.Port(1, Side::kDevices)->Receive(rx);
-  ASSERT_EQ(got.status, HalStatus::kOk);
+  ASSERT_EQ(got.status, Status::kOk);
   ASSERT_EQ(got.count, 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(rx[i].id, tx[i].id);
@@ -72,7 +72,7 @@ TEST(SimCanNetwork, InvalidFrameStopsTheBatch) {
   std::array<CanFrame, 3> tx = {MakeFrame(1, 8, 0), MakeFrame(2, 8, 0), MakeFrame(3, 8, 0)};
   tx[1].len = 9;  // classic frames carry at most 8 bytes
   const IoResult r = net.Port(0, Side::kController)->Send(tx);
-  EXPECT_EQ(r.status, HalStatus::kInvalidArgument);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
   EXPECT_EQ(r.count, 1u);
 }
 
@@ -82,32 +82,32 @@ TEST(SimCanNetwork, FullReceiveQueueLosesFramesAndReportsOverflowOnce) {
   for (std::size_t i = 0; i < kSimQueueCapacity + 3; ++i) net.Port(0, Side::kController)->Send(one);
   std::array<CanFrame, kSimQueueCapacity + 8> rx{};
   const IoResult r = net.Port(0, Side::kDevices)->Receive(rx);
-  EXPECT_EQ(r.status, HalStatus::kOverflow);
+  EXPECT_EQ(r.status, Status::kOverflow);
   EXPECT_EQ(r.count, kSimQueueCapacity);
   EXPECT_EQ(net.Port(0, Side::kDevices)->Counters().rx_overflow, 3u);
-  EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).status, HalStatus::kOk);
+  EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).status, Status::kOk);
 }
 
 TEST(SimCanNetwork, BusOffStopsTrafficUntilCleared) {
   SimCanNetwork net(2, nullptr);
   const std::array<CanFrame, 1> one = {MakeFrame(1, 1, 0)};
   net.Port(0, Side::kController)->Send(one);
-  ASSERT_EQ(net.SetBusOff(0, true), HalStatus::kOk);
-  EXPECT_EQ(net.Port(0, Side::kController)->Send(one).status, HalStatus::kBusOff);
+  ASSERT_EQ(net.SetBusOff(0, true), Status::kOk);
+  EXPECT_EQ(net.Port(0, Side::kController)->Send(one).status, Status::kBusOff);
   std::array<CanFrame, 4> rx{};
-  EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).status, HalStatus::kBusOff);
+  EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).status, Status::kBusOff);
   EXPECT_EQ(net.Port(0, Side::kDevices)->Counters().state, BusState::kBusOff);
-  EXPECT_EQ(net.Port(1, Side::kController)->Send(one).status, HalStatus::kOk) << "other bus unaffected";
-  net.SetBusOff(0, false);
+  EXPECT_EQ(net.Port(1, Side::kController)->Send(one).status, Status::kOk) << "other bus unaffected";
+  EXPECT_EQ(net.SetBusOff(0, false), fw::Status::kOk);
   EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).count, 0u) << "frames in flight were lost";
-  EXPECT_EQ(net.Port(0, Side::kController)->Send(one).status, HalStatus::kOk);
+  EXPECT_EQ(net.Port(0, Side::kController)->Send(one).status, Status::kOk);
   EXPECT_EQ(net.Port(0, Side::kDevices)->Receive(rx).count, 1u);
   EXPECT_EQ(net.Port(0, Side::kDevices)->Counters().bus_off_events, 1u);
 }
 
 TEST(SimCanNetwork, DropRuleLosesOnlyTheNamedFrames) {
   SimCanNetwork net(1, nullptr);
-  net.DropNext(0, Side::kDevices, 0x7, 2);
+  EXPECT_EQ(net.DropNext(0, Side::kDevices, 0x7, 2), fw::Status::kOk);
   const std::array<CanFrame, 2> pair = {MakeFrame(0x7, 1, 0), MakeFrame(0x8, 1, 0)};
   std::array<CanFrame, 4> rx{};
   for (int tick = 0; tick < 3; ++tick) {
@@ -124,13 +124,13 @@ TEST(SimCanNetwork, DropRuleLosesOnlyTheNamedFrames) {
 
 TEST(SimCanNetwork, BusTimeAccumulatesWorstCaseFrameTime) {
   SimCanNetwork net(1, nullptr);
-  ASSERT_EQ(net.SetBitRates(0, BusBitRates{1000000, 1000000}), HalStatus::kOk);
+  ASSERT_EQ(net.SetBitRates(0, BusBitRates{1000000, 1000000}), Status::kOk);
   const std::array<CanFrame, 2> two = {MakeFrame(1, 8, 0), MakeFrame(2, 6, 0)};
   net.Port(0, Side::kController)->Send(two);
   EXPECT_EQ(net.busy_ns(0), (135 + 115) * 1000) << "8-byte + 6-byte classic frames at 1 Mbit/s";
   net.ResetLoad();
   EXPECT_EQ(net.busy_ns(0), 0);
-  EXPECT_EQ(net.SetBitRates(0, BusBitRates{0, 1}), HalStatus::kInvalidArgument);
+  EXPECT_EQ(net.SetBitRates(0, BusBitRates{0, 1}), Status::kInvalidInput);
 }
 
 TEST(SimCanNetwork, ExchangeDoesNotAllocate) {
@@ -152,9 +152,9 @@ TEST(SteppedClock, MovesOnlyForwardAndSleepJumpsToTheDeadline) {
   EXPECT_EQ(clock.Now(), kNsPerMs);
   clock.Advance(-5);
   EXPECT_EQ(clock.Now(), kNsPerMs);
-  EXPECT_EQ(clock.SleepUntil(3 * kNsPerMs), HalStatus::kOk);
+  EXPECT_EQ(clock.SleepUntil(3 * kNsPerMs), Status::kOk);
   EXPECT_EQ(clock.Now(), 3 * kNsPerMs);
-  clock.SleepUntil(kNsPerMs);
+  EXPECT_EQ(clock.SleepUntil(kNsPerMs), fw::Status::kOk);
   EXPECT_EQ(clock.Now(), 3 * kNsPerMs);
   Clock& as_interface = clock;
   EXPECT_EQ(as_interface.Now(), 3 * kNsPerMs);

@@ -56,37 +56,37 @@ class SocketCanBusTest : public ::testing::Test {
 
 TEST_F(SocketCanBusTest, OpenRejectsBadNamesAndFiltersAndReportsMissingInterfaces) {
   SocketCanBus bus(api());
-  EXPECT_EQ(bus.Open(Opts("")), HalStatus::kInvalidArgument);
-  EXPECT_EQ(bus.Open(Opts("a_name_too_long_x")), HalStatus::kInvalidArgument) << "16 chars > IFNAMSIZ-1";
+  EXPECT_EQ(bus.Open(Opts("")), Status::kInvalidInput);
+  EXPECT_EQ(bus.Open(Opts("a_name_too_long_x")), Status::kInvalidInput) << "16 chars > IFNAMSIZ-1";
   const IdFilter bad[] = {{0x800, 0x7FF, false}};
   SocketCanOptions o = Opts("can0");
   o.filters = bad;
-  EXPECT_EQ(bus.Open(o), HalStatus::kInvalidArgument) << "0x800 does not fit 11 bits";
+  EXPECT_EQ(bus.Open(o), Status::kInvalidInput) << "0x800 does not fit 11 bits";
   EXPECT_FALSE(bus.configured());
   std::array<IdFilter, kMaxFilters + 1> many{};
   o.filters = many;
-  EXPECT_EQ(bus.Open(o), HalStatus::kInvalidArgument);
+  EXPECT_EQ(bus.Open(o), Status::kInvalidInput);
 
-  EXPECT_EQ(bus.Open(Opts("can7")), HalStatus::kUnavailable);
+  EXPECT_EQ(bus.Open(Opts("can7")), Status::kUnavailable);
   EXPECT_TRUE(bus.configured()) << "a missing interface is retried later";
   EXPECT_EQ(bus.stats().last_errno, ENODEV);
-  EXPECT_EQ(bus.Open(Opts("can1", true)), HalStatus::kUnavailable) << "FD required on a classic interface";
+  EXPECT_EQ(bus.Open(Opts("can1", true)), Status::kUnavailable) << "FD required on a classic interface";
   EXPECT_FALSE(bus.configured()) << "a wiring error is not retried";
-  EXPECT_EQ(bus.Send(std::span<const CanFrame>()).status, HalStatus::kUnavailable);
+  EXPECT_EQ(bus.Send(std::span<const CanFrame>()).status, Status::kUnavailable);
   EXPECT_EQ(kernel().open_sockets(), 0) << "failed opens leave no socket behind";
 }
 
 TEST_F(SocketCanBusTest, FdIsEnabledWhereTheInterfaceCarriesIt) {
   SocketCanBus fd_bus(api());
   SocketCanBus classic_bus(api());
-  ASSERT_EQ(fd_bus.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(classic_bus.Open(Opts("can1")), HalStatus::kOk);
+  ASSERT_EQ(fd_bus.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(classic_bus.Open(Opts("can1")), Status::kOk);
   EXPECT_TRUE(fd_bus.fd_enabled());
   EXPECT_FALSE(classic_bus.fd_enabled());
   const std::array<CanFrame, 2> frames = {Frame(1), Frame(2, 16, kCanFlagFd)};
   EXPECT_EQ(fd_bus.Send(frames).count, 2u);
   const IoResult r = classic_bus.Send(frames);
-  EXPECT_EQ(r.status, HalStatus::kInvalidArgument);
+  EXPECT_EQ(r.status, Status::kInvalidInput);
   EXPECT_EQ(r.count, 1u);
 }
 
@@ -96,8 +96,8 @@ TEST_F(SocketCanBusTest, FiltersPassOnlyTheListedIdsInTheirFormat) {
   const IdFilter filters[] = {{0x000, 0x7FF, false}, {0x120, 0x7F0, false}, {0x1000, kCanExtIdMask, true}};
   SocketCanOptions o = Opts("can0");
   o.filters = filters;
-  ASSERT_EQ(tx.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(rx.Open(o), HalStatus::kOk);
+  ASSERT_EQ(tx.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(rx.Open(o), Status::kOk);
   const std::array<CanFrame, 6> frames = {
       Frame(0x000),                     // pass: exact
       Frame(0x001),                     // no
@@ -119,15 +119,15 @@ TEST_F(SocketCanBusTest, FiltersPassOnlyTheListedIdsInTheirFormat) {
 TEST_F(SocketCanBusTest, AFullTransmitQueueIsCountedAndNeverWaitedFor) {
   SocketCanBus tx(api());
   SocketCanBus rx(api());
-  ASSERT_EQ(tx.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(rx.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(tx.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(rx.Open(Opts("can0")), Status::kOk);
   std::array<CanFrame, 40> frames{};
   for (std::uint32_t i = 0; i < frames.size(); ++i) frames[i] = Frame(i);
   for (int err : {ENOBUFS, EAGAIN}) {
     kernel().RefuseSendsAfter(35, err);  // the queue fills inside the second sendmmsg chunk
     const BusCounters before = tx.Counters();
     const IoResult r = tx.Send(frames);
-    EXPECT_EQ(r.status, HalStatus::kWouldBlock);
+    EXPECT_EQ(r.status, Status::kWouldBlock);
     EXPECT_EQ(r.count, 35u);
     EXPECT_EQ(tx.Counters().tx_refused - before.tx_refused, 5u);
     EXPECT_EQ(tx.Counters().tx_frames - before.tx_frames, 35u);
@@ -137,25 +137,25 @@ TEST_F(SocketCanBusTest, AFullTransmitQueueIsCountedAndNeverWaitedFor) {
     EXPECT_EQ(rx.Receive(all).count, 35u) << "the refused frames were dropped, not queued";
   }
   EXPECT_EQ(tx.stats().would_block_calls, 2u);
-  EXPECT_EQ(tx.Send(frames).status, HalStatus::kOk) << "the next tick sends normally";
+  EXPECT_EQ(tx.Send(frames).status, Status::kOk) << "the next tick sends normally";
 }
 
 TEST_F(SocketCanBusTest, AnInterfaceThatGoesDownIsUnavailableUntilItIsUpAgain) {
   SocketCanBus a(api());
   SocketCanBus b(api());
-  ASSERT_EQ(a.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(b.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(b.Open(Opts("can0")), Status::kOk);
   kernel().SetInterfaceUp("can0", false);
   const std::array<CanFrame, 1> one = {Frame(5)};
-  EXPECT_EQ(b.Receive(rx_).status, HalStatus::kUnavailable) << "ENETDOWN on the socket";
-  EXPECT_EQ(b.Receive(rx_).status, HalStatus::kUnavailable) << "still down: nothing received since";
-  EXPECT_EQ(a.Send(one).status, HalStatus::kUnavailable);
+  EXPECT_EQ(b.Receive(rx_).status, Status::kUnavailable) << "ENETDOWN on the socket";
+  EXPECT_EQ(b.Receive(rx_).status, Status::kUnavailable) << "still down: nothing received since";
+  EXPECT_EQ(a.Send(one).status, Status::kUnavailable);
   EXPECT_EQ(a.stats().link_down_events, 1u);
   EXPECT_GE(a.socket_fd(), 0) << "the socket is kept: the interface still exists";
   kernel().SetInterfaceUp("can0", true);
-  EXPECT_EQ(a.Send(one).status, HalStatus::kOk);
+  EXPECT_EQ(a.Send(one).status, Status::kOk);
   const IoResult r = b.Receive(rx_);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.count, 1u);
 }
 
@@ -165,13 +165,13 @@ TEST_F(SocketCanBusTest, AVanishedInterfaceIsReportedAndReopenedWhenItComesBack)
   o.reopen_interval_calls = 10;
   const IdFilter only_7[] = {{0x7, 0x7FF, false}};
   o.filters = only_7;
-  ASSERT_EQ(bus.Open(o), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(o), Status::kOk);
   const int first_index = bus.ifindex();
   kernel().RemoveInterface("can0");
-  EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kUnavailable) << "ENODEV";
+  EXPECT_EQ(bus.Receive(rx_).status, Status::kUnavailable) << "ENODEV";
   EXPECT_EQ(bus.socket_fd(), -1) << "the socket of a vanished interface is closed";
   EXPECT_EQ(bus.stats().vanished_events, 1u);
-  for (int i = 0; i < 25; ++i) EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kUnavailable);
+  for (int i = 0; i < 25; ++i) EXPECT_EQ(bus.Receive(rx_).status, Status::kUnavailable);
   EXPECT_EQ(bus.stats().reopen_attempts, 2u) << "one attempt per 10 calls";
   EXPECT_EQ(bus.stats().reopens, 0u);
 
@@ -187,7 +187,7 @@ TEST_F(SocketCanBusTest, AVanishedInterfaceIsReportedAndReopenedWhenItComesBack)
   EXPECT_NE(bus.ifindex(), first_index);
   // Options survive the reopen: the filter still applies.
   SocketCanBus peer(api());
-  ASSERT_EQ(peer.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(peer.Open(Opts("can0")), Status::kOk);
   const std::array<CanFrame, 2> two = {Frame(0x6), Frame(0x7)};
   EXPECT_EQ(peer.Send(two).count, 2u);
   const IoResult r = bus.Receive(rx_);
@@ -197,23 +197,23 @@ TEST_F(SocketCanBusTest, AVanishedInterfaceIsReportedAndReopenedWhenItComesBack)
 
 TEST_F(SocketCanBusTest, SendingOnAVanishedInterfaceReportsItToo) {
   SocketCanBus bus(api());
-  ASSERT_EQ(bus.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(Opts("can0")), Status::kOk);
   kernel().RemoveInterface("can0");
   const std::array<CanFrame, 1> one = {Frame(1)};
   // The socket was unbound by the removal: sending fails with ENXIO.
-  EXPECT_EQ(bus.Send(one).status, HalStatus::kUnavailable);
+  EXPECT_EQ(bus.Send(one).status, Status::kUnavailable);
   EXPECT_EQ(bus.stats().vanished_events, 1u);
   EXPECT_EQ(bus.socket_fd(), -1);
 }
 
 TEST_F(SocketCanBusTest, ErrorFramesDriveTheStateAndAreCountedByClassButNeverReturned) {
   SocketCanBus bus(api());
-  ASSERT_EQ(bus.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(Opts("can0")), Status::kOk);
   kernel().Inject("can0", Wire(0x20, 2), CAN_MTU);
   kernel().Inject("can0", Wire(CAN_ERR_FLAG | CAN_ERR_CRTL, 8, CAN_ERR_CRTL_RX_WARNING), CAN_MTU);
   kernel().Inject("can0", Wire(0x21, 2), CAN_MTU);
   IoResult r = bus.Receive(rx_);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   ASSERT_EQ(r.count, 2u) << "data frames only";
   EXPECT_EQ(rx_[0].id, 0x20u);
   EXPECT_EQ(rx_[1].id, 0x21u);
@@ -226,10 +226,10 @@ TEST_F(SocketCanBusTest, ErrorFramesDriveTheStateAndAreCountedByClassButNeverRet
   kernel().Inject("can0", Wire(CAN_ERR_FLAG | CAN_ERR_BUSOFF, 8), CAN_MTU);
   kernel().Inject("can0", Wire(0x22, 1), CAN_MTU);
   r = bus.Receive(rx_);
-  EXPECT_EQ(r.status, HalStatus::kBusOff);
+  EXPECT_EQ(r.status, Status::kBusOff);
   EXPECT_EQ(r.count, 1u) << "frames read in the same call are still returned";
   kernel().Inject("can0", Wire(CAN_ERR_FLAG | CAN_ERR_RESTARTED, 8), CAN_MTU);
-  EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kOk);
+  EXPECT_EQ(bus.Receive(rx_).status, Status::kOk);
   EXPECT_EQ(bus.Counters().state, BusState::kErrorActive);
 
   const SocketCanStats& s = bus.stats();
@@ -247,16 +247,16 @@ TEST_F(SocketCanBusTest, AnErrorMaskOfZeroIgnoresErrorFrames) {
   SocketCanBus bus(api());
   SocketCanOptions o = Opts("can0");
   o.error_mask = 0;
-  ASSERT_EQ(bus.Open(o), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(o), Status::kOk);
   kernel().Inject("can0", Wire(CAN_ERR_FLAG | CAN_ERR_BUSOFF, 8), CAN_MTU);
-  EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kOk);
+  EXPECT_EQ(bus.Receive(rx_).status, Status::kOk);
   EXPECT_EQ(bus.Counters().state, BusState::kErrorActive);
   EXPECT_EQ(bus.Counters().error_frames, 0u);
 }
 
 TEST_F(SocketCanBusTest, MalformedFramesAreCountedAndDropped) {
   SocketCanBus bus(api());
-  ASSERT_EQ(bus.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(Opts("can0")), Status::kOk);
   kernel().Inject("can0", Wire(0x30, 9), CAN_MTU);     // classic len 9
   kernel().Inject("can0", Wire(0x31, 13), CANFD_MTU);  // FD len 13
   kernel().Inject("can0", Wire(0x32, 1), CAN_MTU);
@@ -269,8 +269,8 @@ TEST_F(SocketCanBusTest, MalformedFramesAreCountedAndDropped) {
 TEST_F(SocketCanBusTest, TimestampsAreTheKernelReceiveTimeOnTheMonotonicClock) {
   SocketCanBus a(api());
   SocketCanBus b(api());
-  ASSERT_EQ(a.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(b.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(b.Open(Opts("can0")), Status::kOk);
   const std::array<CanFrame, 1> one = {Frame(1)};
   const TimeNs t_send = kernel().mono_ns();
   a.Send(one);
@@ -281,10 +281,10 @@ TEST_F(SocketCanBusTest, TimestampsAreTheKernelReceiveTimeOnTheMonotonicClock) {
 
 TEST_F(SocketCanBusTest, ReceiveBoundsTheWorkPerCallUnderAnErrorFrameFlood) {
   SocketCanBus bus(api());
-  ASSERT_EQ(bus.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(Opts("can0")), Status::kOk);
   kernel().SetRxCapacity(2000);
   SocketCanBus flooded(api());
-  ASSERT_EQ(flooded.Open(Opts("can0")), HalStatus::kOk);
+  ASSERT_EQ(flooded.Open(Opts("can0")), Status::kOk);
   for (int i = 0; i < 1000; ++i) kernel().Inject("can0", Wire(CAN_ERR_FLAG | CAN_ERR_BUSERROR, 8), CAN_MTU);
   flooded.Receive(rx_);
   EXPECT_EQ(flooded.Counters().error_frames, kMaxReceiveRounds * kSocketBatch);
@@ -294,24 +294,24 @@ TEST_F(SocketCanBusTest, WaitReadableReturnsAtOnceWhenFramesArePendingElseAtTheD
   SocketCanBus a(api());
   SocketCanBus b(api());
   SocketCanBus c(api());
-  ASSERT_EQ(a.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(b.Open(Opts("can0")), HalStatus::kOk);
-  ASSERT_EQ(c.Open(Opts("can1")), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(b.Open(Opts("can0")), Status::kOk);
+  ASSERT_EQ(c.Open(Opts("can1")), Status::kOk);
   const SocketCanBus* buses[] = {&b, &c};
   std::uint32_t mask = 99;
   const TimeNs t0 = MonotonicNowNs(api());
-  ASSERT_EQ(WaitReadable(buses, t0 + 5 * kNsPerMs, &mask, api()), HalStatus::kOk);
+  ASSERT_EQ(WaitReadable(buses, t0 + 5 * kNsPerMs, &mask, api()), Status::kOk);
   EXPECT_EQ(mask, 0u);
   EXPECT_EQ(MonotonicNowNs(api()), t0 + 5 * kNsPerMs) << "the fake kernel sleeps to the deadline";
   const std::array<CanFrame, 1> one = {Frame(1)};
   a.Send(one);
   const TimeNs t1 = MonotonicNowNs(api());
-  ASSERT_EQ(WaitReadable(buses, t1 + 5 * kNsPerMs, &mask, api()), HalStatus::kOk);
+  ASSERT_EQ(WaitReadable(buses, t1 + 5 * kNsPerMs, &mask, api()), Status::kOk);
   EXPECT_EQ(mask, 1u) << "bus index 0 (b) is readable";
   EXPECT_EQ(MonotonicNowNs(api()), t1);
-  ASSERT_EQ(WaitReadable(buses, t1 - kNsPerMs, &mask, api()), HalStatus::kOk) << "past deadline";
+  ASSERT_EQ(WaitReadable(buses, t1 - kNsPerMs, &mask, api()), Status::kOk) << "past deadline";
   EXPECT_EQ(mask, 1u);
-  EXPECT_EQ(WaitReadable(buses, t1, nullptr, api()), HalStatus::kInvalidArgument);
+  EXPECT_EQ(WaitReadable(buses, t1, nullptr, api()), Status::kInvalidInput);
 }
 
 }  // namespace

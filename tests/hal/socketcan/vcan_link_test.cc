@@ -73,7 +73,7 @@ class VcanLinkTest : public ::testing::Test {
   static void Settle(const SocketCanBus& bus) {
     const SocketCanBus* one[] = {&bus};
     std::uint32_t mask = 0;
-    WaitReadable(one, MonotonicNowNs() + 500 * kNsPerMs, &mask);
+    fw::IgnoreStatus(WaitReadable(one, MonotonicNowNs() + 500 * kNsPerMs, &mask), "a timeout is fine: the caller pulls whatever arrived");
   }
   std::array<CanFrame, 16> rx_{};
 };
@@ -81,30 +81,30 @@ class VcanLinkTest : public ::testing::Test {
 TEST_F(VcanLinkTest, LinkDownIsUnavailableAndTrafficResumesWhenUp) {
   SocketCanBus a;
   SocketCanBus b;
-  ASSERT_EQ(a.Open(Opts()), HalStatus::kOk);
-  ASSERT_EQ(b.Open(Opts()), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts()), Status::kOk);
+  ASSERT_EQ(b.Open(Opts()), Status::kOk);
   ASSERT_EQ(Sh(std::string("ip link set ") + kIf + " down"), 0);
   const std::array<CanFrame, 1> one = {Frame(3)};
-  EXPECT_EQ(a.Send(one).status, HalStatus::kUnavailable);
-  EXPECT_EQ(b.Receive(rx_).status, HalStatus::kUnavailable);
+  EXPECT_EQ(a.Send(one).status, Status::kUnavailable);
+  EXPECT_EQ(b.Receive(rx_).status, Status::kUnavailable);
   EXPECT_GE(a.stats().link_down_events, 1u);
   ASSERT_EQ(Sh(std::string("ip link set ") + kIf + " up"), 0);
-  EXPECT_EQ(a.Send(one).status, HalStatus::kOk);
+  EXPECT_EQ(a.Send(one).status, Status::kOk);
   Settle(b);
   const IoResult r = b.Receive(rx_);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.count, 1u);
 }
 
 TEST_F(VcanLinkTest, ARemovedInterfaceIsReopenedWhenItReturns) {
   SocketCanBus a;
-  ASSERT_EQ(a.Open(Opts()), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts()), Status::kOk);
   const int first_index = a.ifindex();
   ASSERT_EQ(Sh(std::string("ip link del dev ") + kIf), 0);
-  EXPECT_EQ(a.Receive(rx_).status, HalStatus::kUnavailable);
+  EXPECT_EQ(a.Receive(rx_).status, Status::kUnavailable);
   EXPECT_EQ(a.socket_fd(), -1);
   EXPECT_EQ(a.stats().vanished_events, 1u);
-  for (int i = 0; i < 12; ++i) EXPECT_EQ(a.Receive(rx_).status, HalStatus::kUnavailable);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(a.Receive(rx_).status, Status::kUnavailable);
   EXPECT_GE(a.stats().reopen_attempts, 2u);
   ASSERT_EQ(Sh(std::string("ip link add dev ") + kIf + " mtu 72 type vcan && ip link set " + kIf + " up"), 0);
   for (int i = 0; i < 10 && a.socket_fd() < 0; ++i) a.Receive(rx_);
@@ -112,12 +112,12 @@ TEST_F(VcanLinkTest, ARemovedInterfaceIsReopenedWhenItReturns) {
   EXPECT_EQ(a.stats().reopens, 1u);
   EXPECT_NE(a.ifindex(), first_index);
   SocketCanBus b;
-  ASSERT_EQ(b.Open(Opts()), HalStatus::kOk);
+  ASSERT_EQ(b.Open(Opts()), Status::kOk);
   const std::array<CanFrame, 1> one = {Frame(4)};
   ASSERT_EQ(b.Send(one).count, 1u);
   Settle(a);
   const IoResult r = a.Receive(rx_);
-  EXPECT_EQ(r.status, HalStatus::kOk);
+  EXPECT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.count, 1u);
 }
 
@@ -127,8 +127,8 @@ TEST_F(VcanLinkTest, KernelFiltersDropUnlistedIds) {
   const IdFilter filters[] = {{0x000, 0x7FF, false}, {0x120, 0x7F0, false}};
   SocketCanOptions o = Opts();
   o.filters = filters;
-  ASSERT_EQ(tx.Open(Opts()), HalStatus::kOk);
-  ASSERT_EQ(rx.Open(o), HalStatus::kOk);
+  ASSERT_EQ(tx.Open(Opts()), Status::kOk);
+  ASSERT_EQ(rx.Open(o), Status::kOk);
   CanFrame ext0 = Frame(0);
   ext0.flags = kCanFlagExtended;
   const std::array<CanFrame, 5> frames = {Frame(0x000), Frame(0x001), Frame(0x12F), Frame(0x130), ext0};
@@ -142,7 +142,7 @@ TEST_F(VcanLinkTest, KernelFiltersDropUnlistedIds) {
   }
   ASSERT_EQ(n, 3u);
   EXPECT_EQ(rx_[2].id, 0x121u);
-  const IoResult r{HalStatus::kOk, n - 1};
+  const IoResult r{Status::kOk, n - 1};
   ASSERT_EQ(r.count, 2u);
   EXPECT_EQ(rx_[0].id, 0x000u);
   EXPECT_FALSE(rx_[0].extended());
@@ -151,7 +151,7 @@ TEST_F(VcanLinkTest, KernelFiltersDropUnlistedIds) {
 
 TEST_F(VcanLinkTest, ErrorFramesWalkTheStatesThroughTheRealKernel) {
   SocketCanBus bus;
-  ASSERT_EQ(bus.Open(Opts()), HalStatus::kOk);
+  ASSERT_EQ(bus.Open(Opts()), Status::kOk);
   InjectError(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING);
   Settle(bus);
   bus.Receive(rx_);
@@ -168,10 +168,10 @@ TEST_F(VcanLinkTest, ErrorFramesWalkTheStatesThroughTheRealKernel) {
   EXPECT_EQ(bus.stats().errors.no_ack, 1u);
   InjectError(CAN_ERR_BUSOFF, 0);
   Settle(bus);
-  EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kBusOff);
+  EXPECT_EQ(bus.Receive(rx_).status, Status::kBusOff);
   InjectError(CAN_ERR_RESTARTED, 0);
   Settle(bus);
-  EXPECT_EQ(bus.Receive(rx_).status, HalStatus::kOk);
+  EXPECT_EQ(bus.Receive(rx_).status, Status::kOk);
   EXPECT_EQ(bus.Counters().error_frames, 5u);
   EXPECT_EQ(bus.Counters().bus_off_events, 1u);
 }
@@ -179,19 +179,19 @@ TEST_F(VcanLinkTest, ErrorFramesWalkTheStatesThroughTheRealKernel) {
 TEST_F(VcanLinkTest, WaitReadableHonoursTheDeadlineAndWakesForFrames) {
   SocketCanBus a;
   SocketCanBus b;
-  ASSERT_EQ(a.Open(Opts()), HalStatus::kOk);
-  ASSERT_EQ(b.Open(Opts()), HalStatus::kOk);
+  ASSERT_EQ(a.Open(Opts()), Status::kOk);
+  ASSERT_EQ(b.Open(Opts()), Status::kOk);
   const SocketCanBus* buses[] = {&b};
   std::uint32_t mask = 7;
   const TimeNs t0 = MonotonicNowNs();
-  ASSERT_EQ(WaitReadable(buses, t0 + 5 * kNsPerMs, &mask), HalStatus::kOk);
+  ASSERT_EQ(WaitReadable(buses, t0 + 5 * kNsPerMs, &mask), Status::kOk);
   const TimeNs waited = MonotonicNowNs() - t0;
   EXPECT_EQ(mask, 0u);
   EXPECT_GE(waited, 5 * kNsPerMs) << "never returns before the deadline";
   const std::array<CanFrame, 1> one = {Frame(9)};
   ASSERT_EQ(a.Send(one).count, 1u);
   const TimeNs t1 = MonotonicNowNs();
-  ASSERT_EQ(WaitReadable(buses, t1 + 2000 * kNsPerMs, &mask), HalStatus::kOk);
+  ASSERT_EQ(WaitReadable(buses, t1 + 2000 * kNsPerMs, &mask), Status::kOk);
   EXPECT_EQ(mask, 1u);
   EXPECT_LT(MonotonicNowNs() - t1, 1000 * kNsPerMs) << "a pending frame ends the wait early";
   std::printf("[ info ] a 5 ms wait took %.1f ms on this kernel\n", static_cast<double>(waited) / 1e6);

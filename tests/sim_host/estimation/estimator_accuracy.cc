@@ -59,7 +59,7 @@ bool RunEstimatorAgainstTruth(const sim::SimOptions& options, const EstimatorCon
                               runner->world().LinkPose(soles[1]).translation()};
     const double t = runner->time_s();
     runner->Tick();
-    est->Step(runner->last_sensors(), &out);
+    fw::IgnoreStatus(est->Step(runner->last_sensors(), &out), "the accuracy against the plant's truth is what this measures; degraded ticks show in it");
     if (trace_every_s > 0.0 && std::fmod(t + 1e-9, trace_every_s) < 1e-6 + 1e-9) {
       std::printf("t %6.3f contact %-6s p_err %+.4f %+.4f %+.4f v_err %+.4f %+.4f %+.4f v_true %+.4f %+.4f %+.4f "
                   "off %+.4f %+.4f cop-com %+.4f %+.4f\n",

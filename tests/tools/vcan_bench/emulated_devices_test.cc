@@ -39,7 +39,7 @@ hal::CanFrame Special(std::uint16_t id, drivers::MitFrameKind kind, const driver
 hal::CanFrame Command(std::uint16_t id, const hal::JointCommand& c, const drivers::MitRanges& r) {
   hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
   drivers::MitPayload p{};
-  EXPECT_EQ(drivers::EncodeMitCommand(c, r, &p), hal::HalStatus::kOk);
+  EXPECT_EQ(drivers::EncodeMitCommand(c, r, &p), Status::kOk);
   std::memcpy(f.data.data(), p.data(), 8);
   return f;
 }
@@ -53,7 +53,7 @@ TEST(EmulatedActuator, HoldsWithTheSteadyStateErrorOfTheLoad) {
   const hal::JointCommand hold{0.3, 0.0, 7200.0, 90.0, 0.0};
   const hal::CanFrame cmd = Command(3, hold, w.ranges);
   drivers::MitDecodedCommand sent;
-  ASSERT_EQ(drivers::DecodeMitCommand(cmd.data.data(), 8, w.ranges, &sent), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeMitCommand(cmd.data.data(), 8, w.ranges, &sent), Status::kOk);
   for (int k = 0; k < 3000; ++k) ASSERT_TRUE(a.Handle(cmd, &reply));
   // At rest kp (q_d - q) + kd qd_d + tau_ff = load, with the command as quantised on the wire
   // (the 12-bit codes have no exact zero: qd_d and tau_ff decode to half an LSB).
@@ -65,7 +65,7 @@ TEST(EmulatedActuator, HoldsWithTheSteadyStateErrorOfTheLoad) {
   EXPECT_NEAR(a.tau_Nm(), plant.load_Nm, 1e-6) << "the actuator carries the load";
   EXPECT_NEAR(a.hold_error_rad(), std::fabs(q_ss - sent.cmd.q_rad), 1e-9);
   drivers::MitReply r;
-  ASSERT_EQ(drivers::DecodeMitReply(reply.data.data(), reply.len, w.ranges, &r), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeMitReply(reply.data.data(), reply.len, w.ranges, &r), Status::kOk);
   EXPECT_EQ(reply.id, 0u);
   EXPECT_EQ(r.actuator_id, 3);
   EXPECT_NEAR(r.q_rad, a.q_rad(), 25.0 / 65535) << "one 16-bit position code";
@@ -128,7 +128,7 @@ TEST(EmulatedSensors, FramesDecodeToAStandingRobot) {
   EXPECT_TRUE(f0.brs()) << "8 Mbit/s data phase";
   drivers::ImuSample s;
   std::uint8_t status = 0;
-  ASSERT_EQ(drivers::DecodeImuFrame(f1.data.data(), f1.len, &s, &status), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeImuFrame(f1.data.data(), f1.len, &s, &status), Status::kOk);
   EXPECT_EQ(s.sequence, 1);
   EXPECT_EQ(s.sample_time_us, 2000);
   EXPECT_NE(status & drivers::kImuStatusOrientationValid, 0);
@@ -141,7 +141,7 @@ TEST(EmulatedSensors, FramesDecodeToAStandingRobot) {
   EmulatedFootFt ft(ft_w, kFdBus, 175.0);
   const hal::CanFrame g = ft.Sample(7);
   drivers::FootFtSample fs;
-  ASSERT_EQ(drivers::DecodeFootFtFrame(g.data.data(), g.len, &fs, &status), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeFootFtFrame(g.data.data(), g.len, &fs, &status), Status::kOk);
   EXPECT_NE(status & drivers::kFootFtStatusValid, 0);
   EXPECT_NEAR(fs.force_N[2], 0.5 * 175.0 * 9.81, drivers::kFootFtForceLsb_N) << "half the weight per foot";
   EXPECT_NEAR(fs.force_N[0], 0.0, drivers::kFootFtForceLsb_N);

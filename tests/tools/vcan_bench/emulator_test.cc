@@ -20,11 +20,11 @@ class RecordingInjector final : public ErrorInjector {
   explicit RecordingInjector(hal::sim::SimCanNetwork* net) : net_(net) {}
   bool InjectBusOff(hal::BusId bus) override {
     last_off = bus;
-    return net_->SetBusOff(bus, true) == hal::HalStatus::kOk;
+    return net_->SetBusOff(bus, true) == Status::kOk;
   }
   bool InjectRestarted(hal::BusId bus) override {
     last_restart = bus;
-    return net_->SetBusOff(bus, false) == hal::HalStatus::kOk;
+    return net_->SetBusOff(bus, false) == Status::kOk;
   }
   int last_off = -1;
   int last_restart = -1;

@@ -1,5 +1,5 @@
-// status.cc: names for the Status codes.
-#include "firmware/core/status.h"
+// status.cc: names of the Status codes.
+#include "hal/status.h"
 
 namespace fw {
 
@@ -21,6 +21,7 @@ const char* StatusName(Status status) {
     case Status::kUnavailable: return "unavailable";
     case Status::kWouldBlock: return "would_block";
     case Status::kNotReady: return "not_ready";
+    case Status::kOverflow: return "overflow";
   }
   return "unknown_status";
 }
