@@ -528,7 +528,7 @@ bool LockstepRunner::Finish(std::string* error) {
     *error = "writing the log " + options_.log_path + " failed";
     return false;
   }
-  if (recorder_ && recorder_->Close() != Status::kOk) {
+  if (recorder_ && (recorder_->Close() != Status::kOk || stats_.record_errors > 0)) {
     *error = "writing the recording " + options_.record_path + " failed";
     return false;
   }

@@ -14,7 +14,7 @@
 
 #include "firmware/behaviour/behaviour.h"
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/id_params.h"
