@@ -2,6 +2,7 @@
 // plant.
 #include "sim_host/lockstep_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -62,11 +63,15 @@ LockstepRunner::~LockstepRunner() = default;
 
 bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   options_ = options;
+  usage_error_ = false;
   const std::string urdf = options.urdf.empty() ? DefaultUrdfPath() : options.urdf;
   if (!RobotDescription::Load(urdf, &robot_, error)) return false;
   for (const MassScale& m : options.mass_scales) {
     if (!robot_.ScaleLinkMass(m.link, m.factor)) {
-      *error = "--mass-scale: no link '" + m.link + "' in " + urdf;
+      const int l = robot_.FindLink(m.link);
+      *error = l < 0 ? "--mass-scale: no link '" + m.link + "' in " + urdf
+                     : "--mass-scale: link '" + m.link + "' has no mass (a frame): scaling it would change nothing";
+      usage_error_ = true;
       return false;
     }
   }
@@ -136,6 +141,7 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (std::fabs(options.rate_Hz - config_->loop.rate_hz) > 1e-9 * config_->loop.rate_hz) {
     *error = "--rate " + std::to_string(options.rate_Hz) + " Hz: the firmware runs at the --config loop rate, " +
              std::to_string(config_->loop.rate_hz) + " Hz (use --substeps for a finer physics step)";
+    usage_error_ = true;
     return false;
   }
 
@@ -147,6 +153,7 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     push_links_.push_back(robot_.FindLink(p.body));
     if (push_links_.back() < 0) {
       *error = "--push: no link '" + p.body + "' in " + urdf;
+      usage_error_ = true;
       return false;
     }
   }
@@ -156,7 +163,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   stats_ = RunStats{};
   stats_.num_buses = config_->num_buses;
   stats_.pelvis_z_start_m = world_->LinkPose(pelvis_link_).translation().z();
-  stats_.pelvis_z_min_m = stats_.pelvis_z_max_m = stats_.pelvis_z_start_m;
+  stats_.pelvis_z_min_m = stats_.pelvis_z_max_m = stats_.pelvis_z_final_m = stats_.pelvis_z_start_m;
+  stats_.pelvis_xy_start_m = stats_.pelvis_xy_final_m = world_->LinkPose(pelvis_link_).translation().head<2>();
   if (!options.log_path.empty()) {
     if (!log_.Open(options.log_path, LogColumns(), options.log_precision, error)) return false;
     row_.assign(log_.num_columns(), 0.0);
@@ -447,7 +455,12 @@ void LockstepRunner::StepTick() {
 
 void LockstepRunner::UpdateStats() {
   ++stats_.ticks;
-  const double z = world_->LinkPose(pelvis_link_).translation().z();
+  const Iso3 pelvis = world_->LinkPose(pelvis_link_);
+  const double z = pelvis.translation().z();
+  stats_.pelvis_z_final_m = z;
+  stats_.pelvis_xy_final_m = pelvis.translation().head<2>();
+  stats_.pelvis_tilt_final_rad = std::acos(std::clamp(pelvis.linear()(2, 2), -1.0, 1.0));
+  stats_.max_pelvis_tilt_rad = std::max(stats_.max_pelvis_tilt_rad, stats_.pelvis_tilt_final_rad);
   stats_.pelvis_z_min_m = std::min(stats_.pelvis_z_min_m, z);
   stats_.pelvis_z_max_m = std::max(stats_.pelvis_z_max_m, z);
   stats_.max_pelvis_dev_m = std::max(stats_.max_pelvis_dev_m, std::abs(z - stats_.pelvis_z_start_m));

@@ -32,6 +32,10 @@ struct RunStats {
   std::int64_t ticks = 0;
   double pelvis_z_start_m = 0.0, pelvis_z_min_m = 0.0, pelvis_z_max_m = 0.0;
   double max_pelvis_dev_m = 0.0;   // max |z - z_start|
+  double pelvis_z_final_m = 0.0;
+  double max_pelvis_tilt_rad = 0.0;  // pelvis z axis from the vertical
+  double pelvis_tilt_final_rad = 0.0;
+  Vec2 pelvis_xy_start_m = Vec2::Zero(), pelvis_xy_final_m = Vec2::Zero();
   std::int64_t limit_hit_ticks = 0;  // ticks with a joint within kLimitMargin_rad of a limit
   std::string first_limit_joint;
   double first_limit_t_s = -1.0;
@@ -56,6 +60,9 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   // posture with its soles on z = 0, opens the log and writes row t = 0. false with *error on
   // any failure.
   bool Init(const SimOptions& options, std::string* error);
+  // After a failed Init: true when the options named something the robot does not have (an
+  // unknown --push or --mass-scale link, a --rate the firmware does not run at): bad usage.
+  bool init_usage_error() const { return usage_error_; }
   // One control tick: one cycle of the robot runtime (receive, start-up gate, safety, controller,
   // damping, send), whose sleep until the next cycle runs the plant tick (devices take their
   // commands, physics substeps, clock advance, replies and sensor frames, stats and log).
@@ -109,6 +116,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   void PutControllerColumns(std::size_t* k);
 
   SimOptions options_;
+  bool usage_error_ = false;
   RobotDescription robot_;
   std::unique_ptr<OdeWorld> world_;
   PlantClock clock_{this};

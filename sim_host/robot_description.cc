@@ -2,6 +2,7 @@
 #include "sim_host/robot_description.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 
@@ -34,6 +35,12 @@ Iso3 JointTransform(const JointDesc& j, double q) {
 }
 
 bool RobotDescription::Load(const std::string& path, RobotDescription* out, std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *error = "URDF " + path + ": " +
+             (std::filesystem::exists(path, ec) ? "not a regular file (a directory?)" : "no such file");
+    return false;
+  }
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   if (!model) {
     *error = "cannot read or parse URDF " + path;
@@ -163,7 +170,7 @@ double RobotDescription::total_mass_kg() const {
 
 bool RobotDescription::ScaleLinkMass(const std::string& link, double factor) {
   const int i = FindLink(link);
-  if (i < 0 || !(factor > 0.0) || !std::isfinite(factor)) return false;
+  if (i < 0 || !(factor > 0.0) || !std::isfinite(factor) || !(links_[i].mass_kg > 0.0)) return false;
   links_[i].mass_kg *= factor;
   links_[i].inertia_in_link *= factor;
   return true;

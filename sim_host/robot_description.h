@@ -61,8 +61,8 @@ class RobotDescription {
   int FindJoint(const std::string& name) const;
   double total_mass_kg() const;
 
-  // Multiplies a link's mass and inertia by factor (model mismatch); false for an unknown link
-  // or factor <= 0.
+  // Multiplies a link's mass and inertia by factor (model mismatch); false for an unknown link,
+  // a link without mass (a frame such as a sole: scaling it would change nothing) or factor <= 0.
   bool ScaleLinkMass(const std::string& link, double factor);
 
   // World poses of every link for a base (root link) pose and joint positions indexed like

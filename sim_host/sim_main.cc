@@ -12,6 +12,7 @@
 #include "drivers/wiring.h"
 #include "firmware/app/robot_runtime.h"
 #include "sim_host/lockstep_runner.h"
+#include "sim_host/run_verdict.h"
 #include "sim_host/sim_options.h"
 
 namespace {
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   fw::sim::LockstepRunner runner;
   if (!runner.Init(options, &error)) {
     std::fprintf(stderr, "sim: %s\n", error.c_str());
-    return 1;
+    return runner.init_usage_error() ? 2 : 1;
   }
   std::printf("sim: scenario %s on %s, %.3g s, seed %llu, %zu joints, %.2f kg, %.0f Hz control, %d physics step%s/tick%s%s\n",
               options.scenario.c_str(), options.terrain.c_str(), runner.duration_s(), static_cast<unsigned long long>(options.seed),
@@ -127,8 +128,8 @@ int main(int argc, char** argv) {
     std::printf("  pushes: total impulse (%.3f, %.3f, %.3f) N s\n", s.push_impulse_Ns.x(), s.push_impulse_Ns.y(),
                 s.push_impulse_Ns.z());
   }
-  const bool stood = s.pelvis_z_min_m > 0.5 * s.pelvis_z_start_m || options.terrain == "space";
-  std::printf("  result: %s\n", options.terrain == "space" ? "floating (no ground)" : (stood ? "standing" : "FELL"));
+  const fw::sim::Verdict verdict = fw::sim::JudgeRun(options, s);
+  std::printf("  result: %s\n", verdict.text.c_str());
   if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
-  return 0;
+  return verdict.exit_status;
 }

@@ -15,6 +15,8 @@
 namespace fw::sim {
 namespace {
 
+constexpr double kMaxPushForce_N = 1e6;
+
 bool ToDouble(const std::string& s, double* out) {
   if (s.empty()) return false;
   char* end = nullptr;
@@ -115,7 +117,8 @@ terrains (--terrain, the world; default flat):
   space    no ground and no gravity (the robot floats; use with --push)
 The robot runs the robot's own loop (start-up gate, safety monitor with damping, controller)
 over the simulated CAN buses; the plant steps when the loop sleeps until its next cycle.
-Exit status: 0 run finished, 1 the run could not start or its output failed, 2 bad usage.
+Exit status: 0 the scenario's outcome was reached ("result: standing", or floating in space);
+1 it was not (fell, left the ground, drifted), or the run could not start or write; 2 bad usage.
 )";
 
 struct RawOptions {
@@ -193,7 +196,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
   app->add_option("--block-mass", o->block_mass_kg, "block mass, kg (3.0)")->check(RealIn(0.01, 1000, "kg"))->group("terrain");
   app->add_option("--mu", o->mu, "ground friction coefficient (default 1.0)")->check(RealIn(0, 10, "a friction coefficient"))->group("terrain");
   app->add_option("--gravity", o->gravity_mps2, "m/s^2 along -z (default 9.81; 0 for terrain space)")
-      ->check(RealIn(-100, 100, "m/s^2"))
+      ->check(RealIn(0, 100, "m/s^2 (>= 0: gravity pulls down)"))
       ->group("terrain");
 
   app->add_option("--push", raw->pushes, "t=T,body=LINK,fx=FX,fy=FY,fz=FZ,dur=D: force in world axes (N) on LINK's body during [T, T+D) s (repeatable)")
@@ -292,25 +295,26 @@ bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error) 
       *error = "" + key + " needs a number, got '" + value + "'";
       return false;
     }
+    // Bounds the plant can take (ODE asserts on forces of 1e150 N): 1e6 N is 600 robot weights.
     if (key == "t") {
-      if (v < 0) {
-        *error = "t must be >= 0";
+      if (v < 0 || v > 1e6) {
+        *error = "t must be in [0, 1e6] s";
         return false;
       }
       p.t_s = v;
       have_t = true;
     } else if (key == "dur") {
-      if (v <= 0) {
-        *error = "dur must be > 0";
+      if (v <= 0 || v > 1e6) {
+        *error = "dur must be in (0, 1e6] s";
         return false;
       }
       p.dur_s = v;
-    } else if (key == "fx") {
-      p.force_N.x() = v;
-    } else if (key == "fy") {
-      p.force_N.y() = v;
-    } else if (key == "fz") {
-      p.force_N.z() = v;
+    } else if (key == "fx" || key == "fy" || key == "fz") {
+      if (std::fabs(v) > kMaxPushForce_N) {
+        *error = key + " must be within +-1e6 N, got '" + value + "'";
+        return false;
+      }
+      p.force_N[key == "fx" ? 0 : key == "fy" ? 1 : 2] = v;
     } else {
       *error = "unknown key '" + key + "' (t, body, fx, fy, fz, dur)";
       return false;
@@ -327,8 +331,9 @@ bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error) 
 bool ParseMassScale(const std::string& text, MassScale* scale, std::string* error) {
   const auto eq = text.find('=');
   double f = 0.0;
-  if (eq == std::string::npos || eq == 0 || !ToDouble(text.substr(eq + 1), &f) || f <= 0) {
-    *error = "expected LINK=FACTOR with FACTOR > 0, got '" + text + "'";
+  // Factors beyond [1e-3, 1e3] break the plant's solver (ODE asserts at 1e300).
+  if (eq == std::string::npos || eq == 0 || !ToDouble(text.substr(eq + 1), &f) || f < 1e-3 || f > 1e3) {
+    *error = "expected LINK=FACTOR with FACTOR in [0.001, 1000], got '" + text + "'";
     return false;
   }
   scale->link = text.substr(0, eq);
@@ -376,6 +381,10 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
     std::fprintf(stderr, "sim: --scenario %s is deprecated: use --scenario hold --terrain %s\n", t.c_str(), t.c_str());
     opt.scenario = "hold";
     opt.terrain = t;
+  }
+  if (!opt.log_path.empty() && opt.log_path == opt.record_path) {
+    *error = "--log and --record name the same file '" + opt.log_path + "'";
+    return -1;
   }
   if (opt.terrain == "space" && app->count("--gravity") == 0) opt.gravity_mps2 = 0.0;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;

@@ -44,7 +44,7 @@ bool FallDetector::Confirm(bool condition, int* run) const {
 }
 
 FallReason FallDetector::Update(const estimation::EstimatorOutput& est, const RobotDynamics& dyn, bool support_planned) {
-  if (!configured_ || reason_ != FallReason::kNone) return reason_;
+  if (!configured_ || !config_.enabled || reason_ != FallReason::kNone) return reason_;
   // Tilt: the angle between the pelvis z axis and the world z axis.
   const double cos_tilt = std::clamp(est.base_rot_world(2, 2), -1.0, 1.0);
   tilt_rad_ = std::acos(cos_tilt);

@@ -21,6 +21,7 @@ enum class FallReason : std::uint8_t { kNone = 0, kTilt, kLowPelvis, kSupportLos
 const char* FallReasonName(FallReason reason);
 
 struct FallDetectorConfig {
+  bool enabled = true;  // false: never detects (tests that feed synthetic falling data to the QP)
   // Pelvis z axis from the world vertical. Standing, squatting and walking stay below about
   // 0.25 rad (the simulated stand/one_foot/push runs: < 0.1 rad); 0.7 rad is 40 degrees.
   double max_tilt_rad = 0.7;

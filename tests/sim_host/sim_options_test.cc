@@ -144,5 +144,19 @@ TEST(SimOptions, LogRateIsCappedAtTheControlRate) {
   EXPECT_DOUBLE_EQ(o.log_rate_Hz, 500.0);
 }
 
+TEST(SimOptions, PhysicalInputsAreBoundedToWhatThePlantCanTake) {
+  SimOptions o;
+  std::string e;
+  // ODE asserted on these (the reliability probe): refused with a message instead.
+  EXPECT_EQ(Parse({"--push", "t=1,body=pelvis,fx=1e150"}, &o, &e), -1);
+  EXPECT_NE(e.find("1e6 N"), std::string::npos) << e;
+  EXPECT_EQ(Parse({"--mass-scale", "pelvis=1e300"}, &o, &e), -1);
+  EXPECT_EQ(Parse({"--mass-scale", "pelvis=1e-9"}, &o, &e), -1);
+  ASSERT_EQ(Parse({"--push", "t=1,body=pelvis,fx=1e6", "--mass-scale", "pelvis=1000"}, &o, &e), 0) << e;
+  EXPECT_EQ(Parse({"--gravity", "-9.81"}, &o, &e), -1) << "gravity pulls down";
+  EXPECT_EQ(Parse({"--log", "x", "--record", "x"}, &o, &e), -1);
+  EXPECT_NE(e.find("same file"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace fw::sim

@@ -17,11 +17,13 @@ push="t=1.7,body=pelvis,fx=0,fy=800,fz=0,dur=0.1"
 "$sim" --quiet --scenario stand --duration 2 --push "$push" --record "$out/push2.rec" > /dev/null || bad "sim --record again"
 if cmp -s "$out/push.rec" "$out/push2.rec"; then ok "sim --record twice: identical recordings"; else bad "sim recordings differ"; fi
 size=$(stat -c %s "$out/push.rec")
-if (( size > 2000 * 1000 )); then ok "recording holds 2000 ticks ($size bytes)"; else bad "recording size $size"; fi
+# 2000 cycles, recorded from cycle 1 on: the robot loop enables the motors (and resets the
+# controller) once every actuator answered cycle 0.
+if (( size > 1999 * 1000 )); then ok "recording holds 1999 ticks ($size bytes)"; else bad "recording size $size"; fi
 
 text=$("$replay" --in "$out/push.rec" --out "$out/a.cmd"); rc=$?
-if [[ $rc -eq 0 && $(field ticks "$text") == 2000 && $(field recorded_compared "$text") == 2000 && $(field recorded_mismatches "$text") == 0 ]]; then
-  ok "replay reproduces all 2000 recorded commands bit for bit"
+if [[ $rc -eq 0 && $(field ticks "$text") == 1999 && $(field recorded_compared "$text") == 1999 && $(field recorded_mismatches "$text") == 0 ]]; then
+  ok "replay reproduces all 1999 recorded commands bit for bit"
 else bad "replay vs recorded commands" "$text"; fi
 text2=$("$replay" --in "$out/push.rec" --out "$out/b.cmd")
 if cmp -s "$out/a.cmd" "$out/b.cmd" && [[ $(field digest "$text") == $(field digest "$text2") ]]; then ok "same binary, same recording: identical command bytes"
@@ -37,8 +39,8 @@ if [[ $rc -ne 0 && $(field same_length "$cmp_text") == no ]]; then ok "--compare
 
 bench=$("$robot" --bench "$out/push.rec" --no-rt 2>&1); rc=$?
 if [[ $rc -eq 0 ]] && grep -qE '^bench: tick +[0-9.]+ +[0-9.]+ +[0-9.]+' <<<"$bench" && grep -qE '^bench: behaviour ' <<<"$bench" && grep -qE '^bench: qp_solve ' <<<"$bench" \
-   && grep -q 'ticks=1900 non_ok_steps=0 status=ok' <<<"$bench"; then
-  ok "fw-robot --bench: per-component p50/p99/max over 1900 ticks (100 warm-up)"
+   && grep -q 'ticks=1899 non_ok_steps=0 status=ok' <<<"$bench"; then
+  ok "fw-robot --bench: per-component p50/p99/max over 1899 ticks (100 warm-up)"
 else bad "fw-robot --bench" "$bench"; fi
 if "$robot" --bench "$out/missing.rec" --no-rt > /dev/null 2>&1; then bad "--bench with a missing recording should fail"
 else ok "--bench with a missing recording exits non-zero"; fi

@@ -96,6 +96,9 @@ RunResult RunController(fw::controller::Controller* rc, int cap) {
                 fw::controller::ControllerVariant{fw::behaviour::BalanceTask::kStand, true, true, 0.0}, &config),
             Status::kOk);
   if (cap > 0) config.id.max_qp_iterations = cap;
+  // The pushed frames roll the IMU at 1 rad/s for 300 ticks: the fall detector would (rightly)
+  // stop the controller, and this test is about the QP's cap under such load.
+  config.fall.enabled = false;
   EXPECT_EQ(rc->Configure(config), Status::kOk);
   RunResult r;
   for (int k = 0; k < 2000; ++k) {

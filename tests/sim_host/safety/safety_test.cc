@@ -1,0 +1,122 @@
+// safety_test.cc: the robot's own loop in the simulation reacts to faults and falls: a bus in
+// bus-off trips the safety monitor in the same cycle and every actuator is damped from then on;
+// a push the standing controller cannot absorb is detected as a fall, the controller stops and
+// the runtime damps; in both cases the robot comes down and the simulation stays finite; the
+// run's verdict says FELL (exit status 1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "firmware/app/robot_runtime.h"
+#include "firmware/app/safety_monitor.h"
+#include "firmware/controller/controller.h"
+#include "sim_host/lockstep_runner.h"
+#include "sim_host/run_verdict.h"
+#include "sim_host/sim_options.h"
+
+namespace fw::sim {
+namespace {
+
+// The plant stays a plant: every joint and the pelvis finite, the pelvis not through the floor.
+void ExpectFinitePlant(const LockstepRunner& r) {
+  const Vec3 p = r.world().LinkPose(r.robot().root_link()).translation();
+  EXPECT_TRUE(p.allFinite());
+  EXPECT_GT(p.z(), 0.0);
+  for (std::size_t i = 0; i < r.num_joints(); ++i) {
+    EXPECT_TRUE(std::isfinite(r.world().JointPosition(r.plant_joint(i))));
+    EXPECT_LT(std::fabs(r.world().JointVelocity(r.plant_joint(i))), 100.0);
+  }
+}
+
+// True when every joint of the last command is the damping command (kp = 0, kd > 0, no torque).
+bool AllDamping(const hal::CommandFrame& c) {
+  for (std::size_t i = 0; i < c.num_joints; ++i) {
+    const hal::JointCommand& j = c.joints[i];
+    if (j.kp_Nm_per_rad != 0.0 || !(j.kd_Nms_per_rad > 0.0) || j.tau_ff_Nm != 0.0) return false;
+  }
+  return c.num_joints > 0 && c.motors_enabled;
+}
+
+TEST(SimSafety, BusOffDampsEveryActuatorInTheSameCycleAndTheRobotComesDownSafely) {
+  SimOptions o;
+  o.scenario = "stand";
+  o.duration_s = 6.0;
+  o.quiet = true;
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  std::uint64_t fault_cycle = 0;
+  while (!r.finished()) {
+    if (fault_cycle == 0 && r.time_s() >= 3.0) {
+      ASSERT_EQ(r.network().SetBusOff(0, true), Status::kOk);  // the left leg's bus
+      fault_cycle = r.runtime().cycle();
+    }
+    r.Tick();
+    if (fault_cycle > 0 && r.runtime().cycle() == fault_cycle + 1) {
+      EXPECT_TRUE(r.runtime().safety().tripped()) << "tripped in the cycle that saw the bus-off";
+      EXPECT_TRUE(AllDamping(r.last_commands()));
+    }
+  }
+  const app::TripInfo& trip = r.runtime().safety().trip();
+  EXPECT_EQ(trip.reason, app::TripReason::kBusOff);
+  EXPECT_EQ(trip.index, 0);
+  EXPECT_EQ(trip.cycle, fault_cycle);
+  EXPECT_EQ(r.runtime().stats().first_damping_cycle, fault_cycle);
+  EXPECT_TRUE(AllDamping(r.last_commands())) << "latched: never resumes by itself";
+  ExpectFinitePlant(r);
+}
+
+TEST(SimSafety, AFallIsDetectedTheControllerStopsAndTheRuntimeDamps) {
+  SimOptions o;
+  o.scenario = "stand";
+  o.duration_s = 5.0;
+  o.quiet = true;
+  PushSpec p;
+  p.t_s = 2.5;
+  p.dur_s = 0.1;
+  p.force_N = Vec3(2000.0, 0.0, 0.0);  // 200 N s: far beyond the 70-80 N s the stand recovers
+  o.pushes.push_back(p);
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  double tilt_over_t = -1.0;  // plant truth: the pelvis more than 0.7 rad from upright
+  while (!r.finished()) {
+    r.Tick();
+    const Mat3 rot = r.world().LinkPose(r.robot().root_link()).linear();
+    if (tilt_over_t < 0.0 && std::acos(std::fmin(1.0, rot(2, 2))) > 0.7) tilt_over_t = r.time_s();
+  }
+  const controller::ControllerStats& cs = r.controller().stats();
+  ASSERT_EQ(r.controller().mode(), controller::ControllerMode::kStopped);
+  EXPECT_NE(cs.stop_reason, controller::FallReason::kNone);
+  EXPECT_GT(cs.stop_t_s, p.t_s);
+  // Detected before the pelvis is 40 degrees down, or at most 50 ms after (the confirm ticks).
+  ASSERT_GT(tilt_over_t, 0.0) << "the push did not topple the robot: the test cannot check detection";
+  EXPECT_LT(cs.stop_t_s, tilt_over_t + 0.05) << controller::FallReasonName(cs.stop_reason);
+  const app::TripInfo& trip = r.runtime().safety().trip();
+  EXPECT_EQ(trip.reason, app::TripReason::kControllerStop);
+  EXPECT_TRUE(AllDamping(r.last_commands()));
+  ExpectFinitePlant(r);
+  const Verdict v = JudgeRun(o, r.stats());
+  EXPECT_EQ(v.outcome, Outcome::kFell) << v.text;
+  EXPECT_EQ(v.exit_status, 1);
+}
+
+TEST(SimSafety, QuietStandingNeverStopsOrTrips) {
+  SimOptions o;
+  o.scenario = "stand";
+  o.duration_s = 4.0;
+  o.quiet = true;
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  while (!r.finished()) r.Tick();
+  EXPECT_EQ(r.controller().mode(), controller::ControllerMode::kBalance);
+  EXPECT_FALSE(r.runtime().safety().tripped());
+  const Verdict v = JudgeRun(o, r.stats());
+  EXPECT_EQ(v.outcome, Outcome::kStanding) << v.text;
+  EXPECT_EQ(v.exit_status, 0);
+}
+
+}  // namespace
+}  // namespace fw::sim
