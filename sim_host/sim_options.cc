@@ -246,7 +246,8 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
 // CLI11's message, as "OPTION: what is wrong" where it names one.
 std::string Message(const CLI::ParseError& e) {
   std::string m = e.what();
-  if (m.find("were not expected") != std::string::npos) m += " (see sim --help)";
+  // CLI::ExtrasError: "The following argument was (arguments were) not expected: ..."
+  if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::ExtrasError)) m += " (see sim --help)";
   return m;
 }
 

@@ -5,7 +5,7 @@
 //   header, 128 bytes: magic "FWTICK\0\1" | u32 version (1) | u32 contents (bit 0 sensors,
 //     bit 1 commands) | u32 num_joints | u32 reserved (0) | i64 period_ns | char source[32]
 //     (NUL-padded free text: who wrote it) | char controller[64] (NUL-padded: the controller
-//     variant the commands came from, firmware/app/robot_controller.h)
+//     variant the commands came from, firmware/controller/controller_variant.h)
 //   record per tick: u64 tick | i64 t_ns (controller time) | sensors? | commands?
 //     sensors: i64 t_ns | u16 num_joints | num_joints x (q, qd, tau doubles, freshness) |
 //              imu (quat_wxyz[4], gyro[3], accel[3] doubles, freshness) |

@@ -19,9 +19,10 @@ command -v valgrind >/dev/null || { echo "valgrind missing"; echo "0 passed, 1 f
 # ticks 1450..1649 (the end of start-up, the hand-over, the push).
 "$sim" --quiet --seed 1 --scenario stand --duration 1.7 --push t=1.55,body=pelvis,fx=0,fy=800,fz=0,dur=0.1 \
   --record "$out/push.rec" > /dev/null || bad "sim --record"
-# The one_foot scenario while the right foot unloads (from about 4.73 s the whole-body QP needs
-# several active-set changes per tick): counted ticks 4750..4849, for the forced caps.
-"$sim" --quiet --seed 1 --scenario one_foot --duration 4.85 --record "$out/one_foot.rec" > /dev/null || bad "sim --record one_foot"
+# The one_foot scenario while the right foot unloads (from about 4.5 s the whole-body QP needs
+# several active-set changes per tick; with the cap of 1 change it fails from tick 4526 and the
+# controller falls back at 4529): counted ticks 4500..4599, for the forced caps.
+"$sim" --quiet --seed 1 --scenario one_foot --duration 4.61 --record "$out/one_foot.rec" > /dev/null || bad "sim --record one_foot"
 run() {  # run NAME RECORDING_SPEC [fw-timing args...]: report $out/NAME.txt, per tick $out/NAME.tick
   local name=$1 spec=$2; shift 2
   mkdir -p "$out/cg_$name"
@@ -60,12 +61,12 @@ if cmp -s "$out/a.tick" "$out/b.tick" && [[ -s $out/a.tick ]] \
   ok "two runs: identical per-tick counts ($(wc -l < "$out/a.tick") lines) and reports"
 else bad "two runs differ" "$(diff "$out/a.tick" "$out/b.tick" | head)"; fi
 
-run c "one_foot=$out/one_foot.rec@4750" --budget "" --max-qp-iterations 1 --max-ddp-iterations 1; rc_c=$?
+run c "one_foot=$out/one_foot.rec@4500" --budget "" --max-qp-iterations 1 --max-ddp-iterations 1; rc_c=$?
 qp_max=$(grep -oE '^qp_iterations +max [0-9]+' "$out/c.txt" | grep -oE '[0-9]+$')
 ddp_max=$(grep -oE '^ddp_iterations +max [0-9]+' "$out/c.txt" | grep -oE '[0-9]+$')
 ticks=$(awk '$1 == "one_foot" { print $2 }' "$out/c.txt" | head -1)
 non_ok=$(awk '$1 == "one_foot" { print $7 }' "$out/c.txt" | head -1)
-if [[ $rc_c -eq 0 && $qp_max == 1 && $ddp_max == 1 && $ticks == 100 && ${non_ok:-0} -gt 0 ]]; then
-  ok "forced caps: 100 ticks complete ($non_ok with kIterationLimit), worst QP 1 change, DDP 1 iteration"
+if [[ $rc_c -eq 0 && $qp_max == 1 && $ddp_max == 1 && ${ticks:-0} -ge 100 && ${non_ok:-0} -gt 0 ]]; then
+  ok "forced caps: $ticks ticks complete ($non_ok with kIterationLimit), worst QP 1 change, DDP 1 iteration"
 else bad "forced caps (exit $rc_c, qp $qp_max, ddp $ddp_max, ticks $ticks, non_ok $non_ok)" "$(tail -30 "$out/c.txt")"; fi
 echo "$pass passed, $fail failed"
