@@ -159,39 +159,51 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     *error = std::string("drivers: ") + hal::HalStatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
     return false;
   }
-  actuators_.clear();
-  actuators_on_bus_.assign(wiring.buses.size(), {});
-  feet_.clear();
-  foot_bus_.clear();
-  const SensorNoise noise = SensorNoise{}.Scaled(options.sensor_noise);
+  devices_ = std::make_unique<devices::DeviceSet>(wiring.buses.size());
+  device_ports_.clear();
+  for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
+    device_ports_.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices));
+  }
+  joint_plants_.clear();
+  imu_source_.reset();
+  foot_sources_.clear();
+  const devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
   for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
     const drivers::DeviceWiring& dw = wiring.devices[d];
     const drivers::BusConfig& bus = wiring.buses[dw.bus];
     const std::uint64_t device_seed = options.seed * 0x100000001B3ull + d + 1;
+    const std::uint64_t fault_seed = device_seed ^ 0xFA017ull;  // the wire faults' own generator
+    std::string why;
     if (dw.kind == drivers::DeviceKind::kActuator) {
       const int j = robot_.FindJoint(dw.name);
       if (j < 0) continue;  // wired but not in this robot
       const JointDesc& jd = robot_.joints()[j];
-      ActuatorModelOptions ao;
-      ao.implicit_law = options.actuator_law == "implicit";
-      ao.latency_ticks = options.latency_ticks;
-      ao.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
-      ao.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
-      ao.encoder_bits = options.encoder_bits;
-      const double effort = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
-      actuators_on_bus_[dw.bus].push_back(static_cast<int>(actuators_.size()));
-      actuators_.emplace_back(dw, bus, wiring.reply_id, j, effort, ao);
-      actuators_.back().ConfigureFriction(*world_);
-    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
-      imu_ = std::make_unique<ImuModel>(dw, bus, pelvis_link_, options.gravity_mps2, noise, device_seed);
-      imu_bus_ = dw.bus;
+      devices::MitActuatorConfig ac;
+      ac.wiring = dw;
+      ac.bus = bus;
+      ac.reply_id = wiring.reply_id;
+      ac.effort_limit_Nm = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
+      ac.implicit_law = options.actuator_law == "implicit";
+      ac.latency_ticks = options.latency_ticks;
+      ac.encoder_bits = options.encoder_bits;
+      ac.fault_seed = fault_seed;
+      JointFriction friction;
+      friction.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
+      friction.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
+      joint_plants_.emplace_back(world_.get(), j, friction);
+      why = devices_->AddActuator(ac, &joint_plants_.back());
+    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_source_) {
+      imu_source_ = std::make_unique<OdeImuSource>(world_.get(), pelvis_link_, options.gravity_mps2);
+      why = devices_->AddImu(devices::ImuConfig{dw, bus, noise, device_seed, fault_seed}, imu_source_.get());
     } else if (dw.kind == drivers::DeviceKind::kFootFt) {
-      feet_.emplace_back(dw, bus, sole_link_[dw.foot], noise, device_seed);
-      foot_bus_.push_back(dw.bus);
+      foot_sources_.emplace_back(world_.get(), sole_link_[dw.foot]);
+      why = devices_->AddFootFt(devices::FootFtConfig{dw, bus, noise, device_seed, fault_seed}, &foot_sources_.back());
+    }
+    if (!why.empty()) {
+      *error = "devices: " + why;
+      return false;
     }
   }
-  outgoing_.assign(wiring.buses.size(), {});
-  rx_buffer_.assign(64, hal::CanFrame{});
   push_links_.clear();
   for (const PushSpec& p : options.pushes) {
     push_links_.push_back(robot_.FindLink(p.body));
@@ -202,8 +214,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   }
   actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
   for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
-    for (std::size_t a = 0; a < actuators_.size(); ++a) {
-      if (actuators_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
+    for (std::size_t a = 0; a < joint_plants_.size(); ++a) {
+      if (joint_plants_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
     }
   }
 
@@ -351,43 +363,22 @@ void LockstepRunner::PlantStep() {
   if (finished()) return;
 
   // 2. Devices take their command frames.
-  for (std::size_t b = 0; b < actuators_on_bus_.size(); ++b) {
-    hal::sim::SimCanPort* port = network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
-    for (int batch = 0; batch < 64; ++batch) {
-      const hal::IoResult r = port->Receive(rx_buffer_);
-      for (std::size_t k = 0; k < r.count; ++k) {
-        for (int a : actuators_on_bus_[b]) {
-          if (actuators_[static_cast<std::size_t>(a)].Receive(rx_buffer_[k])) break;
-        }
-      }
-      if (r.count < rx_buffer_.size()) break;
-    }
-  }
-  for (ActuatorModel& a : actuators_) a.BeginTick(*world_);
-  if (imu_) imu_->BeginTick(*world_);
-  for (FootFtModel& f : feet_) f.BeginTick();
+  devices_->ReceiveFrom(device_ports_);
+  devices_->BeginTick();
 
   // 3. Physics substeps.
   for (int s = 0; s < options_.substeps; ++s) {
     const double t_sub = static_cast<double>(tick_ * options_.substeps + s) * h_s_;
-    for (ActuatorModel& a : actuators_) a.BeforeStep(*world_, h_s_);
+    devices_->BeforeStep(h_s_);
     ApplyPushes(t_sub, h_s_);
     world_->Step();
-    for (ActuatorModel& a : actuators_) a.AfterStep(*world_, h_s_);
-    for (FootFtModel& f : feet_) f.AfterStep(*world_);
+    devices_->AfterStep();
   }
 
   // 4. Physics time has advanced: clock to t + dt, then replies and sensor frames.
   clock_.Advance(dt_ns_);
   ++tick_;
-  const hal::TimeNs t_next = clock_.Now();
-  for (auto& frames : outgoing_) frames.clear();
-  for (ActuatorModel& a : actuators_) a.Reply(*world_, dt_s_, &outgoing_[a.wiring().bus]);
-  if (imu_) outgoing_[imu_bus_].push_back(imu_->Sample(*world_, dt_s_, t_next));
-  for (std::size_t f = 0; f < feet_.size(); ++f) outgoing_[foot_bus_[f]].push_back(feet_[f].Sample(*world_, t_next));
-  for (std::size_t b = 0; b < outgoing_.size(); ++b) {
-    network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices)->Send(outgoing_[b]);
-  }
+  devices_->SendTo(clock_.Now(), dt_s_, device_ports_);
 
   UpdateStats();
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
@@ -445,7 +436,7 @@ void LockstepRunner::LogRow() {
   put(have_cop ? cop.y() : nan);
   for (std::size_t foot = 0; foot < hal::kNumFeet; ++foot) {
     Vec3 f = Vec3::Zero();
-    for (const FootFtModel& m : feet_) {
+    for (const OdeFootWrench& m : foot_sources_) {
       if (m.sole_link() == sole_link_[foot]) f = m.true_force_world_N();
     }
     put(f.x());
@@ -465,7 +456,7 @@ void LockstepRunner::LogRow() {
   put(stale);
   for (int j : fw_to_plant_) put(world_->JointPosition(j));
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
-  for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
+  for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices_->actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
   log_.Row(row_);
 }

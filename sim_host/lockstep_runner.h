@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
 #include "sim_host/csv_log.h"
-#include "sim_host/device_models.h"
+#include "sim_host/devices/device_set.h"
+#include "sim_host/ode_devices.h"
 #include "sim_host/ode_world.h"
 #include "sim_host/robot_description.h"
 #include "sim_host/sim_options.h"
@@ -76,7 +78,9 @@ class LockstepRunner {
   int plant_joint(std::size_t i) const { return fw_to_plant_[i]; }
   std::size_t num_joints() const { return joint_names_.size(); }
   const drivers::RobotIo& io() const { return *io_; }
-  const std::vector<ActuatorModel>& actuators() const { return actuators_; }
+  // The simulated devices (their fault switches: devices().actuators()[i].SetFaults, ...).
+  const devices::DeviceSet& devices() const { return *devices_; }
+  devices::DeviceSet& devices() { return *devices_; }
 
  private:
   void ApplyPushes(double t_start_s, double h);
@@ -99,16 +103,13 @@ class LockstepRunner {
   std::vector<std::string> joint_names_;   // firmware order
   std::vector<const char*> joint_name_ptrs_;
   std::vector<int> fw_to_plant_;
-  std::vector<int> actuator_of_fw_joint_;  // firmware joint -> index into actuators_, or -1
+  std::vector<int> actuator_of_fw_joint_;  // firmware joint -> index into devices_->actuators(), or -1
   std::vector<int> push_links_;
-  std::vector<ActuatorModel> actuators_;
-  std::vector<std::vector<int>> actuators_on_bus_;  // bus -> indices into actuators_
-  std::unique_ptr<ImuModel> imu_;
-  hal::BusId imu_bus_ = 0;
-  std::vector<FootFtModel> feet_;
-  std::vector<hal::BusId> foot_bus_;
-  std::vector<std::vector<hal::CanFrame>> outgoing_;  // per bus, device side
-  std::vector<hal::CanFrame> rx_buffer_;
+  std::deque<OdeJoint> joint_plants_;      // like devices_->actuators()
+  std::unique_ptr<OdeImuSource> imu_source_;
+  std::deque<OdeFootWrench> foot_sources_;  // like devices_->feet()
+  std::unique_ptr<devices::DeviceSet> devices_;
+  std::vector<hal::CanBus*> device_ports_;  // per bus, device side
   int pelvis_link_ = -1;
   std::array<int, hal::kNumFeet> sole_link_{{-1, -1}};
   std::int64_t tick_ = 0, total_ticks_ = 0;

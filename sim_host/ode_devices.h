@@ -1,0 +1,76 @@
+// ode_devices.h: the ODE plant behind the simulated devices (sim_host/devices/): a robot joint
+// with its friction for an actuator, the IMU's link, the contact wrench on a foot.
+#pragma once
+
+#include "sim_host/devices/plant.h"
+#include "sim_host/ode_world.h"
+
+namespace fw::sim {
+
+struct JointFriction {
+  double coulomb_Nm = 0.0;   // an implicit ODE row (OdeWorld::SetJointFriction), set at construction
+  double viscous_Nms = 0.0;  // -b qd, explicit, added to every step's torque
+};
+
+// Joint `joint` of the world. The implicit law is the joint's ODE motor row (OdeWorld::
+// SetJointMotor: velocity target, CFM 1 / gain, FMax); a torque is a hinge torque. The applied
+// torque is the actuator's (without friction): for the motor row gain (v_target - qd_end),
+// saturated.
+class OdeJoint final : public devices::JointPlant {
+ public:
+  OdeJoint(OdeWorld* world, int joint, const JointFriction& friction);
+  double position_rad() const override { return world_->JointPosition(joint_); }
+  double velocity_radps() const override { return world_->JointVelocity(joint_); }
+  void DriveImplicit(double v_target_radps, double gain_Nms, double max_Nm) override;
+  void DriveTorque(double tau_Nm) override;
+  double applied_torque_Nm() const override;
+  int joint() const { return joint_; }
+
+ private:
+  void AddFriction(double tau_Nm);
+
+  OdeWorld* world_;
+  int joint_;
+  JointFriction friction_;
+  bool implicit_ = false;
+  double v_target_radps_ = 0.0, gain_Nms_ = 0.0, max_Nm_ = 0.0, tau_Nm_ = 0.0;
+};
+
+// The IMU on `link` (its link frame is the IMU frame): orientation, body-frame rate, and the
+// specific force from the finite difference of the link origin's velocity over the tick.
+class OdeImuSource final : public devices::ImuSource {
+ public:
+  OdeImuSource(const OdeWorld* world, int link, double gravity_mps2)
+      : world_(world), link_(link), gravity_mps2_(gravity_mps2) {}
+  void BeginTick() override { v_prev_ = world_->LinkOriginVelocity(link_); }
+  devices::ImuTruth Sample(double tick_dt_s) override;
+
+ private:
+  const OdeWorld* world_;
+  int link_;
+  double gravity_mps2_;
+  Vec3 v_prev_ = Vec3::Zero();
+};
+
+// The contact wrench on the body carrying `sole_link`, averaged over the tick's physics steps,
+// about the sole origin and in its axes. Keeps the last sample as ground truth for the log.
+class OdeFootWrench final : public devices::FootWrenchSource {
+ public:
+  OdeFootWrench(const OdeWorld* world, int sole_link) : world_(world), sole_link_(sole_link) {}
+  void BeginTick() override;
+  void AfterStep() override;
+  devices::SoleWrench Sample() override;
+  int sole_link() const { return sole_link_; }
+  const Vec3& true_force_world_N() const { return force_world_; }
+  const devices::SoleWrench& true_wrench() const { return wrench_; }
+
+ private:
+  const OdeWorld* world_;
+  int sole_link_;
+  Vec3 force_sum_ = Vec3::Zero(), torque_sum_ = Vec3::Zero();  // world axes, about the world origin
+  int steps_ = 0;
+  Vec3 force_world_ = Vec3::Zero();
+  devices::SoleWrench wrench_;
+};
+
+}  // namespace fw::sim
