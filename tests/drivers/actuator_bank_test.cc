@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 
 #include "drivers/robot_io.h"
 #include "hal/sim/sim_can_network.h"
@@ -24,6 +25,7 @@ constexpr std::array<const char*, 30> kJoints = {
 
 struct Rig {
   Rig() : net(DefaultWiring().buses.size(), nullptr), devices(DefaultWiring(), &net) {
+    EXPECT_TRUE(devices.ok());
     for (std::size_t b = 0; b < DefaultWiring().buses.size(); ++b) {
       ports[b] = net.Port(static_cast<hal::BusId>(b), hal::sim::Side::kController);
     }
@@ -71,10 +73,10 @@ TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
   rig.devices.Cycle();
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     const DeviceWiring& w = bank.wiring_of(i);
-    EXPECT_EQ(rig.devices.last_kind[w.bus][w.can_id], MitFrameKind::kEnterMotorMode) << kJoints[i];
+    EXPECT_EQ(rig.devices.actuator(w.bus, w.can_id).last_kind(), MitFrameKind::kEnterMotorMode) << kJoints[i];
   }
   // Tick 1: the replies confirm motor mode; commands go out.
-  rig.devices.stream_sensors = false;
+  rig.devices.SetSensorsStreaming(false);
   EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kOk);
   EXPECT_EQ(bank.num_stale(), 0u);
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
@@ -88,16 +90,17 @@ TEST(ActuatorBank, EntersMotorModeThenSendsCommandsAndDecodesRepliesById) {
   EXPECT_EQ(bank.ReceiveReplies(nullptr), hal::HalStatus::kOk);
   for (std::size_t i = 0; i < kJoints.size(); ++i) {
     const DeviceWiring& w = bank.wiring_of(i);
-    ASSERT_EQ(rig.devices.last_kind[w.bus][w.can_id], MitFrameKind::kCommand);
+    ASSERT_EQ(rig.devices.actuator(w.bus, w.can_id).last_kind(), MitFrameKind::kCommand);
     const double kp = 10.0 * static_cast<double>(i + 1);
-    EXPECT_NEAR(rig.devices.last_cmd[w.bus][w.can_id].kp_Nm_per_rad, kp,
+    EXPECT_NEAR(rig.devices.actuator(w.bus, w.can_id).last_command().kp_Nm_per_rad, kp,
                 0.5 * w.ranges.kp_max_Nm_per_rad / 4095.0 + 1e-9) << kJoints[i];
-    EXPECT_NEAR(rig.devices.last_cmd[w.bus][w.can_id].q_rad, 0.1, 0.5 * 25.0 / 65535.0 + 1e-12);
-    // The reply's torque field echoes the decoded kp (fake device), clamped to the torque
-    // range: half a kp code plus half a torque code.
-    const double echo = kp < w.ranges.tau_max_Nm ? kp : w.ranges.tau_max_Nm;
-    const double tol = 0.5 * w.ranges.kp_max_Nm_per_rad / 4095.0 + 0.5 * 2.0 * w.ranges.tau_max_Nm / 4095.0;
-    EXPECT_NEAR(bank.joint(i).tau_Nm, echo, tol + 1e-9) << kJoints[i];
+    EXPECT_NEAR(rig.devices.actuator(w.bus, w.can_id).last_command().q_rad, 0.1, 0.5 * 25.0 / 65535.0 + 1e-12);
+    // The reply's torque is the law on the fake's locked joint (q = 0.01 id, qd = 0) with the
+    // decoded command, saturated at the torque range: within half a torque code.
+    const hal::JointCommand& c = rig.devices.actuator(w.bus, w.can_id).last_command();
+    const double law = c.kp_Nm_per_rad * (c.q_rad - 0.01 * w.can_id) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm;
+    const double expected = std::fmax(-w.ranges.tau_max_Nm, std::fmin(w.ranges.tau_max_Nm, law));
+    EXPECT_NEAR(bank.joint(i).tau_Nm, expected, 0.5 * 2.0 * w.ranges.tau_max_Nm / 4095.0 + 1e-9) << kJoints[i];
   }
 }
 
@@ -116,7 +119,7 @@ TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence
   // l_leg_kny (bus 0, id 4) falls silent.
   const std::size_t knee = 21;
   ASSERT_STREQ(kJoints[knee], "l_leg_kny");
-  rig.devices.silent[0][4] = true;
+  rig.devices.SetSilent(0, 4, true);
   const double q_before = bank.joint(knee).q_rad;
   for (int tick = 1; tick <= ActuatorBank::kReenterAfterCycles; ++tick) {
     bank.SendCommands(cmd);
@@ -133,9 +136,9 @@ TEST(ActuatorBank, MissingReplyMarksOnlyThatActuatorStaleAndReentersAfterSilence
   bank.SendCommands(cmd);
   EXPECT_EQ(bank.counters().reenters, 1u);
   EXPECT_EQ(bank.motor_state(knee), MotorState::kEntering);
-  rig.devices.silent[0][4] = false;
+  rig.devices.SetSilent(0, 4, false);
   rig.devices.Cycle();
-  EXPECT_EQ(rig.devices.last_kind[0][4], MitFrameKind::kEnterMotorMode);
+  EXPECT_EQ(rig.devices.actuator(0, 4).last_kind(), MitFrameKind::kEnterMotorMode);
   bank.ReceiveReplies(nullptr);
   EXPECT_FALSE(bank.joint(knee).freshness.stale);
   EXPECT_EQ(bank.motor_state(knee), MotorState::kOn);
@@ -148,12 +151,12 @@ TEST(ActuatorBank, DisabledOrMalformedCommandsSendExitMotorMode) {
   hal::CommandFrame cmd = Commands(false);
   EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kOk);
   rig.devices.Cycle();
-  EXPECT_EQ(rig.devices.last_kind[2][1], MitFrameKind::kExitMotorMode);
+  EXPECT_EQ(rig.devices.actuator(2, 1).last_kind(), MitFrameKind::kExitMotorMode);
   cmd = Commands(true);
   cmd.num_joints = 29;
   EXPECT_EQ(bank.SendCommands(cmd), hal::HalStatus::kInvalidArgument);
   rig.devices.Cycle();
-  EXPECT_EQ(rig.devices.last_kind[2][1], MitFrameKind::kExitMotorMode);
+  EXPECT_EQ(rig.devices.actuator(2, 1).last_kind(), MitFrameKind::kExitMotorMode);
   EXPECT_EQ(bank.motor_state(0), MotorState::kOff);
 }
 
@@ -178,7 +181,7 @@ TEST(RobotIo, FillsJointsImuAndFootWrenchesAndFlagsStaleSensors) {
   EXPECT_DOUBLE_EQ(s.foot_wrench[hal::kRightFoot].force_N[2], 200.0);
   EXPECT_EQ(io.bank().counters().unknown_frames, 0u);
   // Sensors stop streaming: they go stale, keep their last value, joints stay fresh.
-  rig.devices.stream_sensors = false;
+  rig.devices.SetSensorsStreaming(false);
   io.Send(cmd);
   rig.devices.Cycle();
   io.Receive(3 * hal::kNsPerMs, &s);

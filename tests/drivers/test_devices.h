@@ -1,85 +1,93 @@
-// test_devices.h: minimal device-side responders for driver tests (MIT actuators that answer
-// every frame addressed to them; sensors that stream one frame per cycle).
+// test_devices.h: the driver tests' devices: the simulated-device library (sim_host/devices/)
+// on every device of a wiring, over plants that do not move: actuators on locked joints at
+// q = 0.01 * id (so a reply shows which actuator sent it), explicit law, ideal encoder; an IMU
+// at rest reading +9.8 m/s^2; F/T sensors carrying 100 N (left) and 200 N (right) along z.
 #pragma once
 
-#include <array>
-#include <cstring>
+#include <deque>
+#include <string>
 
-#include "drivers/foot_ft_codec.h"
-#include "drivers/imu_codec.h"
-#include "drivers/mit_protocol.h"
 #include "drivers/wiring.h"
 #include "hal/sim/sim_can_network.h"
+#include "sim_host/devices/device_set.h"
+#include "sim_host/devices/still_plants.h"
 
 namespace fw::drivers::testing {
 
-// Answers on the device ports of `net` for every device of `wiring`. Each actuator replies
-// with q = 0.01 * id, qd = 0, tau = the decoded command's kp (so tests can see what arrived);
-// `silent[bus][id]` actuators do not answer.
 class FakeDevices {
  public:
-  FakeDevices(const Wiring& wiring, hal::sim::SimCanNetwork* net) : wiring_(wiring), net_(net) {
-    for (auto& row : silent) row.fill(false);
-    for (auto& row : last_kind) row.fill(MitFrameKind::kExitMotorMode);
-  }
-  // Reads all commands, answers them and streams the sensor frames.
-  void Cycle() {
-    for (std::size_t b = 0; b < wiring_.buses.size(); ++b) {
-      hal::sim::SimCanPort* port = net_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
-      std::array<hal::CanFrame, 64> rx{};
-      const hal::IoResult r = port->Receive(rx);
-      for (std::size_t k = 0; k < r.count; ++k) {
-        for (const DeviceWiring& d : wiring_.devices) {
-          if (d.kind != DeviceKind::kActuator || d.bus != b || d.can_id != rx[k].id) continue;
-          MitDecodedCommand cmd;
-          if (DecodeMitCommand(rx[k].data.data(), rx[k].len, d.ranges, &cmd) != hal::HalStatus::kOk) continue;
-          last_kind[b][d.can_id] = cmd.kind;
-          last_cmd[b][d.can_id] = cmd.cmd;
-          if (silent[b][d.can_id]) continue;
-          std::array<std::uint8_t, kMitReplyLen> payload{};
-          EncodeMitReply(MitReply{static_cast<std::uint8_t>(d.can_id), 0.01 * d.can_id, 0.0,
-                                  cmd.kind == MitFrameKind::kCommand ? cmd.cmd.kp_Nm_per_rad : 0.0},
-                         d.ranges, &payload);
-          hal::CanFrame f = FrameForBus(wiring_.buses[b], wiring_.reply_id, kMitReplyLen);
-          std::memcpy(f.data.data(), payload.data(), payload.size());
-          port->Send(std::span<const hal::CanFrame>(&f, 1));
-        }
-      }
+  static constexpr double kTickDt_s = 1e-3;
+
+  FakeDevices(const Wiring& wiring, hal::sim::SimCanNetwork* net) : devices_(wiring.buses.size()), imu_(9.8) {
+    for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
+      ports_[b] = net->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
     }
-    ++sequence_;
-    for (const DeviceWiring& d : wiring_.devices) {
-      if (d.kind == DeviceKind::kActuator || !stream_sensors) continue;
-      hal::CanFrame f;
-      if (d.kind == DeviceKind::kImu) {
-        ImuSample s;
-        s.sequence = sequence_;
-        s.accel_mps2 = {0.0, 0.0, 9.8};
-        std::array<std::uint8_t, kImuFrameLen> p{};
-        EncodeImuFrame(s, &p);
-        f = FrameForBus(wiring_.buses[d.bus], d.can_id, kImuFrameLen);
-        std::memcpy(f.data.data(), p.data(), p.size());
+    for (const DeviceWiring& d : wiring.devices) {
+      std::string why;
+      if (d.kind == DeviceKind::kActuator) {
+        sim::devices::MitActuatorConfig c;
+        c.wiring = d;
+        c.bus = wiring.buses[d.bus];
+        c.reply_id = wiring.reply_id;
+        c.effort_limit_Nm = d.ranges.tau_max_Nm;
+        c.implicit_law = false;
+        c.encoder_bits = 0;
+        joints_.emplace_back(0.01 * d.can_id);
+        why = devices_.AddActuator(c, &joints_.back());
+      } else if (d.kind == DeviceKind::kImu) {
+        sim::devices::ImuConfig c;
+        c.wiring = d;
+        c.bus = wiring.buses[d.bus];
+        why = devices_.AddImu(c, &imu_);
       } else {
-        FootFtSample s;
-        s.sequence = sequence_;
-        s.force_N = {0.0, 0.0, 100.0 * (d.foot + 1)};
-        std::array<std::uint8_t, kFootFtFrameLen> p{};
-        EncodeFootFtFrame(s, &p);
-        f = FrameForBus(wiring_.buses[d.bus], d.can_id, kFootFtFrameLen);
-        std::memcpy(f.data.data(), p.data(), p.size());
+        sim::devices::FootFtConfig c;
+        c.wiring = d;
+        c.bus = wiring.buses[d.bus];
+        sim::devices::SoleWrench w;
+        w.force_N = Vec3(0.0, 0.0, 100.0 * (d.foot + 1));
+        loads_.emplace_back(w);
+        why = devices_.AddFootFt(c, &loads_.back());
       }
-      net_->Port(d.bus, hal::sim::Side::kDevices)->Send(std::span<const hal::CanFrame>(&f, 1));
+      if (!why.empty()) ok_ = false;
     }
+  }
+  bool ok() const { return ok_; }
+
+  // One bus cycle of the devices: take the commands, one step, replies and sensor frames.
+  void Cycle() {
+    const std::span<hal::CanBus* const> buses(ports_.data(), devices_.num_buses());
+    devices_.ReceiveFrom(buses);
+    devices_.BeginTick();
+    devices_.BeforeStep(kTickDt_s);
+    devices_.AfterStep();
+    devices_.SendTo(t_ns_, kTickDt_s, buses);
+    t_ns_ += hal::kNsPerMs;
   }
 
-  std::array<std::array<bool, 256>, hal::kMaxBuses> silent{};
-  std::array<std::array<MitFrameKind, 256>, hal::kMaxBuses> last_kind{};
-  std::array<std::array<hal::JointCommand, 256>, hal::kMaxBuses> last_cmd{};
-  bool stream_sensors = true;
+  // The actuator with this CAN id on this bus (it must exist).
+  sim::devices::MitActuator& actuator(hal::BusId bus, std::uint16_t id) { return *devices_.ActuatorAt(bus, id); }
+  void SetSilent(hal::BusId bus, std::uint16_t id, bool silent) {
+    sim::devices::WireFaults f;
+    f.silent = silent;
+    actuator(bus, id).SetFaults(f);
+  }
+  // Sensors stop (or resume) sending; they keep sampling.
+  void SetSensorsStreaming(bool streaming) {
+    sim::devices::SensorFaults f;
+    f.wire.silent = !streaming;
+    for (auto& imu : devices_.imus()) imu.SetFaults(f);
+    for (auto& ft : devices_.feet()) ft.SetFaults(f);
+  }
+  sim::devices::DeviceSet& devices() { return devices_; }
 
  private:
-  const Wiring& wiring_;
-  hal::sim::SimCanNetwork* net_;
-  std::uint8_t sequence_ = 0;
+  sim::devices::DeviceSet devices_;
+  std::array<hal::CanBus*, hal::kMaxBuses> ports_{};
+  std::deque<sim::devices::LockedJoint> joints_;
+  sim::devices::StillImu imu_;
+  std::deque<sim::devices::ConstantWrench> loads_;
+  hal::TimeNs t_ns_ = 0;
+  bool ok_ = true;
 };
 
 }  // namespace fw::drivers::testing

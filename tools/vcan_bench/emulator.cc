@@ -2,6 +2,7 @@
 #include "tools/vcan_bench/emulator.h"
 
 #include <array>
+#include <cmath>
 
 namespace fw::vcan_bench {
 
@@ -11,35 +12,57 @@ bool Emulator::Init(const app::RobotConfig& config, const std::vector<hal::CanBu
   buses_ = buses;
   injector_ = injector;
   plan_ = plan;
+  dt_s_ = dt_s;
+  cycle_ = -1;
+  silenced_ = -1;
+  burst_done_ = bus_off_done_ = restart_done_ = false;
   if (buses.size() != config.num_buses) {
     *error = "bus count differs from the configuration";
     return false;
   }
   stats_.assign(buses.size(), EmulatorBusStats{});
   trigger_of_bus_.assign(buses.size(), -1);
-  by_id_.assign(buses.size(), std::vector<int>(hal::kCanStdIdMask + 1, -1));
+  devices_ = sim::devices::DeviceSet(buses.size());
+  plants_.clear();
+  foot_loads_.clear();
+  // A robot of robot_mass_kg standing still: level, at rest, half its weight on each foot.
+  sim::devices::SoleWrench half_weight;
+  half_weight.force_N = Vec3(0.0, 0.0, 0.5 * robot_mass_kg * 9.81);
   for (std::size_t k = 0; k < config.num_devices; ++k) {
     const drivers::DeviceWiring& d = config.devices[k];
     const drivers::BusConfig& bus = config.buses[d.bus];
+    std::string why;
     switch (d.kind) {
       case drivers::DeviceKind::kActuator: {
-        const int index = static_cast<int>(actuators_.size());
-        actuators_.emplace_back(d, bus, config.reply_id, PlantForActuator(d.ranges), dt_s);
-        by_id_[d.bus][d.can_id] = index;
+        const int index = static_cast<int>(devices_.actuators().size());
+        plants_.emplace_back(PlantForActuator(d.ranges));
+        why = devices_.AddActuator(BenchActuatorConfig(d, bus, config.reply_id), &plants_.back());
         if (trigger_of_bus_[d.bus] < 0) trigger_of_bus_[d.bus] = index;
         if (plan.silence_at > 0 && plan.silence_joint == d.name) silenced_ = index;
         break;
       }
-      case drivers::DeviceKind::kImu:
-        sensors_.push_back(Sensor{d.bus, true, imus_.size()});
-        imus_.emplace_back(d, bus);
+      case drivers::DeviceKind::kImu: {
+        sim::devices::ImuConfig c;  // ideal: no noise, no bias
+        c.wiring = d;
+        c.bus = bus;
+        why = devices_.AddImu(c, &still_imu_);
         break;
-      case drivers::DeviceKind::kFootFt:
-        sensors_.push_back(Sensor{d.bus, false, feet_.size()});
-        feet_.emplace_back(d, bus, robot_mass_kg);
+      }
+      case drivers::DeviceKind::kFootFt: {
+        sim::devices::FootFtConfig c;
+        c.wiring = d;
+        c.bus = bus;
+        foot_loads_.emplace_back(half_weight);
+        why = devices_.AddFootFt(c, &foot_loads_.back());
         break;
+      }
+    }
+    if (!why.empty()) {
+      *error = why;
+      return false;
     }
   }
+  hold_error_rad_.assign(devices_.actuators().size(), 0.0);
   if (trigger_of_bus_.empty() || trigger_of_bus_[0] < 0) {
     *error = "bus 0 has no actuator to count cycles by";
     return false;
@@ -65,17 +88,24 @@ bool Emulator::Init(const app::RobotConfig& config, const std::vector<hal::CanBu
 }
 
 bool Emulator::SetSilenced(const std::string& joint, bool silenced) {
-  for (auto& a : actuators_) {
-    if (joint == a.wiring().name) {
-      a.set_silenced(silenced);
-      return true;
-    }
-  }
-  return false;
+  const int a = devices_.FindActuator(joint.c_str());
+  if (a < 0) return false;
+  sim::devices::MitActuator& actuator = devices_.actuators()[static_cast<std::size_t>(a)];
+  sim::devices::WireFaults faults = actuator.faults();
+  faults.silent = silenced;
+  return actuator.SetFaults(faults);
+}
+
+double Emulator::max_hold_error_rad() const {
+  double worst = 0.0;
+  for (double e : hold_error_rad_) worst = e > worst ? e : worst;
+  return worst;
 }
 
 void Emulator::OnCycle() {
-  if (silenced_ >= 0 && cycle_ == static_cast<std::int64_t>(plan_.silence_at)) actuators_[silenced_].set_silenced(true);
+  if (silenced_ >= 0 && cycle_ == static_cast<std::int64_t>(plan_.silence_at)) {
+    SetSilenced(devices_.actuators()[static_cast<std::size_t>(silenced_)].wiring().name, true);
+  }
   if (plan_.bus_off_bus > 0) {
     const hal::BusId b = static_cast<hal::BusId>(plan_.bus_off_bus);
     if (!bus_off_done_ && cycle_ == static_cast<std::int64_t>(plan_.bus_off_at)) {
@@ -102,12 +132,19 @@ void Emulator::SendBurst(hal::BusId b) {
   hal::CanFrame stranger = drivers::FrameForBus(bus, reply, drivers::kMitReplyLen);
   stranger.data[0] = 200;                                  // a reply from no configured actuator
   passing.push_back(stranger);
-  for (const Sensor& s : sensors_) {
-    if (s.bus != b) continue;
-    const drivers::DeviceWiring& w = s.imu ? imus_[s.index].wiring() : feet_[s.index].wiring();
-    passing.push_back(drivers::FrameForBus(bus, w.can_id, 8));  // sensor id, wrong length
-    hal::CanFrame invalid = s.imu ? imus_[s.index].Sample(0) : feet_[s.index].Sample(0);
-    invalid.data[1] = 0;                                        // status: data not valid
+  hal::CanFrame invalid;
+  for (sim::devices::ImuDevice& imu : devices_.imus()) {
+    if (imu.wiring().bus != b) continue;
+    passing.push_back(drivers::FrameForBus(bus, imu.wiring().can_id, 8));  // sensor id, wrong length
+    imu.Sample(0, dt_s_, &invalid);
+    invalid.data[1] = 0;  // status: data not valid
+    passing.push_back(invalid);
+  }
+  for (sim::devices::FootFtDevice& ft : devices_.feet()) {
+    if (ft.wiring().bus != b) continue;
+    passing.push_back(drivers::FrameForBus(bus, ft.wiring().can_id, 8));
+    ft.Sample(0, &invalid);
+    invalid.data[1] = 0;
     passing.push_back(invalid);
   }
   unknown.push_back(drivers::FrameForBus(bus, 0x555, 8));
@@ -132,7 +169,6 @@ void Emulator::SendBurst(hal::BusId b) {
 std::size_t Emulator::Service(std::uint32_t mask) {
   std::size_t received = 0;
   std::array<hal::CanFrame, 64> rx{};
-  std::vector<hal::CanFrame> out;
   for (std::size_t b = 0; b < buses_.size(); ++b) {
     if (((mask >> b) & 1u) == 0) continue;
     bool burst = false;
@@ -140,30 +176,37 @@ std::size_t Emulator::Service(std::uint32_t mask) {
       const hal::IoResult r = buses_[b]->Receive(rx);
       received += r.count;
       stats_[b].rx_frames += r.count;
-      out.clear();
+      out_.Clear();
       for (std::size_t i = 0; i < r.count; ++i) {
         const hal::CanFrame& f = rx[i];
-        const int a = f.extended() ? -1 : by_id_[b][f.id];
-        if (a < 0) {
+        sim::devices::MitActuator* actuator =
+            f.extended() ? nullptr : devices_.ActuatorAt(static_cast<hal::BusId>(b), static_cast<std::uint16_t>(f.id));
+        if (actuator == nullptr) {
           ++stats_[b].foreign_frames;
           continue;
         }
-        const bool trigger = a == trigger_of_bus_[b];
+        const std::size_t a = static_cast<std::size_t>(actuator - devices_.actuators().data());
+        const bool trigger = static_cast<int>(a) == trigger_of_bus_[b];
         if (trigger && b == 0) {
           ++cycle_;
           OnCycle();
         }
-        hal::CanFrame reply;
-        if (actuators_[a].Handle(f, &reply)) {
-          out.push_back(reply);
-          ++stats_[b].replies;
+        const std::size_t before = out_.size();
+        if (AnswerFrame(f, dt_s_, actuator, &plants_[a], &out_) == sim::devices::FrameUse::kAccepted &&
+            actuator->motor_on() && actuator->last_kind() == drivers::MitFrameKind::kCommand &&
+            actuator->last_command().kp_Nm_per_rad > 0.0) {
+          hold_error_rad_[a] = std::fabs(actuator->q_rad() - actuator->last_command().q_rad);
         }
+        stats_[b].replies += out_.size() - before;
         if (trigger) {
-          const std::uint16_t t_us = static_cast<std::uint16_t>((cycle_ * 1000) & 0xFFFF);
-          for (const Sensor& s : sensors_) {
-            if (s.bus != b) continue;
-            out.push_back(s.imu ? imus_[s.index].Sample(t_us) : feet_[s.index].Sample(t_us));
-            ++stats_[b].sensor_frames;
+          // The sensors on this bus sample once per cycle, on the sensor clock of the cycle.
+          const hal::TimeNs t_ns = cycle_ * hal::kNsPerMs;
+          hal::CanFrame frame;
+          for (sim::devices::ImuDevice& imu : devices_.imus()) {
+            if (imu.wiring().bus == b && imu.Sample(t_ns, dt_s_, &frame) && out_.Push(frame)) ++stats_[b].sensor_frames;
+          }
+          for (sim::devices::FootFtDevice& ft : devices_.feet()) {
+            if (ft.wiring().bus == b && ft.Sample(t_ns, &frame) && out_.Push(frame)) ++stats_[b].sensor_frames;
           }
           if (static_cast<int>(b) == plan_.malformed_bus && !burst_done_ &&
               cycle_ == static_cast<std::int64_t>(plan_.malformed_at)) {
@@ -172,10 +215,10 @@ std::size_t Emulator::Service(std::uint32_t mask) {
           }
         }
       }
-      if (!out.empty()) {
-        const hal::IoResult s = buses_[b]->Send(out);
+      if (out_.size() > 0) {
+        const hal::IoResult s = buses_[b]->Send(out_.frames());
         stats_[b].tx_frames += s.count;
-        if (s.status != hal::HalStatus::kOk || s.count != out.size()) ++stats_[b].send_errors;
+        if (s.status != hal::HalStatus::kOk || s.count != out_.size()) ++stats_[b].send_errors;
       }
       if (r.count < rx.size()) break;
     }

@@ -1,14 +1,18 @@
-// emulator.h: the device side of every configured bus: actuators and sensors answering the
-// firmware frame by frame, with scheduled faults (a silent actuator, a malformed burst, bus-off).
+// emulator.h: the device side of every configured bus: actuators (the device library over a
+// one-joint plant each) and sensors (a robot standing still) answering the firmware frame by
+// frame, with scheduled faults (a silent actuator, a malformed burst, bus-off).
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
 #include "firmware/app/robot_config.h"
 #include "hal/can_bus.h"
-#include "tools/vcan_bench/emulated_devices.h"
+#include "sim_host/devices/device_set.h"
+#include "sim_host/devices/still_plants.h"
+#include "tools/vcan_bench/one_joint_plant.h"
 
 namespace fw::vcan_bench {
 
@@ -62,28 +66,30 @@ class Emulator {
 
   std::int64_t cycle() const { return cycle_; }
   const std::vector<EmulatorBusStats>& bus_stats() const { return stats_; }
-  const std::vector<EmulatedActuator>& actuators() const { return actuators_; }
+  const std::vector<sim::devices::MitActuator>& actuators() const { return devices_.actuators(); }
+  // |q - q_d| of an actuator after its last command with stiffness (kp > 0): how well the
+  // posture was held; the largest over all actuators.
+  double hold_error_rad(std::size_t actuator) const { return hold_error_rad_[actuator]; }
+  double max_hold_error_rad() const;
   int silenced_actuator() const { return silenced_; }
 
  private:
-  struct Sensor {
-    hal::BusId bus = 0;
-    bool imu = false;
-    std::size_t index = 0;  // into imus_ or feet_
-  };
   void SendBurst(hal::BusId bus);
   void OnCycle();
+  hal::BusId NumBuses() const { return static_cast<hal::BusId>(buses_.size()); }
 
   const app::RobotConfig* config_ = nullptr;
   std::vector<hal::CanBus*> buses_;
   ErrorInjector* injector_ = nullptr;
   FaultPlan plan_;
-  std::vector<EmulatedActuator> actuators_;
-  std::vector<EmulatedImu> imus_;
-  std::vector<EmulatedFootFt> feet_;
-  std::vector<Sensor> sensors_;
+  double dt_s_ = 1e-3;
+  std::deque<OneJointPlant> plants_;  // like devices_.actuators()
+  sim::devices::StillImu still_imu_;
+  std::deque<sim::devices::ConstantWrench> foot_loads_;  // like devices_.feet()
+  sim::devices::DeviceSet devices_;
+  std::vector<double> hold_error_rad_;
+  sim::devices::FrameOutbox out_;
   std::vector<int> trigger_of_bus_;         // actuator whose frame marks a cycle on each bus
-  std::vector<std::vector<int>> by_id_;     // [bus][can id] -> actuator or -1
   std::vector<EmulatorBusStats> stats_;
   std::int64_t cycle_ = -1;
   int silenced_ = -1;

@@ -1,15 +1,16 @@
-# vcan_bench.mk: the vcan bench: the actuator/sensor emulator and the checker (host tools), the
+# vcan_bench.mk: the vcan bench: the actuator/sensor emulator (the device library of
+# sim_host/devices/ over a one-joint plant per actuator) and the checker (host tools), the
 # user-mode Linux boot, and `make vcan-bench`, which also runs inside `make test` (host only).
 VCAN_EMULATOR_BIN := $(HOST_BUILD)/bin/vcan-emulator
 VCAN_CHECK_BIN := $(HOST_BUILD)/bin/vcan-bench-check
-VCAN_BENCH_LIB_OBJS := $(call obj_of,tools/vcan_bench/emulated_devices.cc tools/vcan_bench/emulator.cc)
+VCAN_BENCH_LIB_OBJS := $(call obj_of,tools/vcan_bench/one_joint_plant.cc tools/vcan_bench/emulator.cc)
 LIB_VCAN_BENCH := $(BUILD)/lib/libvcan_bench.a
 $(LIB_VCAN_BENCH): $(VCAN_BENCH_LIB_OBJS)
 
 ifeq ($(IS_HOST),1)
-$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $$(LIB_FW_APP) $(STACK_LIBS)
+$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $(LIB_SIM_DEVICES) $$(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_SIM_DEVICES) $(LIB_FW_APP) $(STACK_LIBS)
 $(VCAN_CHECK_BIN): $(BUILD)/obj/tools/vcan_bench/bench_check.o $$(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_FW_APP) $(STACK_LIBS)

@@ -95,12 +95,9 @@ void Report(std::FILE* out, const fw::vcan_bench::Emulator& emu) {
                  static_cast<unsigned long long>(s.foreign_frames), static_cast<unsigned long long>(s.bus_off_injected),
                  static_cast<unsigned long long>(s.restarted_injected));
   }
-  double max_err = 0.0;
+  const double max_err = emu.max_hold_error_rad();
   std::size_t motors_on = 0;
-  for (const auto& a : emu.actuators()) {
-    motors_on += a.motor_on() ? 1 : 0;
-    if (a.hold_error_rad() > max_err) max_err = a.hold_error_rad();
-  }
+  for (const auto& a : emu.actuators()) motors_on += a.motor_on() ? 1 : 0;
   std::fprintf(out, "vcan-emulator: run cycles=%lld actuators=%zu motors_on=%zu hold_max_err_rad=%.5f silenced=%s\n",
                static_cast<long long>(emu.cycle() + 1), emu.actuators().size(), motors_on, max_err,
                emu.silenced_actuator() >= 0 ? emu.actuators()[static_cast<std::size_t>(emu.silenced_actuator())].wiring().name

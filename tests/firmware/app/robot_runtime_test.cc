@@ -105,7 +105,7 @@ struct Bench {
   void Run(std::uint64_t cycles) {
     for (std::uint64_t k = 0; k < cycles; ++k) ASSERT_EQ(runtime.Cycle(), Status::kOk);
   }
-  const vcan_bench::EmulatedActuator& Actuator(const char* joint) const {
+  const sim::devices::MitActuator& Actuator(const char* joint) const {
     for (const auto& a : emulator.actuators()) {
       if (std::string(a.wiring().name) == joint) return a;
     }
