@@ -1,6 +1,7 @@
 // ode_world_test.cc: the ODE plant against independent references: forward kinematics of the
-// URDF, joint sign conventions, mass, and a wire-level actuator holding a pendulum against
-// gravity (static equilibrium kp (q_d - q) = m g l sin q, solved by Newton's method).
+// URDF, joint sign conventions, mass, and a wire-level actuator (the device library's MIT
+// actuator on an OdeJoint) holding a pendulum against gravity (static equilibrium
+// kp (q_d - q) = m g l sin q, solved by Newton's method).
 #include "sim_host/ode_world.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,8 @@
 #include <fstream>
 
 #include "drivers/mit_protocol.h"
-#include "sim_host/device_models.h"
+#include "sim_host/devices/mit_actuator.h"
+#include "sim_host/ode_devices.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/robot_description.h"
 
@@ -142,16 +144,21 @@ PendulumResult RunPendulum(bool implicit_law, int latency_ticks) {
   dw.ranges.tau_min_Nm = -40;
   dw.ranges.tau_max_Nm = 40;
   const drivers::BusConfig bus{"b", false, {1000000, 1000000}};
-  ActuatorModelOptions ao;
-  ao.implicit_law = implicit_law;
-  ao.latency_ticks = latency_ticks;
+  devices::MitActuatorConfig ac;
+  ac.wiring = dw;
+  ac.bus = bus;
+  ac.effort_limit_Nm = 40.0;
+  ac.implicit_law = implicit_law;
+  ac.latency_ticks = latency_ticks;
+  EXPECT_EQ(devices::CheckMitActuatorConfig(ac), "");
   const int joint = d.FindJoint("swing");
-  ActuatorModel act(dw, bus, 0, joint, 40.0, ao);
+  OdeJoint plant(&w, joint, JointFriction{});
+  devices::MitActuator act(ac, &plant);
 
   const hal::JointCommand cmd{0.6, 0.0, 50.0, 2.0, 0.0};
   drivers::MitPayload payload{};
   PendulumResult r;
-  std::vector<hal::CanFrame> replies;
+  devices::FrameOutbox replies;
   for (int tick = 0; tick < 4000; ++tick) {
     hal::CanFrame f = drivers::FrameForBus(bus, dw.can_id, 8);
     if (tick == 0) {
@@ -160,26 +167,23 @@ PendulumResult RunPendulum(bool implicit_law, int latency_ticks) {
       drivers::EncodeMitCommand(cmd, dw.ranges, &payload);
     }
     std::memcpy(f.data.data(), payload.data(), 8);
-    EXPECT_TRUE(act.Receive(f));
-    act.BeginTick(w);
+    EXPECT_EQ(act.Receive(f), devices::FrameUse::kAccepted);
+    act.BeginTick();
+    act.BeforeStep(0.001);
     if (latency_ticks == 1 && tick == 1) {
-      act.BeforeStep(w, 0.001);
       EXPECT_EQ(act.applied_torque_Nm(), 0.0) << "a one-tick-late command is not active yet";
-      w.Step();
-      act.AfterStep(w, 0.001);
-    } else {
-      act.BeforeStep(w, 0.001);
-      w.Step();
-      act.AfterStep(w, 0.001);
     }
-    replies.clear();
-    act.Reply(w, 0.001, &replies);
+    w.Step();
+    act.AfterStep();
+    replies.Clear();
+    act.Reply(0.001, &replies);
     EXPECT_EQ(replies.size(), 1u) << "one reply per received frame";
   }
   drivers::MitDecodedCommand dec;
   drivers::DecodeMitCommand(payload.data(), 8, dw.ranges, &dec);
   drivers::MitReply rep;
-  EXPECT_EQ(drivers::DecodeMitReply(replies[0].data.data(), replies[0].len, dw.ranges, &rep), hal::HalStatus::kOk);
+  EXPECT_EQ(drivers::DecodeMitReply(replies.frames()[0].data.data(), replies.frames()[0].len, dw.ranges, &rep),
+            hal::HalStatus::kOk);
   EXPECT_EQ(rep.actuator_id, 3);
   r.q = w.JointPosition(joint);
   r.q_reported = rep.q_rad;
@@ -201,7 +205,7 @@ double Equilibrium(const hal::JointCommand& c, double mgl) {
   return q;
 }
 
-TEST(ActuatorModel, HoldsAPendulumAtTheStaticEquilibriumOfItsImpedanceLaw) {
+TEST(MitActuatorOnOde, HoldsAPendulumAtTheStaticEquilibriumOfItsImpedanceLaw) {
   for (bool implicit_law : {true, false}) {
     const PendulumResult r = RunPendulum(implicit_law, 0);
     // The law uses the decoded command (MIT quantisation) and the 18-bit encoder.
@@ -219,7 +223,7 @@ TEST(ActuatorModel, HoldsAPendulumAtTheStaticEquilibriumOfItsImpedanceLaw) {
   }
 }
 
-TEST(ActuatorModel, OneTickLatencyDelaysTheCommandButNotTheEquilibrium) {
+TEST(MitActuatorOnOde, OneTickLatencyDelaysTheCommandButNotTheEquilibrium) {
   const PendulumResult r = RunPendulum(true, 1);
   const double q_star = Equilibrium(r.decoded, 9.81 * 0.5);
   EXPECT_NEAR(r.q, q_star, 5e-5);
