@@ -14,6 +14,9 @@ Rules, by the folder of the including file:
   drivers/           no firmware/, sim_host/, tools/, tests/, HAL back ends, OS headers, ODE,
                      urdfdom, heap containers
   sim_host/          no tools/, tests/, hal/socketcan/ (the only place ODE may appear)
+  sim_host/devices/  the device library, built for every toolchain: no ODE, urdfdom, OS headers,
+                     HAL back ends, tools/, tests/, firmware/ beyond its plain types
+                     (firmware/core/), sim_host/ beyond itself and sim_host/rng.h
   tools/, tests/     anything
 """
 import os
@@ -69,6 +72,16 @@ def rules_for(path):
               (system(HEAP_HEADER_RE), 'heap containers are not allowed in the drivers'),
               (system(ODE_RE), 'ODE appears only in sim_host/'),
               (system(URDF_RE), 'urdfdom appears only in tools/ and sim_host/')]
+    elif path.startswith('sim_host/devices/'):
+        outside = lambda k, n: k == '"' and (
+            (n.startswith('sim_host/') and not n.startswith('sim_host/devices/') and n != 'sim_host/rng.h') or
+            (n.startswith('firmware/') and not n.startswith('firmware/core/')))
+        r += [(system(ODE_RE), 'the device library is ODE-free (ODE plants live in sim_host/ outside devices/)'),
+              (system(URDF_RE), 'the device library does not read robot descriptions'),
+              (project(('tools/', 'tests/')), 'the device library must not depend on it'),
+              (lambda k, n: k == '"' and HAL_BACKEND_RE.match(n) is not None, 'the device library uses the HAL interfaces, not a back end'),
+              (system(OS_HEADER_RE), 'the device library builds for every toolchain without OS headers'),
+              (outside, 'the device library depends only on hal/, drivers/, firmware/core/ types and sim_host/rng.h')]
     elif top == 'sim_host':
         r += [(project(('tools/', 'tests/', 'hal/socketcan/')), 'the simulation must not depend on it')]
     return r
