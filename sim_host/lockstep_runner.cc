@@ -194,10 +194,10 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
       why = devices_->AddActuator(ac, &joint_plants_.back());
     } else if (dw.kind == drivers::DeviceKind::kImu && !imu_source_) {
       imu_source_ = std::make_unique<OdeImuSource>(world_.get(), pelvis_link_, options.gravity_mps2);
-      why = devices_->AddImu(devices::ImuConfig{dw, bus, noise, device_seed, fault_seed}, imu_source_.get());
+      why = devices_->AddImu(devices::SensorConfig{dw, bus, noise, device_seed, fault_seed}, imu_source_.get());
     } else if (dw.kind == drivers::DeviceKind::kFootFt) {
       foot_sources_.emplace_back(world_.get(), sole_link_[dw.foot]);
-      why = devices_->AddFootFt(devices::FootFtConfig{dw, bus, noise, device_seed, fault_seed}, &foot_sources_.back());
+      why = devices_->AddFootFt(devices::SensorConfig{dw, bus, noise, device_seed, fault_seed}, &foot_sources_.back());
     }
     if (!why.empty()) {
       *error = "devices: " + why;

@@ -30,24 +30,6 @@ std::string DeviceSet::AddActuator(const MitActuatorConfig& config, JointPlant* 
   return "";
 }
 
-std::string DeviceSet::AddImu(const ImuConfig& config, ImuSource* source) {
-  std::string why = CheckFrameId(config.wiring.bus, config.wiring.can_id);
-  if (why.empty() && source == nullptr) why = "no source";
-  if (!why.empty()) return std::string("IMU ") + config.wiring.name + ": " + why;
-  id_taken_[config.wiring.bus][config.wiring.can_id] = true;
-  imus_.emplace_back(config, source);
-  return "";
-}
-
-std::string DeviceSet::AddFootFt(const FootFtConfig& config, FootWrenchSource* source) {
-  std::string why = CheckFrameId(config.wiring.bus, config.wiring.can_id);
-  if (why.empty() && source == nullptr) why = "no source";
-  if (!why.empty()) return std::string("F/T sensor ") + config.wiring.name + ": " + why;
-  id_taken_[config.wiring.bus][config.wiring.can_id] = true;
-  feet_.emplace_back(config, source);
-  return "";
-}
-
 bool DeviceSet::Deliver(hal::BusId bus, const hal::CanFrame& frame) {
   const int a = bus < actuator_by_id_.size() && !frame.extended() && frame.id <= hal::kCanStdIdMask
                     ? actuator_by_id_[bus][frame.id]

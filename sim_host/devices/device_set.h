@@ -30,8 +30,10 @@ class DeviceSet {
   // "" when added, else why not (bad configuration, a bus out of range, an id taken on the bus).
   // Plants and sources must outlive the set.
   std::string AddActuator(const MitActuatorConfig& config, JointPlant* plant);
-  std::string AddImu(const ImuConfig& config, ImuSource* source);
-  std::string AddFootFt(const FootFtConfig& config, FootWrenchSource* source);
+  std::string AddImu(const SensorConfig& config, ImuSource* source) { return AddSensor("IMU ", config, source, &imus_); }
+  std::string AddFootFt(const SensorConfig& config, FootWrenchSource* source) {
+    return AddSensor("F/T sensor ", config, source, &feet_);
+  }
 
   // The frame goes to the actuator it addresses on `bus`; false (counted in foreign_frames)
   // when there is none.
@@ -63,6 +65,15 @@ class DeviceSet {
 
  private:
   std::string CheckFrameId(hal::BusId bus, std::uint16_t can_id) const;
+  template <class Device, class Source>
+  std::string AddSensor(const char* what, const SensorConfig& config, Source* source, std::vector<Device>* devices) {
+    std::string why = CheckFrameId(config.wiring.bus, config.wiring.can_id);
+    if (why.empty() && source == nullptr) why = "no source";
+    if (!why.empty()) return what + std::string(config.wiring.name) + ": " + why;
+    id_taken_[config.wiring.bus][config.wiring.can_id] = true;
+    devices->emplace_back(config, source);
+    return "";
+  }
 
   std::vector<MitActuator> actuators_;
   std::vector<ImuDevice> imus_;

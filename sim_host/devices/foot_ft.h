@@ -1,58 +1,33 @@
 // foot_ft.h: the device side of a foot force/torque sensor: samples a FootWrenchSource at the
-// end of every tick, adds white noise, numbers the samples and streams the CAN FD frame, with
-// the wire and value faults.
+// end of every tick, adds white noise, and streams the CAN FD frame (sensor_device.h:
+// numbering, faults, frame).
 #pragma once
 
-#include <cstdint>
-
 #include "drivers/foot_ft_codec.h"
-#include "drivers/wiring.h"
-#include "hal/can_frame.h"
-#include "hal/time.h"
-#include "sim_host/devices/faults.h"
 #include "sim_host/devices/plant.h"
-#include "sim_host/devices/sensor_model.h"
+#include "sim_host/devices/sensor_device.h"
 
 namespace fw::sim::devices {
 
-struct FootFtConfig {
-  drivers::DeviceWiring wiring;  // bus, frame id, foot
-  drivers::BusConfig bus;
-  SensorNoise noise = SensorNoise{}.Scaled(0.0);  // force_noise_N, torque_noise_Nm; ideal unless set
-  std::uint64_t seed = 1;        // noise generator
-  std::uint64_t fault_seed = 1;  // wire-fault generator
-};
-
-// Measurement: the source's sole-frame wrench plus white noise. Sequence numbers start at 1 and
-// advance with every sample, sent or not.
-class FootFtDevice {
+// Measurement: the source's sole-frame wrench plus white noise (noise.force_noise_N,
+// noise.torque_noise_Nm).
+class FootFtDevice final : public SensorDevice<drivers::FootFtSample, FootWrenchSource> {
  public:
-  // `source` must outlive the device.
-  FootFtDevice(const FootFtConfig& config, FootWrenchSource* source);
-  void BeginTick() { source_->BeginTick(); }
-  void AfterStep() { source_->AfterStep(); }
+  FootFtDevice(const SensorConfig& config, FootWrenchSource* source)
+      : SensorDevice(config, source), rng_(config.seed) {}
   // Samples at sensor time t_ns; false when the faults keep the frame off the wire.
-  bool Sample(hal::TimeNs t_ns, hal::CanFrame* out);
-
-  // false (faults unchanged) for a rate outside [0, 1].
-  bool SetFaults(const SensorFaults& faults);
-  const SensorFaults& faults() const { return faults_; }
-  const WireFaultCounters& fault_counters() const { return wire_.counters(); }
-  const drivers::DeviceWiring& wiring() const { return config_.wiring; }
-  FootWrenchSource* source() const { return source_; }
-  // The last sample as encoded (after the value faults).
-  const drivers::FootFtSample& last_sample() const { return last_; }
+  bool Sample(hal::TimeNs t_ns, hal::CanFrame* out) {
+    const SoleWrench w = source_->Sample();
+    const Vec3 f = w.force_N + NoiseVec(rng_, config_.noise.force_noise_N);
+    const Vec3 t = w.torque_Nm + NoiseVec(rng_, config_.noise.torque_noise_Nm);
+    drivers::FootFtSample s;
+    s.force_N = {f.x(), f.y(), f.z()};
+    s.torque_Nm = {t.x(), t.y(), t.z()};
+    return Send(s, t_ns, out);
+  }
 
  private:
-  FootFtConfig config_;
-  FootWrenchSource* source_;
   Rng rng_;
-  FaultyWire wire_;
-  SensorFaults faults_;
-  std::uint8_t sequence_ = 0;
-  drivers::FootFtSample last_;
-  drivers::FootFtSample stuck_;
-  bool stuck_latched_ = false;
 };
 
 }  // namespace fw::sim::devices

@@ -35,12 +35,12 @@ class FakeDevices {
         joints_.emplace_back(0.01 * d.can_id);
         why = devices_.AddActuator(c, &joints_.back());
       } else if (d.kind == DeviceKind::kImu) {
-        sim::devices::ImuConfig c;
+        sim::devices::SensorConfig c;
         c.wiring = d;
         c.bus = wiring.buses[d.bus];
         why = devices_.AddImu(c, &imu_);
       } else {
-        sim::devices::FootFtConfig c;
+        sim::devices::SensorConfig c;
         c.wiring = d;
         c.bus = wiring.buses[d.bus];
         sim::devices::SoleWrench w;

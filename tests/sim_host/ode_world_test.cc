@@ -15,6 +15,7 @@
 #include "sim_host/ode_devices.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/robot_description.h"
+#include "tests/sim_host/devices/test_plants.h"
 
 namespace fw::sim {
 namespace {
@@ -134,16 +135,8 @@ PendulumResult RunPendulum(bool implicit_law, int latency_ticks) {
   base.translation() = Vec3(0, 0, 0.1);
   w.SetRobotState(base, std::vector<double>(d.joints().size(), 0.0));
 
-  drivers::DeviceWiring dw;
-  dw.name = "swing";
-  dw.can_id = 3;
-  dw.ranges.q_min_rad = -12.5;
-  dw.ranges.q_max_rad = 12.5;
-  dw.ranges.kp_max_Nm_per_rad = 500;
-  dw.ranges.kd_max_Nms_per_rad = 20;
-  dw.ranges.tau_min_Nm = -40;
-  dw.ranges.tau_max_Nm = 40;
-  const drivers::BusConfig bus{"b", false, {1000000, 1000000}};
+  const drivers::DeviceWiring dw = devices::testing::ActuatorWiring(3, 0, {40.0, 500.0, 20.0, 65.0}, "swing");
+  const drivers::BusConfig& bus = devices::testing::kClassicBus;
   devices::MitActuatorConfig ac;
   ac.wiring = dw;
   ac.bus = bus;

@@ -42,14 +42,14 @@ bool Emulator::Init(const app::RobotConfig& config, const std::vector<hal::CanBu
         break;
       }
       case drivers::DeviceKind::kImu: {
-        sim::devices::ImuConfig c;  // ideal: no noise, no bias
+        sim::devices::SensorConfig c;  // ideal: no noise, no bias
         c.wiring = d;
         c.bus = bus;
         why = devices_.AddImu(c, &still_imu_);
         break;
       }
       case drivers::DeviceKind::kFootFt: {
-        sim::devices::FootFtConfig c;
+        sim::devices::SensorConfig c;
         c.wiring = d;
         c.bus = bus;
         foot_loads_.emplace_back(half_weight);

@@ -34,12 +34,12 @@ struct Rig {
         joints.emplace_back(0.1);
         why = set.AddActuator(c, &joints.back());
       } else if (d.kind == drivers::DeviceKind::kImu) {
-        ImuConfig c;
+        SensorConfig c;
         c.wiring = d;
         c.bus = wiring.buses[d.bus];
         why = set.AddImu(c, &imu);
       } else {
-        FootFtConfig c;
+        SensorConfig c;
         c.wiring = d;
         c.bus = wiring.buses[d.bus];
         loads.emplace_back(w);
@@ -147,7 +147,7 @@ TEST(DeviceSet, SetUpRefusesTakenIdsMissingBusesAndBadConfigurations) {
   c.latency_ticks = 3;
   EXPECT_NE(set.AddActuator(c, &j).find("latency"), std::string::npos);
   StillImu imu;
-  ImuConfig ic;
+  SensorConfig ic;
   ic.wiring.name = "imu";
   ic.wiring.bus = 1;
   ic.wiring.can_id = 3;

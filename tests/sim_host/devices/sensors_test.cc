@@ -26,8 +26,8 @@ drivers::DeviceWiring SensorWiring(drivers::DeviceKind kind, std::uint16_t id) {
   return d;
 }
 
-ImuConfig Imu(const SensorNoise& noise = SensorNoise{}.Scaled(0.0), std::uint64_t seed = 1) {
-  ImuConfig c;
+SensorConfig Imu(const SensorNoise& noise = SensorNoise{}.Scaled(0.0), std::uint64_t seed = 1) {
+  SensorConfig c;
   c.wiring = SensorWiring(drivers::DeviceKind::kImu, 0x10);
   c.bus = testing::kFdBus;
   c.noise = noise;
@@ -35,8 +35,8 @@ ImuConfig Imu(const SensorNoise& noise = SensorNoise{}.Scaled(0.0), std::uint64_
   return c;
 }
 
-FootFtConfig Ft() {
-  FootFtConfig c;
+SensorConfig Ft() {
+  SensorConfig c;
   c.wiring = SensorWiring(drivers::DeviceKind::kFootFt, 0x20);
   c.bus = testing::kFdBus;
   return c;

@@ -1,5 +1,5 @@
 // test_plants.h: a joint plant for the device tests that records how it was driven and moves
-// only when told to, and frame helpers.
+// only when told to, and wiring and frame helpers (also used by the bench and ODE tests).
 #pragma once
 
 #include <cstring>
@@ -36,20 +36,21 @@ class ScriptedJoint final : public JointPlant {
   int drives = 0;
 };
 
-inline drivers::DeviceWiring ActuatorWiring(std::uint16_t id, hal::BusId bus = 0) {
+// An actuator's wiring with symmetric MIT ranges (position +-12.5 rad).
+struct Limits {
+  double tau_max_Nm = 100.0;
+  double kp_max_Nm_per_rad = 1000.0;
+  double kd_max_Nms_per_rad = 50.0;
+  double qd_max_radps = 30.0;
+};
+inline drivers::DeviceWiring ActuatorWiring(std::uint16_t id, hal::BusId bus = 0, const Limits& l = Limits{},
+                                            const char* name = "knee") {
   drivers::DeviceWiring d;
-  d.name = "knee";
-  d.kind = drivers::DeviceKind::kActuator;
+  d.name = name;
   d.bus = bus;
   d.can_id = id;
-  d.ranges.q_min_rad = -12.5;
-  d.ranges.q_max_rad = 12.5;
-  d.ranges.qd_min_radps = -30.0;
-  d.ranges.qd_max_radps = 30.0;
-  d.ranges.kp_max_Nm_per_rad = 1000.0;
-  d.ranges.kd_max_Nms_per_rad = 50.0;
-  d.ranges.tau_min_Nm = -100.0;
-  d.ranges.tau_max_Nm = 100.0;
+  d.ranges = drivers::MitRanges{-12.5, 12.5, -l.qd_max_radps, l.qd_max_radps, l.kp_max_Nm_per_rad,
+                                l.kd_max_Nms_per_rad, -l.tau_max_Nm, l.tau_max_Nm};
   return d;
 }
 

@@ -6,7 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
+
+#include "tests/sim_host/devices/test_plants.h"
 
 namespace fw::vcan_bench {
 namespace {
@@ -16,33 +17,15 @@ using sim::devices::FrameUse;
 using sim::devices::MitActuator;
 
 drivers::DeviceWiring Wiring(std::uint16_t id, double tau_max) {
-  drivers::DeviceWiring d;
-  d.name = "j";
-  d.can_id = id;
-  d.ranges.q_min_rad = -12.5;
-  d.ranges.q_max_rad = 12.5;
-  d.ranges.qd_min_radps = -30.0;
-  d.ranges.qd_max_radps = 30.0;
-  d.ranges.kp_max_Nm_per_rad = 10000.0;
-  d.ranges.kd_max_Nms_per_rad = 300.0;
-  d.ranges.tau_min_Nm = -tau_max;
-  d.ranges.tau_max_Nm = tau_max;
-  return d;
+  return sim::devices::testing::ActuatorWiring(id, 0, {tau_max, 10000.0, 300.0, 30.0}, "j");
 }
-const drivers::BusConfig kFdBus{"b", true, hal::BusBitRates{1000000, 8000000}};
+const drivers::BusConfig& kFdBus = sim::devices::testing::kFdBus;
 
 hal::CanFrame Special(std::uint16_t id, drivers::MitFrameKind kind, const drivers::MitRanges& r) {
-  hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
-  const drivers::MitPayload p = drivers::EncodeMitSpecial(kind, r);
-  std::memcpy(f.data.data(), p.data(), 8);
-  return f;
+  return sim::devices::testing::SpecialFrame(id, kind, r);
 }
 hal::CanFrame Command(std::uint16_t id, const hal::JointCommand& c, const drivers::MitRanges& r) {
-  hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
-  drivers::MitPayload p{};
-  EXPECT_EQ(drivers::EncodeMitCommand(c, r, &p), hal::HalStatus::kOk);
-  std::memcpy(f.data.data(), p.data(), 8);
-  return f;
+  return sim::devices::testing::CommandFrame(id, c, r);
 }
 
 // An actuator of the bench on its own plant, answering frame by frame.
