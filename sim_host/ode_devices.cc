@@ -35,7 +35,8 @@ void OdeJoint::DriveTorque(double tau_Nm) {
 }
 
 double OdeJoint::applied_torque_Nm() const {
-  return implicit_ ? Clamp(gain_Nms_ * (v_target_radps_ - world_->JointVelocity(joint_)), max_Nm_) : tau_Nm_;
+  return implicit_ ? Clamp(gain_Nms_ * (v_target_radps_ - world_->JointVelocity(joint_)), max_Nm_)
+                   : tau_Nm_;
 }
 
 devices::ImuTruth OdeImuSource::Sample(double tick_dt_s) {

@@ -8,7 +8,7 @@
 namespace fw::sim {
 
 struct JointFriction {
-  double coulomb_Nm = 0.0;   // an implicit ODE row (OdeWorld::SetJointFriction), set at construction
+  double coulomb_Nm = 0.0;  // an implicit ODE row (OdeWorld::SetJointFriction), set at construction
   double viscous_Nms = 0.0;  // -b qd, explicit, added to every step's torque
 };
 

@@ -12,10 +12,13 @@ DeviceSet::DeviceSet(std::size_t num_buses)
       rx_(kReceiveBatch) {}
 
 std::string DeviceSet::CheckFrameId(hal::BusId bus, std::uint16_t can_id) const {
-  if (bus >= outboxes_.size()) return "bus " + std::to_string(bus) + " is not one of the set's " +
-                                     std::to_string(outboxes_.size()) + " buses";
-  if (can_id > hal::kCanStdIdMask) return "CAN id " + std::to_string(can_id) + " is not an 11-bit id";
-  if (id_taken_[bus][can_id]) return "CAN id " + std::to_string(can_id) + " is taken on bus " + std::to_string(bus);
+  if (bus >= outboxes_.size())
+    return "bus " + std::to_string(bus) + " is not one of the set's " +
+           std::to_string(outboxes_.size()) + " buses";
+  if (can_id > hal::kCanStdIdMask)
+    return "CAN id " + std::to_string(can_id) + " is not an 11-bit id";
+  if (id_taken_[bus][can_id])
+    return "CAN id " + std::to_string(can_id) + " is taken on bus " + std::to_string(bus);
   return "";
 }
 
@@ -83,7 +86,8 @@ void DeviceSet::Emit(hal::TimeNs t_ns, double tick_dt_s) {
 void DeviceSet::SendTo(hal::TimeNs t_ns, double tick_dt_s, std::span<hal::CanBus* const> buses) {
   Emit(t_ns, tick_dt_s);
   for (std::size_t b = 0; b < buses.size() && b < outboxes_.size(); ++b) {
-    // A full bus queue loses the rest, as a real transmit queue would; the firmware sees them missing.
+    // A full bus queue loses the rest, as a real transmit queue would; the firmware sees them
+    // missing.
     (void)buses[b]->Send(outboxes_[b].frames());
   }
 }
@@ -95,7 +99,7 @@ int DeviceSet::FindActuator(const char* joint) const {
   return -1;
 }
 
-MitActuator* DeviceSet::ActuatorAt(hal::BusId bus, std::uint16_t can_id) {
+MitActuator* DeviceSet::ActuatorAt(hal::BusId bus, std::uint32_t can_id) {
   if (bus >= actuator_by_id_.size() || can_id > hal::kCanStdIdMask) return nullptr;
   const int a = actuator_by_id_[bus][can_id];
   return a < 0 ? nullptr : &actuators_[static_cast<std::size_t>(a)];

@@ -30,7 +30,9 @@ class DeviceSet {
   // "" when added, else why not (bad configuration, a bus out of range, an id taken on the bus).
   // Plants and sources must outlive the set.
   std::string AddActuator(const MitActuatorConfig& config, JointPlant* plant);
-  std::string AddImu(const SensorConfig& config, ImuSource* source) { return AddSensor("IMU ", config, source, &imus_); }
+  std::string AddImu(const SensorConfig& config, ImuSource* source) {
+    return AddSensor("IMU ", config, source, &imus_);
+  }
   std::string AddFootFt(const SensorConfig& config, FootWrenchSource* source) {
     return AddSensor("F/T sensor ", config, source, &feet_);
   }
@@ -60,13 +62,14 @@ class DeviceSet {
   // Index into actuators() of the actuator of this joint, or -1.
   int FindActuator(const char* joint) const;
   // The actuator with this CAN id on this bus, or null.
-  MitActuator* ActuatorAt(hal::BusId bus, std::uint16_t can_id);
+  MitActuator* ActuatorAt(hal::BusId bus, std::uint32_t can_id);
   std::uint64_t foreign_frames() const { return foreign_frames_; }
 
  private:
   std::string CheckFrameId(hal::BusId bus, std::uint16_t can_id) const;
   template <class Device, class Source>
-  std::string AddSensor(const char* what, const SensorConfig& config, Source* source, std::vector<Device>* devices) {
+  std::string AddSensor(const char* what, const SensorConfig& config, Source* source,
+                        std::vector<Device>* devices) {
     std::string why = CheckFrameId(config.wiring.bus, config.wiring.can_id);
     if (why.empty() && source == nullptr) why = "no source";
     if (!why.empty()) return what + std::string(config.wiring.name) + ": " + why;

@@ -16,7 +16,9 @@ class FrameOutbox {
   // 128 frames: a bus carries at most seven actuators and a sensor, one reply per frame each.
   static constexpr std::size_t kDefaultCapacity = 128;
 
-  explicit FrameOutbox(std::size_t capacity = kDefaultCapacity) : capacity_(capacity) { frames_.reserve(capacity); }
+  explicit FrameOutbox(std::size_t capacity = kDefaultCapacity) : capacity_(capacity) {
+    frames_.reserve(capacity);
+  }
   // false, and counted in overflowed(), when full (the frame is lost).
   bool Push(const hal::CanFrame& frame) {
     if (frames_.size() >= capacity_) {

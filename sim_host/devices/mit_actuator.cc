@@ -13,7 +13,8 @@ double Clamp(double x, double limit) { return x > limit ? limit : (x < -limit ? 
 
 std::string CheckMitActuatorConfig(const MitActuatorConfig& c) {
   if (c.wiring.can_id == 0 || c.wiring.can_id > 255) return "actuator id must be 1..255";
-  if (!(c.effort_limit_Nm > 0.0) || !std::isfinite(c.effort_limit_Nm)) return "effort limit must be finite and > 0";
+  if (!(c.effort_limit_Nm > 0.0) || !std::isfinite(c.effort_limit_Nm))
+    return "effort limit must be finite and > 0";
   if (c.latency_ticks != 0 && c.latency_ticks != 1) return "latency must be 0 or 1 ticks";
   if (c.encoder_bits < 0 || c.encoder_bits > 52) return "encoder bits must be 0 (ideal) or 1..52";
   return "";
@@ -33,7 +34,8 @@ double MitActuator::Encoder() const {
 FrameUse MitActuator::Receive(const hal::CanFrame& f) {
   if (f.id != config_.wiring.can_id || f.extended()) return FrameUse::kNotAddressed;
   drivers::MitDecodedCommand d;
-  if (drivers::DecodeMitCommand(f.data.data(), f.len, config_.wiring.ranges, &d) != hal::HalStatus::kOk) {
+  if (drivers::DecodeMitCommand(f.data.data(), f.len, config_.wiring.ranges, &d) !=
+      hal::HalStatus::kOk) {
     ++bad_frames_;
     return FrameUse::kMalformed;
   }
@@ -41,8 +43,12 @@ FrameUse MitActuator::Receive(const hal::CanFrame& f) {
   ++replies_due_;
   last_kind_ = d.kind;
   switch (d.kind) {
-    case drivers::MitFrameKind::kEnterMotorMode: pending_motor_on_ = true; break;
-    case drivers::MitFrameKind::kExitMotorMode: pending_motor_on_ = false; break;
+    case drivers::MitFrameKind::kEnterMotorMode:
+      pending_motor_on_ = true;
+      break;
+    case drivers::MitFrameKind::kExitMotorMode:
+      pending_motor_on_ = false;
+      break;
     case drivers::MitFrameKind::kSetZero: {  // the present position becomes 0
       const double reading = Encoder();
       zero_offset_rad_ += reading;
@@ -91,13 +97,15 @@ void MitActuator::BeforeStep(double h) {
     const hal::JointCommand& c = active_;
     if (config_.implicit_law && c.kd_Nms_per_rad + h * c.kp_Nm_per_rad > 1e-9) {
       const double kd_eff = c.kd_Nms_per_rad + h * c.kp_Nm_per_rad;
-      const double v_target = (c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm) / kd_eff;
+      const double v_target =
+          (c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm) / kd_eff;
       plant_->DriveImplicit(v_target, kd_eff, config_.effort_limit_Nm);
       implicit_step = true;
     } else {
       const double qd = (q - q_enc_prev_step_) / h;
-      tau = Clamp(c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm,
-                  config_.effort_limit_Nm);
+      tau = Clamp(
+          c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm,
+          config_.effort_limit_Nm);
     }
   }
   if (!implicit_step) plant_->DriveTorque(tau);

@@ -17,14 +17,14 @@
 namespace fw::sim::devices {
 
 struct MitActuatorConfig {
-  drivers::DeviceWiring wiring;   // joint name, bus, CAN id, MIT ranges
-  drivers::BusConfig bus;         // frame format of the replies (classic or FD)
-  std::uint16_t reply_id = 0;     // arbitration id of the replies (drivers::Wiring::reply_id)
-  double effort_limit_Nm = 0.0;   // the law saturates at +-this, > 0
-  bool implicit_law = true;       // the law at the end of each step (JointPlant::DriveImplicit)
-  int latency_ticks = 0;          // 0 or 1: a command acts in the tick it arrives or the next
-  int encoder_bits = 18;          // 2^bits counts per revolution, 1..52; 0: an ideal encoder
-  std::uint64_t fault_seed = 1;   // the wire-fault generator's seed
+  drivers::DeviceWiring wiring;  // joint name, bus, CAN id, MIT ranges
+  drivers::BusConfig bus;        // frame format of the replies (classic or FD)
+  std::uint16_t reply_id = 0;    // arbitration id of the replies (drivers::Wiring::reply_id)
+  double effort_limit_Nm = 0.0;  // the law saturates at +-this, > 0
+  bool implicit_law = true;      // the law at the end of each step (JointPlant::DriveImplicit)
+  int latency_ticks = 0;         // 0 or 1: a command acts in the tick it arrives or the next
+  int encoder_bits = 18;         // 2^bits counts per revolution, 1..52; 0: an ideal encoder
+  std::uint64_t fault_seed = 1;  // the wire-fault generator's seed
 };
 
 // "" when the configuration is usable, else what is wrong with it.
@@ -87,7 +87,7 @@ class MitActuator {
   double zero_offset_rad_ = 0.0;
   hal::JointCommand received_{};  // decoded this tick
   bool received_command_ = false;
-  hal::JointCommand pending_{};   // for one-tick latency
+  hal::JointCommand pending_{};  // for one-tick latency
   bool pending_valid_ = false;
   hal::JointCommand active_{};
   bool active_valid_ = false;

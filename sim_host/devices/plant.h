@@ -26,8 +26,8 @@ class JointPlant {
 
 // What an IMU measures, before its own filter, noise and bias.
 struct ImuTruth {
-  Quat orientation = Quat::Identity();  // IMU frame in the world (z up); need not be normalised
-  Vec3 gyro_radps = Vec3::Zero();        // angular rate, IMU frame
+  Quat orientation = Quat::Identity();      // IMU frame in the world (z up); need not be normalised
+  Vec3 gyro_radps = Vec3::Zero();           // angular rate, IMU frame
   Vec3 specific_force_mps2 = Vec3::Zero();  // acceleration minus gravity, IMU frame (+g z at rest)
 };
 

@@ -21,8 +21,8 @@ struct SensorConfig {
   drivers::DeviceWiring wiring;  // bus, frame id (and foot of an F/T sensor)
   drivers::BusConfig bus;
   SensorNoise noise = SensorNoise{}.Scaled(0.0);  // ideal unless set
-  std::uint64_t seed = 1;        // noise and bias generator
-  std::uint64_t fault_seed = 1;  // wire-fault generator
+  std::uint64_t seed = 1;                         // noise and bias generator
+  std::uint64_t fault_seed = 1;                   // wire-fault generator
 };
 
 // The measured fields of each sample, and whether the clamp fault rails them (the IMU's
@@ -85,9 +85,11 @@ class SensorDevice {
     s.sequence = ++sequence_;
     s.sample_time_us = SensorClockUs16(t_ns);
     switch (faults_.value) {
-      case SensorValueFault::kNone: break;
+      case SensorValueFault::kNone:
+        break;
       case SensorValueFault::kNaN:
-        ForEachValue(s, [](auto& field, bool) { field.fill(std::numeric_limits<double>::quiet_NaN()); });
+        ForEachValue(
+            s, [](auto& field, bool) { field.fill(std::numeric_limits<double>::quiet_NaN()); });
         break;
       case SensorValueFault::kStuck: {
         if (!stuck_latched_) {

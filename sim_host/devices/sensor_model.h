@@ -45,7 +45,9 @@ inline Vec3 NoiseVec(Rng& rng, double sigma) {
 }
 
 // The sample-time field of the sensor frames: the low 16 bits of the microsecond clock.
-inline std::uint16_t SensorClockUs16(hal::TimeNs t_ns) { return static_cast<std::uint16_t>((t_ns / 1000) & 0xFFFF); }
+inline std::uint16_t SensorClockUs16(hal::TimeNs t_ns) {
+  return static_cast<std::uint16_t>((t_ns / 1000) & 0xFFFF);
+}
 
 // A value far beyond every sensor field's range (the codecs clamp it to full scale and set the
 // clamped bit): the reading of a railed sensor, in the sign of the true value.

@@ -18,7 +18,8 @@ class FakeDevices {
  public:
   static constexpr double kTickDt_s = 1e-3;
 
-  FakeDevices(const Wiring& wiring, hal::sim::SimCanNetwork* net) : devices_(wiring.buses.size()), imu_(9.8) {
+  FakeDevices(const Wiring& wiring, hal::sim::SimCanNetwork* net)
+      : devices_(wiring.buses.size()), imu_(9.8) {
     for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
       ports_[b] = net->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
     }
@@ -65,7 +66,9 @@ class FakeDevices {
   }
 
   // The actuator with this CAN id on this bus (it must exist).
-  sim::devices::MitActuator& actuator(hal::BusId bus, std::uint16_t id) { return *devices_.ActuatorAt(bus, id); }
+  sim::devices::MitActuator& actuator(hal::BusId bus, std::uint16_t id) {
+    return *devices_.ActuatorAt(bus, id);
+  }
   void SetSilent(hal::BusId bus, std::uint16_t id, bool silent) {
     sim::devices::WireFaults f;
     f.silent = silent;

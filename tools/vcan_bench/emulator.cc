@@ -180,7 +180,7 @@ std::size_t Emulator::Service(std::uint32_t mask) {
       for (std::size_t i = 0; i < r.count; ++i) {
         const hal::CanFrame& f = rx[i];
         sim::devices::MitActuator* actuator =
-            f.extended() ? nullptr : devices_.ActuatorAt(static_cast<hal::BusId>(b), static_cast<std::uint16_t>(f.id));
+            f.extended() ? nullptr : devices_.ActuatorAt(static_cast<hal::BusId>(b), f.id);
         if (actuator == nullptr) {
           ++stats_[b].foreign_frames;
           continue;

@@ -38,7 +38,8 @@ void OneJointPlant::Step(double h) {
     v_next = (J / h * v + gain_Nms_ * v_target_radps_ - params_.load_Nm) / (J / h + gain_Nms_ + b);
     tau = gain_Nms_ * (v_target_radps_ - v_next);
     if (tau > max_Nm_ || tau < -max_Nm_) {
-      tau = tau > max_Nm_ ? max_Nm_ : -max_Nm_;  // saturated: the torque is fixed, friction implicit
+      tau =
+          tau > max_Nm_ ? max_Nm_ : -max_Nm_;  // saturated: the torque is fixed, friction implicit
       fixed_torque = true;
     }
   }
@@ -48,7 +49,8 @@ void OneJointPlant::Step(double h) {
   tau_Nm_ = tau;
 }
 
-sim::devices::MitActuatorConfig BenchActuatorConfig(const drivers::DeviceWiring& wiring, const drivers::BusConfig& bus,
+sim::devices::MitActuatorConfig BenchActuatorConfig(const drivers::DeviceWiring& wiring,
+                                                    const drivers::BusConfig& bus,
                                                     std::uint16_t reply_id) {
   sim::devices::MitActuatorConfig c;
   c.wiring = wiring;
@@ -61,8 +63,9 @@ sim::devices::MitActuatorConfig BenchActuatorConfig(const drivers::DeviceWiring&
   return c;
 }
 
-sim::devices::FrameUse AnswerFrame(const hal::CanFrame& frame, double dt_s, sim::devices::MitActuator* actuator,
-                                   OneJointPlant* plant, sim::devices::FrameOutbox* out) {
+sim::devices::FrameUse AnswerFrame(const hal::CanFrame& frame, double dt_s,
+                                   sim::devices::MitActuator* actuator, OneJointPlant* plant,
+                                   sim::devices::FrameOutbox* out) {
   const sim::devices::FrameUse use = actuator->Receive(frame);
   if (use != sim::devices::FrameUse::kAccepted) return use;
   actuator->BeginTick();

@@ -12,10 +12,10 @@
 namespace fw::vcan_bench {
 
 struct OneJointParams {
-  double inertia_kgm2 = 0.5;   // link inertia about the joint axis
-  double viscous_Nms = 1.0;    // joint friction, N m s/rad
-  double load_Nm = 0.0;        // constant load (gravity-like), N m
-  double q0_rad = 0.0;         // position at power-up
+  double inertia_kgm2 = 0.5;  // link inertia about the joint axis
+  double viscous_Nms = 1.0;   // joint friction, N m s/rad
+  double load_Nm = 0.0;       // constant load (gravity-like), N m
+  double q0_rad = 0.0;        // position at power-up
 };
 
 // A plant sized for an actuator: inertia grows with the torque class (0.002 kg m^2 per N m of
@@ -49,12 +49,14 @@ class OneJointPlant final : public sim::devices::JointPlant {
 
 // The actuator configuration the bench uses for a wired actuator: the implicit law, no latency,
 // an ideal encoder, saturation at the top of its torque range.
-sim::devices::MitActuatorConfig BenchActuatorConfig(const drivers::DeviceWiring& wiring, const drivers::BusConfig& bus,
+sim::devices::MitActuatorConfig BenchActuatorConfig(const drivers::DeviceWiring& wiring,
+                                                    const drivers::BusConfig& bus,
                                                     std::uint16_t reply_id);
 
 // One frame to one bench actuator: when it accepts the frame, one tick of dt_s (BeginTick, one
 // step of its plant, the reply into *out).
-sim::devices::FrameUse AnswerFrame(const hal::CanFrame& frame, double dt_s, sim::devices::MitActuator* actuator,
-                                   OneJointPlant* plant, sim::devices::FrameOutbox* out);
+sim::devices::FrameUse AnswerFrame(const hal::CanFrame& frame, double dt_s,
+                                   sim::devices::MitActuator* actuator, OneJointPlant* plant,
+                                   sim::devices::FrameOutbox* out);
 
 }  // namespace fw::vcan_bench

@@ -5,12 +5,13 @@ VCAN_EMULATOR_BIN := $(HOST_BUILD)/bin/vcan-emulator
 VCAN_CHECK_BIN := $(HOST_BUILD)/bin/vcan-bench-check
 VCAN_BENCH_LIB_OBJS := $(call obj_of,tools/vcan_bench/one_joint_plant.cc tools/vcan_bench/emulator.cc)
 LIB_VCAN_BENCH := $(BUILD)/lib/libvcan_bench.a
-$(LIB_VCAN_BENCH): $(VCAN_BENCH_LIB_OBJS)
+# The archive carries the device library it is built on, so its users link one archive.
+$(LIB_VCAN_BENCH): $(VCAN_BENCH_LIB_OBJS) $(SIM_DEVICES_OBJS)
 
 ifeq ($(IS_HOST),1)
-$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $(LIB_SIM_DEVICES) $$(LIB_FW_APP) $(STACK_LIBS)
+$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $$(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_SIM_DEVICES) $(LIB_FW_APP) $(STACK_LIBS)
+	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)
 $(VCAN_CHECK_BIN): $(BUILD)/obj/tools/vcan_bench/bench_check.o $$(LIB_FW_APP) $(STACK_LIBS)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_FW_APP) $(STACK_LIBS)

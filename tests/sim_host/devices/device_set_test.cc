@@ -17,7 +17,10 @@ namespace {
 
 // Every device of the default wiring over still plants, on a sim network.
 struct Rig {
-  Rig() : wiring(drivers::DefaultWiring()), net(wiring.buses.size(), nullptr), set(wiring.buses.size()) {
+  Rig()
+      : wiring(drivers::DefaultWiring()),
+        net(wiring.buses.size(), nullptr),
+        set(wiring.buses.size()) {
     for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
       device_ports.push_back(net.Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices));
     }
@@ -53,7 +56,8 @@ struct Rig {
   void CommandAll() {
     for (const drivers::DeviceWiring& d : wiring.devices) {
       if (d.kind != drivers::DeviceKind::kActuator) continue;
-      const hal::CanFrame f = testing::SpecialFrame(d.can_id, drivers::MitFrameKind::kEnterMotorMode, d.ranges);
+      const hal::CanFrame f =
+          testing::SpecialFrame(d.can_id, drivers::MitFrameKind::kEnterMotorMode, d.ranges);
       net.Port(d.bus, hal::sim::Side::kController)->Send(std::span<const hal::CanFrame>(&f, 1));
     }
   }
@@ -103,7 +107,8 @@ TEST(DeviceSet, RoutesByBusAndIdThenRepliesBeforeSensorFrames) {
   EXPECT_EQ(rig.set.foreign_frames(), 0u);
 
   // A frame for an id nobody has on that bus is counted, not delivered.
-  const hal::CanFrame stray = testing::SpecialFrame(7, drivers::MitFrameKind::kEnterMotorMode, rig.wiring.devices[0].ranges);
+  const hal::CanFrame stray = testing::SpecialFrame(7, drivers::MitFrameKind::kEnterMotorMode,
+                                                    rig.wiring.devices[0].ranges);
   EXPECT_FALSE(rig.set.Deliver(0, stray)) << "bus 0 has ids 1-6";
   EXPECT_TRUE(rig.set.Deliver(2, stray)) << "bus 2 has id 7";
   EXPECT_FALSE(rig.set.Deliver(9, stray)) << "no bus 9";
@@ -151,7 +156,8 @@ TEST(DeviceSet, SetUpRefusesTakenIdsMissingBusesAndBadConfigurations) {
   ic.wiring.name = "imu";
   ic.wiring.bus = 1;
   ic.wiring.can_id = 3;
-  EXPECT_NE(set.AddImu(ic, &imu).find("taken"), std::string::npos) << "sensor frames share the id space";
+  EXPECT_NE(set.AddImu(ic, &imu).find("taken"), std::string::npos)
+      << "sensor frames share the id space";
   ic.wiring.can_id = 0x10;
   EXPECT_EQ(set.AddImu(ic, &imu), "");
   EXPECT_EQ(set.actuators().size(), 1u);
@@ -167,7 +173,8 @@ TEST(DeviceSet, TickDoesNotAllocate) {
   for (int tick = 1; tick <= 2000; ++tick) {
     rig.CommandAll();
     rig.Tick(tick * hal::kNsPerMs);
-    for (hal::BusId b = 0; b < rig.wiring.buses.size(); ++b) rig.net.Port(b, hal::sim::Side::kController)->Receive(sink);
+    for (hal::BusId b = 0; b < rig.wiring.buses.size(); ++b)
+      rig.net.Port(b, hal::sim::Side::kController)->Receive(sink);
   }
   EXPECT_EQ(counter.allocations(), 0);
   EXPECT_EQ(rig.set.actuators()[0].frames_received(), 2001u);

@@ -79,8 +79,9 @@ TEST(MitActuator, ModeFramesActAtTheNextTickAndMotorModeStartsLimp) {
   ASSERT_EQ(j.drive, Drive::kImplicit);
   const double gain = c.kd_Nms_per_rad + kH * c.kp_Nm_per_rad;
   EXPECT_DOUBLE_EQ(j.gain_Nms, gain);
-  EXPECT_DOUBLE_EQ(j.v_target_radps,
-                   (c.kp_Nm_per_rad * (c.q_rad - 0.2) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm) / gain);
+  EXPECT_DOUBLE_EQ(
+      j.v_target_radps,
+      (c.kp_Nm_per_rad * (c.q_rad - 0.2) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm) / gain);
   EXPECT_EQ(j.max_Nm, 30.0);
   j.applied_implicit_Nm = 12.5;
   a.AfterStep();
@@ -112,7 +113,8 @@ TEST(MitActuator, ExplicitLawUsesTheStartOfStepStateAndSaturates) {
   a.BeforeStep(kH);
   ASSERT_EQ(j.drive, Drive::kTorque);
   const double qd = (0.1005 - 0.1) / kH;
-  EXPECT_DOUBLE_EQ(j.tau_Nm, c.kp_Nm_per_rad * (c.q_rad - 0.1005) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm);
+  EXPECT_DOUBLE_EQ(j.tau_Nm, c.kp_Nm_per_rad * (c.q_rad - 0.1005) +
+                                 c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm);
   a.AfterStep();
   EXPECT_EQ(a.applied_torque_Nm(), j.tau_Nm);
 
@@ -148,7 +150,8 @@ TEST(MitActuator, EncoderQuantisesAndSetZeroMakesThePresentPositionZero) {
   EXPECT_NE(a.q_rad(), 0.3);
   ASSERT_EQ(out.size(), 1u);
   drivers::MitReply r;
-  ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r),
+            hal::HalStatus::kOk);
   EXPECT_NEAR(r.q_rad, q0, 0.5 * 25.0 / 65535.0 + 1e-12);
 
   Tick(a, {SpecialFrame(5, drivers::MitFrameKind::kSetZero, Ranges())});
@@ -157,8 +160,10 @@ TEST(MitActuator, EncoderQuantisesAndSetZeroMakesThePresentPositionZero) {
   out = Tick(a, {Exit()});
   const double q1 = std::nearbyint(0.32 / lsb) * lsb - q0;
   EXPECT_DOUBLE_EQ(a.q_rad(), q1);
-  ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r), hal::HalStatus::kOk);
-  EXPECT_NEAR(r.qd_radps, q1 / kH, 0.5 * 60.0 / 4095.0 + 1e-9) << "velocity: encoder difference over the tick";
+  ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r),
+            hal::HalStatus::kOk);
+  EXPECT_NEAR(r.qd_radps, q1 / kH, 0.5 * 60.0 / 4095.0 + 1e-9)
+      << "velocity: encoder difference over the tick";
 }
 
 TEST(MitActuator, AnswersEveryFrameAddressedToItOnce) {
@@ -170,7 +175,8 @@ TEST(MitActuator, AnswersEveryFrameAddressedToItOnce) {
   EXPECT_EQ(a.Receive(Cmd(0.1, 10.0)), FrameUse::kAccepted);
   EXPECT_EQ(a.Receive(Cmd(0.2, 10.0)), FrameUse::kAccepted);
   EXPECT_EQ(a.Receive(drivers::FrameForBus(testing::kFdBus, 5, 5)), FrameUse::kMalformed);
-  EXPECT_EQ(a.Receive(SpecialFrame(6, drivers::MitFrameKind::kEnterMotorMode, Ranges())), FrameUse::kNotAddressed);
+  EXPECT_EQ(a.Receive(SpecialFrame(6, drivers::MitFrameKind::kEnterMotorMode, Ranges())),
+            FrameUse::kNotAddressed);
   hal::CanFrame extended = Enter();
   extended.flags |= hal::kCanFlagExtended;
   EXPECT_EQ(a.Receive(extended), FrameUse::kNotAddressed);
@@ -184,7 +190,8 @@ TEST(MitActuator, AnswersEveryFrameAddressedToItOnce) {
     EXPECT_TRUE(f.fd());
     EXPECT_EQ(f.data[0], 5) << "byte 0: the actuator id";
   }
-  EXPECT_DOUBLE_EQ(a.last_command().q_rad, Decoded(Cmd(0.2, 10.0), Ranges()).q_rad) << "the later command wins";
+  EXPECT_DOUBLE_EQ(a.last_command().q_rad, Decoded(Cmd(0.2, 10.0), Ranges()).q_rad)
+      << "the later command wins";
   EXPECT_EQ(a.frames_received(), 3u);
   EXPECT_EQ(a.bad_frames(), 1u);
   out.Clear();
@@ -250,7 +257,8 @@ TEST(MitActuator, CorruptFlipsExactlyOnePayloadBit) {
     ASSERT_EQ(bad.size(), 1u);
     int flipped = 0;
     for (std::size_t b = 0; b < drivers::kMitReplyLen; ++b) {
-      flipped += static_cast<int>(std::bitset<8>(bad.frames()[0].data[b] ^ good.frames()[0].data[b]).count());
+      flipped += static_cast<int>(
+          std::bitset<8>(bad.frames()[0].data[b] ^ good.frames()[0].data[b]).count());
     }
     EXPECT_EQ(flipped, 1) << "tick " << k;
     EXPECT_EQ(bad.frames()[0].len, good.frames()[0].len);

@@ -104,7 +104,8 @@ TEST(ImuDevice, RateAndAccelerationPassAFirstOrderLowPass) {
   for (int k = 1; k <= 20; ++k) {
     imu.Sample(0, kDt, &f);
     // Step response of y += alpha (x - y): x (1 - (1 - alpha)^k).
-    EXPECT_NEAR(imu.last_sample().gyro_radps[0], 2.0 * (1.0 - std::pow(1.0 - alpha, k)), 1e-12) << k;
+    EXPECT_NEAR(imu.last_sample().gyro_radps[0], 2.0 * (1.0 - std::pow(1.0 - alpha, k)), 1e-12)
+        << k;
   }
 }
 
@@ -166,7 +167,8 @@ TEST(ImuDevice, ValueFaultsNaNStuckAndClamp) {
   ASSERT_TRUE(imu.Sample(0, kDt, &f));
   DecodedImu d = DecodeImu(f);
   ASSERT_EQ(d.decode, hal::HalStatus::kOk);
-  EXPECT_EQ(d.status & drivers::kImuStatusOrientationValid, 0) << "NaN: the codec marks the frame invalid";
+  EXPECT_EQ(d.status & drivers::kImuStatusOrientationValid, 0)
+      << "NaN: the codec marks the frame invalid";
 
   fault.value = SensorValueFault::kNone;
   ASSERT_TRUE(imu.SetFaults(fault));
@@ -189,13 +191,15 @@ TEST(ImuDevice, ValueFaultsNaNStuckAndClamp) {
   d = DecodeImu(f);
   EXPECT_NE(d.status & drivers::kImuStatusGyroClamped, 0);
   EXPECT_NE(d.status & drivers::kImuStatusAccelClamped, 0);
-  EXPECT_NEAR(d.s.gyro_radps[0], 32767 * drivers::kImuGyroLsb_radps, 1e-9) << "railed in the sign of the truth";
+  EXPECT_NEAR(d.s.gyro_radps[0], 32767 * drivers::kImuGyroLsb_radps, 1e-9)
+      << "railed in the sign of the truth";
   EXPECT_NEAR(d.s.gyro_radps[1], -32767 * drivers::kImuGyroLsb_radps, 1e-9);
   EXPECT_NEAR(d.s.accel_mps2[2], 32767 * drivers::kImuAccelLsb_mps2, 1e-9);
 
   ASSERT_TRUE(imu.SetFaults(SensorFaults{}));
   imu.Sample(0, kDt, &f);
-  EXPECT_NEAR(DecodeImu(f).s.gyro_radps[0], 0.5, drivers::kImuGyroLsb_radps) << "back to the live values";
+  EXPECT_NEAR(DecodeImu(f).s.gyro_radps[0], 0.5, drivers::kImuGyroLsb_radps)
+      << "back to the live values";
 }
 
 TEST(FootFtDevice, FramesCarryTheWrenchAndTheFaults) {

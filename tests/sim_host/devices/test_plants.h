@@ -27,7 +27,9 @@ class ScriptedJoint final : public JointPlant {
     tau_Nm = tau;
     ++drives;
   }
-  double applied_torque_Nm() const override { return drive == Drive::kTorque ? tau_Nm : applied_implicit_Nm; }
+  double applied_torque_Nm() const override {
+    return drive == Drive::kTorque ? tau_Nm : applied_implicit_Nm;
+  }
 
   double q_rad = 0.0, qd_radps = 0.0;
   Drive drive = Drive::kNone;
@@ -43,28 +45,36 @@ struct Limits {
   double kd_max_Nms_per_rad = 50.0;
   double qd_max_radps = 30.0;
 };
-inline drivers::DeviceWiring ActuatorWiring(std::uint16_t id, hal::BusId bus = 0, const Limits& l = Limits{},
-                                            const char* name = "knee") {
+inline drivers::DeviceWiring ActuatorWiring(std::uint16_t id, hal::BusId bus = 0,
+                                            const Limits& l = Limits{}, const char* name = "knee") {
   drivers::DeviceWiring d;
   d.name = name;
   d.bus = bus;
   d.can_id = id;
-  d.ranges = drivers::MitRanges{-12.5, 12.5, -l.qd_max_radps, l.qd_max_radps, l.kp_max_Nm_per_rad,
-                                l.kd_max_Nms_per_rad, -l.tau_max_Nm, l.tau_max_Nm};
+  d.ranges = drivers::MitRanges{-12.5,
+                                12.5,
+                                -l.qd_max_radps,
+                                l.qd_max_radps,
+                                l.kp_max_Nm_per_rad,
+                                l.kd_max_Nms_per_rad,
+                                -l.tau_max_Nm,
+                                l.tau_max_Nm};
   return d;
 }
 
 inline const drivers::BusConfig kFdBus{"fd", true, hal::BusBitRates{1000000, 8000000}};
 inline const drivers::BusConfig kClassicBus{"classic", false, hal::BusBitRates{1000000, 1000000}};
 
-inline hal::CanFrame SpecialFrame(std::uint16_t id, drivers::MitFrameKind kind, const drivers::MitRanges& r) {
+inline hal::CanFrame SpecialFrame(std::uint16_t id, drivers::MitFrameKind kind,
+                                  const drivers::MitRanges& r) {
   hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
   const drivers::MitPayload p = drivers::EncodeMitSpecial(kind, r);
   std::memcpy(f.data.data(), p.data(), 8);
   return f;
 }
 
-inline hal::CanFrame CommandFrame(std::uint16_t id, const hal::JointCommand& c, const drivers::MitRanges& r) {
+inline hal::CanFrame CommandFrame(std::uint16_t id, const hal::JointCommand& c,
+                                  const drivers::MitRanges& r) {
   hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
   drivers::MitPayload p{};
   (void)drivers::EncodeMitCommand(c, r, &p);

@@ -45,16 +45,19 @@ struct Joint {
 TEST(OneJointPlant, HoldsWithTheSteadyStateErrorOfTheLoad) {
   const OneJointParams p{1.8, 1.8, 45.0, 0.0};
   Joint j(Wiring(3, 900.0), p);
-  ASSERT_EQ(j.Answer(Special(3, drivers::MitFrameKind::kEnterMotorMode, j.wiring.ranges)), FrameUse::kAccepted);
+  ASSERT_EQ(j.Answer(Special(3, drivers::MitFrameKind::kEnterMotorMode, j.wiring.ranges)),
+            FrameUse::kAccepted);
   const hal::JointCommand hold{0.3, 0.0, 7200.0, 90.0, 0.0};
   const hal::CanFrame cmd = Command(3, hold, j.wiring.ranges);
   drivers::MitDecodedCommand sent;
-  ASSERT_EQ(drivers::DecodeMitCommand(cmd.data.data(), 8, j.wiring.ranges, &sent), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeMitCommand(cmd.data.data(), 8, j.wiring.ranges, &sent),
+            hal::HalStatus::kOk);
   for (int k = 0; k < 3000; ++k) ASSERT_EQ(j.Answer(cmd), FrameUse::kAccepted);
   // At rest kp (q_d - q) + kd qd_d + tau_ff = load, with the command as quantised on the wire
   // (the 12-bit codes have no exact zero: qd_d and tau_ff decode to half an LSB).
-  const double q_ss =
-      sent.cmd.q_rad - (p.load_Nm - sent.cmd.kd_Nms_per_rad * sent.cmd.qd_radps - sent.cmd.tau_ff_Nm) / sent.cmd.kp_Nm_per_rad;
+  const double q_ss = sent.cmd.q_rad - (p.load_Nm - sent.cmd.kd_Nms_per_rad * sent.cmd.qd_radps -
+                                        sent.cmd.tau_ff_Nm) /
+                                           sent.cmd.kp_Nm_per_rad;
   EXPECT_NEAR(j.plant.position_rad(), q_ss, 1e-9);
   EXPECT_NEAR(j.plant.velocity_radps(), 0.0, 1e-9);
   EXPECT_NEAR(j.plant.applied_torque_Nm(), p.load_Nm, 1e-6) << "the actuator carries the load";
@@ -62,7 +65,8 @@ TEST(OneJointPlant, HoldsWithTheSteadyStateErrorOfTheLoad) {
   ASSERT_EQ(j.out.size(), 1u);
   const hal::CanFrame& reply = j.out.frames()[0];
   drivers::MitReply r;
-  ASSERT_EQ(drivers::DecodeMitReply(reply.data.data(), reply.len, j.wiring.ranges, &r), hal::HalStatus::kOk);
+  ASSERT_EQ(drivers::DecodeMitReply(reply.data.data(), reply.len, j.wiring.ranges, &r),
+            hal::HalStatus::kOk);
   EXPECT_EQ(reply.id, 0u);
   EXPECT_EQ(r.actuator_id, 3);
   EXPECT_NEAR(r.q_rad, q_ss, 25.0 / 65535) << "one 16-bit position code";
@@ -79,7 +83,8 @@ TEST(OneJointPlant, ASaturatedCommandAcceleratesAtPeakTorque) {
   EXPECT_DOUBLE_EQ(j.plant.applied_torque_Nm(), 100.0);
   EXPECT_DOUBLE_EQ(j.actuator.applied_torque_Nm(), 100.0);
   // Backward Euler with the torque fixed at the limit: v1 = (J/h v0 + tau - load) / (J/h + b).
-  EXPECT_NEAR(j.plant.velocity_radps(), (0.5 / 1e-3 * v0 + 100.0 - 10.0) / (0.5 / 1e-3 + 2.0), 1e-12);
+  EXPECT_NEAR(j.plant.velocity_radps(), (0.5 / 1e-3 * v0 + 100.0 - 10.0) / (0.5 / 1e-3 + 2.0),
+              1e-12);
 }
 
 TEST(OneJointPlant, LimpItFallsToTheTerminalVelocityOfItsLoad) {
@@ -94,7 +99,8 @@ TEST(OneJointPlant, LimpItFallsToTheTerminalVelocityOfItsLoad) {
 
 TEST(OneJointPlant, SpecialFramesSilenceAndBadFrames) {
   Joint j(Wiring(2, 100.0), OneJointParams{0.1, 0.1, 0.0, 0.7});
-  EXPECT_EQ(j.Answer(Special(2, drivers::MitFrameKind::kSetZero, j.wiring.ranges)), FrameUse::kAccepted);
+  EXPECT_EQ(j.Answer(Special(2, drivers::MitFrameKind::kSetZero, j.wiring.ranges)),
+            FrameUse::kAccepted);
   EXPECT_NEAR(j.actuator.q_rad(), 0.0, 1e-12) << "set zero: the current position reads 0";
   EXPECT_EQ(j.out.size(), 1u) << "special frames are answered";
   j.Answer(Special(2, drivers::MitFrameKind::kEnterMotorMode, j.wiring.ranges));
@@ -102,14 +108,16 @@ TEST(OneJointPlant, SpecialFramesSilenceAndBadFrames) {
   sim::devices::WireFaults silent;
   silent.silent = true;
   ASSERT_TRUE(j.actuator.SetFaults(silent));
-  EXPECT_EQ(j.Answer(Command(2, hal::JointCommand{0.1, 0.0, 50.0, 1.0, 0.0}, j.wiring.ranges)), FrameUse::kAccepted);
+  EXPECT_EQ(j.Answer(Command(2, hal::JointCommand{0.1, 0.0, 50.0, 1.0, 0.0}, j.wiring.ranges)),
+            FrameUse::kAccepted);
   EXPECT_EQ(j.out.size(), 0u) << "a silent actuator does not answer ...";
   EXPECT_GT(j.actuator.last_command().kp_Nm_per_rad, 0.0) << "... but still obeys";
   EXPECT_GT(j.actuator.q_rad(), 0.0);
   ASSERT_TRUE(j.actuator.SetFaults(sim::devices::WireFaults{}));
   EXPECT_EQ(j.Answer(drivers::FrameForBus(kFdBus, 2, 5)), FrameUse::kMalformed);
   EXPECT_EQ(j.out.size(), 0u);
-  EXPECT_EQ(j.Answer(Special(3, drivers::MitFrameKind::kSetZero, j.wiring.ranges)), FrameUse::kNotAddressed);
+  EXPECT_EQ(j.Answer(Special(3, drivers::MitFrameKind::kSetZero, j.wiring.ranges)),
+            FrameUse::kNotAddressed);
   EXPECT_EQ(j.actuator.bad_frames(), 1u);
   EXPECT_EQ(j.actuator.frames_received(), 3u);
   EXPECT_EQ(j.actuator.replies_sent(), 2u);
