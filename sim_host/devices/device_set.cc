@@ -88,7 +88,7 @@ void DeviceSet::SendTo(hal::TimeNs t_ns, double tick_dt_s, std::span<hal::CanBus
   for (std::size_t b = 0; b < buses.size() && b < outboxes_.size(); ++b) {
     // A full bus queue loses the rest, as a real transmit queue would; the firmware sees them
     // missing.
-    (void)buses[b]->Send(outboxes_[b].frames());
+    IgnoreStatus(buses[b]->Send(outboxes_[b].frames()).status, "the firmware sees lost frames as missing");
   }
 }
 

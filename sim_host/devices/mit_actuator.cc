@@ -35,7 +35,7 @@ FrameUse MitActuator::Receive(const hal::CanFrame& f) {
   if (f.id != config_.wiring.can_id || f.extended()) return FrameUse::kNotAddressed;
   drivers::MitDecodedCommand d;
   if (drivers::DecodeMitCommand(f.data.data(), f.len, config_.wiring.ranges, &d) !=
-      hal::HalStatus::kOk) {
+      Status::kOk) {
     ++bad_frames_;
     return FrameUse::kMalformed;
   }
@@ -121,10 +121,11 @@ void MitActuator::Reply(double tick_dt_s, FrameOutbox* out) {
   q_at_last_reply_ = q;
   for (; replies_due_ > 0; --replies_due_) {
     std::array<std::uint8_t, drivers::kMitReplyLen> payload{};
-    // A non-finite plant state is sent as the range-middle codes the codec defines.
-    (void)drivers::EncodeMitReply(
-        drivers::MitReply{static_cast<std::uint8_t>(config_.wiring.can_id), q, qd, tau_applied_},
-        config_.wiring.ranges, &payload);
+    IgnoreStatus(drivers::EncodeMitReply(
+                     drivers::MitReply{static_cast<std::uint8_t>(config_.wiring.can_id), q, qd,
+                                       tau_applied_},
+                     config_.wiring.ranges, &payload),
+                 "a non-finite plant state goes out as the range-middle codes the codec defines");
     hal::CanFrame f = drivers::FrameForBus(config_.bus, config_.reply_id, drivers::kMitReplyLen);
     std::memcpy(f.data.data(), payload.data(), payload.size());
     if (!wire_.Transmit(&f)) continue;

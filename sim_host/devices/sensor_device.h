@@ -43,12 +43,12 @@ void ForEachValue(drivers::FootFtSample& s, Visit&& visit) {
 // zeros with the valid bit clear.
 inline void PutPayload(const drivers::ImuSample& s, hal::CanFrame* f) {
   std::array<std::uint8_t, drivers::kImuFrameLen> payload{};
-  (void)drivers::EncodeImuFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeImuFrame(s, &payload), "non-finite values go out as the codec defines");
   std::memcpy(f->data.data(), payload.data(), payload.size());
 }
 inline void PutPayload(const drivers::FootFtSample& s, hal::CanFrame* f) {
   std::array<std::uint8_t, drivers::kFootFtFrameLen> payload{};
-  (void)drivers::EncodeFootFtFrame(s, &payload);
+  IgnoreStatus(drivers::EncodeFootFtFrame(s, &payload), "non-finite values go out as the codec defines");
   std::memcpy(f->data.data(), payload.data(), payload.size());
 }
 inline std::uint8_t FrameLength(const drivers::ImuSample&) { return drivers::kImuFrameLen; }

@@ -151,7 +151,7 @@ TEST(MitActuator, EncoderQuantisesAndSetZeroMakesThePresentPositionZero) {
   ASSERT_EQ(out.size(), 1u);
   drivers::MitReply r;
   ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r),
-            hal::HalStatus::kOk);
+            Status::kOk);
   EXPECT_NEAR(r.q_rad, q0, 0.5 * 25.0 / 65535.0 + 1e-12);
 
   Tick(a, {SpecialFrame(5, drivers::MitFrameKind::kSetZero, Ranges())});
@@ -161,7 +161,7 @@ TEST(MitActuator, EncoderQuantisesAndSetZeroMakesThePresentPositionZero) {
   const double q1 = std::nearbyint(0.32 / lsb) * lsb - q0;
   EXPECT_DOUBLE_EQ(a.q_rad(), q1);
   ASSERT_EQ(drivers::DecodeMitReply(out.frames()[0].data.data(), out.frames()[0].len, Ranges(), &r),
-            hal::HalStatus::kOk);
+            Status::kOk);
   EXPECT_NEAR(r.qd_radps, q1 / kH, 0.5 * 60.0 / 4095.0 + 1e-9)
       << "velocity: encoder difference over the tick";
 }

@@ -52,7 +52,7 @@ class ScriptedImu final : public ImuSource {
 struct DecodedImu {
   drivers::ImuSample s;
   std::uint8_t status = 0;
-  hal::HalStatus decode = hal::HalStatus::kOk;
+  Status decode = Status::kOk;
 };
 DecodedImu DecodeImu(const hal::CanFrame& f) {
   DecodedImu d;
@@ -65,7 +65,7 @@ struct DecodedFt {
 };
 DecodedFt DecodeFt(const hal::CanFrame& f) {
   DecodedFt d;
-  EXPECT_EQ(drivers::DecodeFootFtFrame(f.data.data(), f.len, &d.s, &d.status), hal::HalStatus::kOk);
+  EXPECT_EQ(drivers::DecodeFootFtFrame(f.data.data(), f.len, &d.s, &d.status), Status::kOk);
   return d;
 }
 
@@ -81,7 +81,7 @@ TEST(ImuDevice, FramesCarryTheSourceNumberedFromOneWithTheSensorClock) {
   EXPECT_EQ(DecodeImu(f).s.sequence, 1);
   ASSERT_TRUE(imu.Sample(70 * hal::kNsPerMs, kDt, &f));
   const DecodedImu d = DecodeImu(f);
-  ASSERT_EQ(d.decode, hal::HalStatus::kOk);
+  ASSERT_EQ(d.decode, Status::kOk);
   EXPECT_EQ(d.s.sequence, 2);
   EXPECT_EQ(d.s.sample_time_us, (70000 & 0xFFFF)) << "low 16 bits of the microsecond clock";
   EXPECT_NE(d.status & drivers::kImuStatusOrientationValid, 0);
@@ -166,7 +166,7 @@ TEST(ImuDevice, ValueFaultsNaNStuckAndClamp) {
   ASSERT_TRUE(imu.SetFaults(fault));
   ASSERT_TRUE(imu.Sample(0, kDt, &f));
   DecodedImu d = DecodeImu(f);
-  ASSERT_EQ(d.decode, hal::HalStatus::kOk);
+  ASSERT_EQ(d.decode, Status::kOk);
   EXPECT_EQ(d.status & drivers::kImuStatusOrientationValid, 0)
       << "NaN: the codec marks the frame invalid";
 

@@ -2,6 +2,8 @@
 // only when told to, and wiring and frame helpers (also used by the bench and ODE tests).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 
 #include "drivers/mit_protocol.h"
@@ -77,7 +79,7 @@ inline hal::CanFrame CommandFrame(std::uint16_t id, const hal::JointCommand& c,
                                   const drivers::MitRanges& r) {
   hal::CanFrame f = drivers::FrameForBus(kFdBus, id, 8);
   drivers::MitPayload p{};
-  (void)drivers::EncodeMitCommand(c, r, &p);
+  EXPECT_EQ(drivers::EncodeMitCommand(c, r, &p), Status::kOk);
   std::memcpy(f.data.data(), p.data(), 8);
   return f;
 }
@@ -85,7 +87,7 @@ inline hal::CanFrame CommandFrame(std::uint16_t id, const hal::JointCommand& c,
 // The command as the actuator sees it after the wire's quantisation.
 inline hal::JointCommand Decoded(const hal::CanFrame& f, const drivers::MitRanges& r) {
   drivers::MitDecodedCommand d;
-  (void)drivers::DecodeMitCommand(f.data.data(), f.len, r, &d);
+  EXPECT_EQ(drivers::DecodeMitCommand(f.data.data(), f.len, r, &d), Status::kOk);
   return d.cmd;
 }
 

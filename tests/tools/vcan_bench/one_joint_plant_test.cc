@@ -51,7 +51,7 @@ TEST(OneJointPlant, HoldsWithTheSteadyStateErrorOfTheLoad) {
   const hal::CanFrame cmd = Command(3, hold, j.wiring.ranges);
   drivers::MitDecodedCommand sent;
   ASSERT_EQ(drivers::DecodeMitCommand(cmd.data.data(), 8, j.wiring.ranges, &sent),
-            hal::HalStatus::kOk);
+            Status::kOk);
   for (int k = 0; k < 3000; ++k) ASSERT_EQ(j.Answer(cmd), FrameUse::kAccepted);
   // At rest kp (q_d - q) + kd qd_d + tau_ff = load, with the command as quantised on the wire
   // (the 12-bit codes have no exact zero: qd_d and tau_ff decode to half an LSB).
@@ -66,7 +66,7 @@ TEST(OneJointPlant, HoldsWithTheSteadyStateErrorOfTheLoad) {
   const hal::CanFrame& reply = j.out.frames()[0];
   drivers::MitReply r;
   ASSERT_EQ(drivers::DecodeMitReply(reply.data.data(), reply.len, j.wiring.ranges, &r),
-            hal::HalStatus::kOk);
+            Status::kOk);
   EXPECT_EQ(reply.id, 0u);
   EXPECT_EQ(r.actuator_id, 3);
   EXPECT_NEAR(r.q_rad, q_ss, 25.0 / 65535) << "one 16-bit position code";
