@@ -162,51 +162,11 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     *error = std::string("drivers: ") + StatusName(io_status) + " (every joint needs an actuator in drivers/wiring.cc)";
     return false;
   }
-  devices_ = std::make_unique<devices::DeviceSet>(wiring.buses.size());
   device_ports_.clear();
   for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
     device_ports_.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices));
   }
-  joint_plants_.clear();
-  imu_source_.reset();
-  foot_sources_.clear();
-  const devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
-  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
-    const drivers::DeviceWiring& dw = wiring.devices[d];
-    const drivers::BusConfig& bus = wiring.buses[dw.bus];
-    const std::uint64_t device_seed = options.seed * 0x100000001B3ull + d + 1;
-    const std::uint64_t fault_seed = device_seed ^ 0xFA017ull;  // the wire faults' own generator
-    std::string why;
-    if (dw.kind == drivers::DeviceKind::kActuator) {
-      const int j = robot_.FindJoint(dw.name);
-      if (j < 0) continue;  // wired but not in this robot
-      const JointDesc& jd = robot_.joints()[j];
-      devices::MitActuatorConfig ac;
-      ac.wiring = dw;
-      ac.bus = bus;
-      ac.reply_id = wiring.reply_id;
-      ac.effort_limit_Nm = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
-      ac.implicit_law = options.actuator_law == "implicit";
-      ac.latency_ticks = options.latency_ticks;
-      ac.encoder_bits = options.encoder_bits;
-      ac.fault_seed = fault_seed;
-      JointFriction friction;
-      friction.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
-      friction.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
-      joint_plants_.emplace_back(world_.get(), j, friction);
-      why = devices_->AddActuator(ac, &joint_plants_.back());
-    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_source_) {
-      imu_source_ = std::make_unique<OdeImuSource>(world_.get(), pelvis_link_, options.gravity_mps2);
-      why = devices_->AddImu(devices::SensorConfig{dw, bus, noise, device_seed, fault_seed}, imu_source_.get());
-    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
-      foot_sources_.emplace_back(world_.get(), sole_link_[dw.foot]);
-      why = devices_->AddFootFt(devices::SensorConfig{dw, bus, noise, device_seed, fault_seed}, &foot_sources_.back());
-    }
-    if (!why.empty()) {
-      *error = "devices: " + why;
-      return false;
-    }
-  }
+  if (!devices_.Build(wiring, robot_, options, world_.get(), pelvis_link_, sole_link_, error)) return false;
   push_links_.clear();
   for (const PushSpec& p : options.pushes) {
     push_links_.push_back(robot_.FindLink(p.body));
@@ -216,11 +176,7 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     }
   }
   actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
-  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
-    for (std::size_t a = 0; a < joint_plants_.size(); ++a) {
-      if (joint_plants_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
-    }
-  }
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) actuator_of_fw_joint_[i] = devices_.ActuatorOfJoint(fw_to_plant_[i]);
 
   // Stats and log.
   tick_ = 0;
@@ -366,22 +322,22 @@ void LockstepRunner::PlantStep() {
   if (finished()) return;
 
   // 2. Devices take their command frames.
-  devices_->ReceiveFrom(device_ports_);
-  devices_->BeginTick();
+  devices().ReceiveFrom(device_ports_);
+  devices().BeginTick();
 
   // 3. Physics substeps.
   for (int s = 0; s < options_.substeps; ++s) {
     const double t_sub = static_cast<double>(tick_ * options_.substeps + s) * h_s_;
-    devices_->BeforeStep(h_s_);
+    devices().BeforeStep(h_s_);
     ApplyPushes(t_sub, h_s_);
     world_->Step();
-    devices_->AfterStep();
+    devices().AfterStep();
   }
 
   // 4. Physics time has advanced: clock to t + dt, then replies and sensor frames.
   clock_.Advance(dt_ns_);
   ++tick_;
-  devices_->SendTo(clock_.Now(), dt_s_, device_ports_);
+  devices().SendTo(clock_.Now(), dt_s_, device_ports_);
 
   UpdateStats();
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
@@ -438,10 +394,7 @@ void LockstepRunner::LogRow() {
   put(have_cop ? cop.x() : nan);
   put(have_cop ? cop.y() : nan);
   for (std::size_t foot = 0; foot < hal::kNumFeet; ++foot) {
-    Vec3 f = Vec3::Zero();
-    for (const OdeFootWrench& m : foot_sources_) {
-      if (m.sole_link() == sole_link_[foot]) f = m.true_force_world_N();
-    }
+    const Vec3 f = devices_.TrueFootForceWorld(sole_link_[foot]);
     put(f.x());
     put(f.y());
     put(f.z());
@@ -459,7 +412,7 @@ void LockstepRunner::LogRow() {
   put(stale);
   for (int j : fw_to_plant_) put(world_->JointPosition(j));
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
-  for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices_->actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
+  for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices().actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
   log_.Row(row_);
 }

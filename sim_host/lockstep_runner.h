@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +16,6 @@
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
 #include "sim_host/csv_log.h"
-#include "sim_host/devices/device_set.h"
 #include "sim_host/ode_devices.h"
 #include "sim_host/ode_world.h"
 #include "sim_host/robot_description.h"
@@ -80,8 +78,8 @@ class LockstepRunner {
   std::size_t num_joints() const { return joint_names_.size(); }
   const drivers::RobotIo& io() const { return *io_; }
   // The simulated devices (their fault switches: devices().actuators()[i].SetFaults, ...).
-  const devices::DeviceSet& devices() const { return *devices_; }
-  devices::DeviceSet& devices() { return *devices_; }
+  const devices::DeviceSet& devices() const { return devices_.set(); }
+  devices::DeviceSet& devices() { return devices_.set(); }
 
  private:
   void ApplyPushes(double t_start_s, double h);
@@ -104,12 +102,9 @@ class LockstepRunner {
   std::vector<std::string> joint_names_;   // firmware order
   std::vector<const char*> joint_name_ptrs_;
   std::vector<int> fw_to_plant_;
-  std::vector<int> actuator_of_fw_joint_;  // firmware joint -> index into devices_->actuators(), or -1
+  std::vector<int> actuator_of_fw_joint_;  // firmware joint -> index into devices().actuators(), or -1
   std::vector<int> push_links_;
-  std::deque<OdeJoint> joint_plants_;      // like devices_->actuators()
-  std::unique_ptr<OdeImuSource> imu_source_;
-  std::deque<OdeFootWrench> foot_sources_;  // like devices_->feet()
-  std::unique_ptr<devices::DeviceSet> devices_;
+  OdeDevices devices_;
   std::vector<hal::CanBus*> device_ports_;  // per bus, device side
   int pelvis_link_ = -1;
   std::array<int, hal::kNumFeet> sole_link_{{-1, -1}};

@@ -1,6 +1,8 @@
 // ode_devices.cc: the ODE joint, IMU link and foot wrench behind the simulated devices.
 #include "sim_host/ode_devices.h"
 
+#include <cmath>
+
 namespace fw::sim {
 namespace {
 
@@ -74,6 +76,68 @@ devices::SoleWrench OdeFootWrench::Sample() {
   wrench_.force_N = sole.linear().transpose() * f;
   wrench_.torque_Nm = sole.linear().transpose() * tau_sole;
   return wrench_;
+}
+
+bool OdeDevices::Build(const drivers::Wiring& wiring, const RobotDescription& robot,
+                       const SimOptions& options, OdeWorld* world, int imu_link,
+                       const std::array<int, hal::kNumFeet>& sole_links, std::string* error) {
+  set_ = std::make_unique<devices::DeviceSet>(wiring.buses.size());
+  joints_.clear();
+  imu_.reset();
+  feet_.clear();
+  const devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
+  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
+    const drivers::DeviceWiring& dw = wiring.devices[d];
+    const drivers::BusConfig& bus = wiring.buses[dw.bus];
+    const std::uint64_t device_seed = options.seed * 0x100000001B3ull + d + 1;
+    const std::uint64_t fault_seed = device_seed ^ 0xFA017ull;  // the wire faults' own generator
+    const devices::SensorConfig sensor{dw, bus, noise, device_seed, fault_seed};
+    std::string why;
+    if (dw.kind == drivers::DeviceKind::kActuator) {
+      const int j = robot.FindJoint(dw.name);
+      if (j < 0) continue;  // wired but not in this robot
+      const JointDesc& jd = robot.joints()[j];
+      devices::MitActuatorConfig ac;
+      ac.wiring = dw;
+      ac.bus = bus;
+      ac.reply_id = wiring.reply_id;
+      ac.effort_limit_Nm = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
+      ac.implicit_law = options.actuator_law == "implicit";
+      ac.latency_ticks = options.latency_ticks;
+      ac.encoder_bits = options.encoder_bits;
+      ac.fault_seed = fault_seed;
+      JointFriction friction;
+      friction.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
+      friction.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
+      joints_.emplace_back(world, j, friction);
+      why = set_->AddActuator(ac, &joints_.back());
+    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
+      imu_ = std::make_unique<OdeImuSource>(world, imu_link, options.gravity_mps2);
+      why = set_->AddImu(sensor, imu_.get());
+    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
+      feet_.emplace_back(world, sole_links[dw.foot]);
+      why = set_->AddFootFt(sensor, &feet_.back());
+    }
+    if (!why.empty()) {
+      *error = "devices: " + why;
+      return false;
+    }
+  }
+  return true;
+}
+
+int OdeDevices::ActuatorOfJoint(int joint) const {
+  for (std::size_t a = 0; a < joints_.size(); ++a) {
+    if (joints_[a].joint() == joint) return static_cast<int>(a);
+  }
+  return -1;
+}
+
+Vec3 OdeDevices::TrueFootForceWorld(int sole_link) const {
+  for (const OdeFootWrench& f : feet_) {
+    if (f.sole_link() == sole_link) return f.true_force_world_N();
+  }
+  return Vec3::Zero();
 }
 
 }  // namespace fw::sim

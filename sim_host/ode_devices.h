@@ -1,9 +1,19 @@
 // ode_devices.h: the ODE plant behind the simulated devices (sim_host/devices/): a robot joint
-// with its friction for an actuator, the IMU's link, the contact wrench on a foot.
+// with its friction for an actuator, the IMU's link, the contact wrench on a foot, and every
+// device of a wiring built on them (the simulation's device side).
 #pragma once
 
+#include <array>
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "drivers/wiring.h"
+#include "sim_host/devices/device_set.h"
 #include "sim_host/devices/plant.h"
 #include "sim_host/ode_world.h"
+#include "sim_host/robot_description.h"
+#include "sim_host/sim_options.h"
 
 namespace fw::sim {
 
@@ -71,6 +81,29 @@ class OdeFootWrench final : public devices::FootWrenchSource {
   int steps_ = 0;
   Vec3 force_world_ = Vec3::Zero();
   devices::SoleWrench wrench_;
+};
+
+// The devices of `wiring` on the world: an actuator for every wired joint the robot has (law,
+// latency, encoder, friction from the options, effort limit from the URDF), the IMU on
+// `imu_link`, an F/T sensor under each sole, with per-device seeds derived from options.seed.
+class OdeDevices {
+ public:
+  // false with *error when a device cannot be set up. `world` must outlive this.
+  bool Build(const drivers::Wiring& wiring, const RobotDescription& robot,
+             const SimOptions& options, OdeWorld* world, int imu_link,
+             const std::array<int, hal::kNumFeet>& sole_links, std::string* error);
+  devices::DeviceSet& set() { return *set_; }
+  const devices::DeviceSet& set() const { return *set_; }
+  // Index into set().actuators() of the actuator on plant joint `joint`, or -1.
+  int ActuatorOfJoint(int joint) const;
+  // Ground truth of the last F/T sample under this sole: the contact force, world axes, N.
+  Vec3 TrueFootForceWorld(int sole_link) const;
+
+ private:
+  std::unique_ptr<devices::DeviceSet> set_;
+  std::deque<OdeJoint> joints_;  // like set().actuators()
+  std::unique_ptr<OdeImuSource> imu_;
+  std::deque<OdeFootWrench> feet_;  // like set().feet()
 };
 
 }  // namespace fw::sim
