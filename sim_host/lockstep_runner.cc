@@ -239,45 +239,13 @@ bool LockstepRunner::BuildDevices(std::string* error) {
     return false;
   }
   runtime_->set_observer(this);
-  actuators_.clear();
-  actuators_on_bus_.assign(wiring.buses.size(), {});
-  feet_.clear();
-  foot_bus_.clear();
-  const SensorNoise noise = SensorNoise{}.Scaled(options_.sensor_noise);
-  for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
-    const drivers::DeviceWiring& dw = wiring.devices[d];
-    const drivers::BusConfig& bus = wiring.buses[dw.bus];
-    const std::uint64_t device_seed = options_.seed * 0x100000001B3ull + d + 1;
-    if (dw.kind == drivers::DeviceKind::kActuator) {
-      const int j = robot_.FindJoint(dw.name);
-      if (j < 0) continue;  // wired but not in this robot
-      const JointDesc& jd = robot_.joints()[j];
-      ActuatorModelOptions ao;
-      ao.implicit_law = options_.actuator_law == "implicit";
-      ao.latency_ticks = options_.latency_ticks;
-      ao.coulomb_Nm = options_.coulomb_Nm >= 0 ? options_.coulomb_Nm : jd.friction;
-      ao.viscous_Nms = options_.viscous_Nms >= 0 ? options_.viscous_Nms : jd.damping;
-      ao.encoder_bits = options_.encoder_bits;
-      const double effort = std::isfinite(jd.effort) ? jd.effort : dw.ranges.tau_max_Nm;
-      actuators_on_bus_[dw.bus].push_back(static_cast<int>(actuators_.size()));
-      actuators_.emplace_back(dw, bus, wiring.reply_id, j, effort, ao);
-      actuators_.back().ConfigureFriction(*world_);
-    } else if (dw.kind == drivers::DeviceKind::kImu && !imu_) {
-      imu_ = std::make_unique<ImuModel>(dw, bus, pelvis_link_, options_.gravity_mps2, noise, device_seed);
-      imu_bus_ = dw.bus;
-    } else if (dw.kind == drivers::DeviceKind::kFootFt) {
-      feet_.emplace_back(dw, bus, sole_link_[dw.foot], noise, device_seed);
-      foot_bus_.push_back(dw.bus);
-    }
+  device_ports_.clear();
+  for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
+    device_ports_.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices));
   }
-  outgoing_.assign(wiring.buses.size(), {});
-  rx_buffer_.assign(64, hal::CanFrame{});
+  if (!devices_.Build(wiring, robot_, options_, world_.get(), pelvis_link_, sole_link_, error)) return false;
   actuator_of_fw_joint_.assign(fw_to_plant_.size(), -1);
-  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) {
-    for (std::size_t a = 0; a < actuators_.size(); ++a) {
-      if (actuators_[a].joint() == fw_to_plant_[i]) actuator_of_fw_joint_[i] = static_cast<int>(a);
-    }
-  }
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) actuator_of_fw_joint_[i] = devices_.ActuatorOfJoint(fw_to_plant_[i]);
   return true;
 }
 
@@ -411,43 +379,22 @@ void LockstepRunner::AfterController(std::uint64_t cycle, hal::TimeNs t_ns, cons
 // in this cycle, physics runs, the clock advances, the devices answer.
 void LockstepRunner::StepTick() {
   // 2. Devices take their command frames.
-  for (std::size_t b = 0; b < actuators_on_bus_.size(); ++b) {
-    hal::sim::SimCanPort* port = network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices);
-    for (int batch = 0; batch < 64; ++batch) {
-      const hal::IoResult r = port->Receive(rx_buffer_);
-      for (std::size_t k = 0; k < r.count; ++k) {
-        for (int a : actuators_on_bus_[b]) {
-          if (actuators_[static_cast<std::size_t>(a)].Receive(rx_buffer_[k])) break;
-        }
-      }
-      if (r.count < rx_buffer_.size()) break;
-    }
-  }
-  for (ActuatorModel& a : actuators_) a.BeginTick(*world_);
-  if (imu_) imu_->BeginTick(*world_);
-  for (FootFtModel& f : feet_) f.BeginTick();
+  devices().ReceiveFrom(device_ports_);
+  devices().BeginTick();
 
   // 3. Physics substeps.
   for (int s = 0; s < options_.substeps; ++s) {
     const double t_sub = static_cast<double>(tick_ * options_.substeps + s) * h_s_;
-    for (ActuatorModel& a : actuators_) a.BeforeStep(*world_, h_s_);
+    devices().BeforeStep(h_s_);
     ApplyPushes(t_sub, h_s_);
     world_->Step();
-    for (ActuatorModel& a : actuators_) a.AfterStep(*world_, h_s_);
-    for (FootFtModel& f : feet_) f.AfterStep(*world_);
+    devices().AfterStep();
   }
 
   // 4. Physics time has advanced: clock to t + dt, then replies and sensor frames.
   clock_.Advance(dt_ns_);
   ++tick_;
-  const hal::TimeNs t_next = clock_.Now();
-  for (auto& frames : outgoing_) frames.clear();
-  for (ActuatorModel& a : actuators_) a.Reply(*world_, dt_s_, &outgoing_[a.wiring().bus]);
-  if (imu_) outgoing_[imu_bus_].push_back(imu_->Sample(*world_, dt_s_, t_next));
-  for (std::size_t f = 0; f < feet_.size(); ++f) outgoing_[foot_bus_[f]].push_back(feet_[f].Sample(*world_, t_next));
-  for (std::size_t b = 0; b < outgoing_.size(); ++b) {
-    network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices)->Send(outgoing_[b]);
-  }
+  devices().SendTo(clock_.Now(), dt_s_, device_ports_);
 
   UpdateStats();
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
@@ -509,10 +456,7 @@ void LockstepRunner::LogRow() {
   put(have_cop ? cop.x() : nan);
   put(have_cop ? cop.y() : nan);
   for (std::size_t foot = 0; foot < hal::kNumFeet; ++foot) {
-    Vec3 f = Vec3::Zero();
-    for (const FootFtModel& m : feet_) {
-      if (m.sole_link() == sole_link_[foot]) f = m.true_force_world_N();
-    }
+    const Vec3 f = devices_.TrueFootForceWorld(sole_link_[foot]);
     put(f.x());
     put(f.y());
     put(f.z());
@@ -531,7 +475,7 @@ void LockstepRunner::LogRow() {
   put(stale);
   for (int j : fw_to_plant_) put(world_->JointPosition(j));
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
-  for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
+  for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices().actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
   log_.Row(row_);
 }
