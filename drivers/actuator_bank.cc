@@ -46,6 +46,10 @@ bool ActuatorBank::HandleReply(hal::BusId bus, const hal::CanFrame& f) {
     ++counters_.parse_errors;
     return true;
   }
+  if (MitReplySaturated(f.data.data())) {
+    ++counters_.saturated_replies;
+    return true;
+  }
   if (a.replied) ++counters_.duplicate_replies;
   a.replied = true;
   a.m.q_rad = reply.q_rad;

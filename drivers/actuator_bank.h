@@ -27,13 +27,16 @@ struct BankCounters {
   std::uint64_t duplicate_replies = 0;  // a second reply from one actuator in one cycle
   std::uint64_t unknown_frames = 0;     // frames neither the bank nor the sink took
   std::uint64_t parse_errors = 0;       // reply-id frames that did not decode
+  // Replies whose position or velocity sits at an end code (MitReplySaturated): the joint's true
+  // value is beyond the actuator's range, so the reply is not used (the joint stays stale).
+  std::uint64_t saturated_replies = 0;
   std::uint64_t reenters = 0;           // kOn actuators sent enter-motor-mode again after silence
   std::uint64_t bus_errors = 0;         // Send/Receive calls that returned a non-ok status
 };
 
 // The bus cycle of tick k (the controller runs between the two phases):
 //   ReceiveReplies(): drain every bus; actuator replies (id = wiring.reply_id, 6 bytes) update
-//     the joint named by byte 0; other frames go to `sink`. An actuator without a reply in this
+//     the joint named by byte 0 unless saturated (counted, not used); other frames go to `sink`. An actuator without a reply in this
 //     cycle is stale (its last values are kept, missed_cycles counts up).
 //   SendCommands(): one frame per actuator, grouped into one Send per bus:
 //     motors disabled -> exit-motor-mode (the actuators still answer, so the state stays fresh);

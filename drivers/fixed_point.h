@@ -40,6 +40,15 @@ inline std::int16_t ToFixed16(double x, double lsb, bool* saturated) {
   return static_cast<std::int16_t>(code);
 }
 inline double FromFixed16(std::int16_t code, double lsb) { return static_cast<double>(code) * lsb; }
+// The code ToFixed16 never produces (-32768, 0x8000): a frame carrying it is malformed.
+inline constexpr std::int16_t kFixed16NeverSent = -32768;
+// True when one of the `count` big-endian 16-bit fields starting at p is kFixed16NeverSent.
+inline bool HasNeverSentCode(const std::uint8_t* p, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (p[2 * i] == 0x80 && p[2 * i + 1] == 0x00) return true;
+  }
+  return false;
+}
 
 inline void PutU16Be(std::uint8_t* p, std::uint16_t v) {
   p[0] = static_cast<std::uint8_t>(v >> 8);

@@ -28,6 +28,7 @@ hal::HalStatus EncodeFootFtFrame(const FootFtSample& s, std::array<std::uint8_t,
 hal::HalStatus DecodeFootFtFrame(const std::uint8_t* d, std::uint8_t len, FootFtSample* out,
                                  std::uint8_t* status_out) {
   if (len != kFootFtFrameLen) return hal::HalStatus::kParseError;
+  if (HasNeverSentCode(&d[4], 6)) return hal::HalStatus::kParseError;  // fx fy fz tx ty tz
   out->sequence = d[0];
   out->sample_time_us = GetU16Be(&d[2]);
   for (int i = 0; i < 3; ++i) {

@@ -31,7 +31,9 @@ inline constexpr std::uint8_t kFootFtStatusTorqueClamped = 1u << 2;
 // kOk; kInvalidArgument for non-finite values (sent as 0 with the valid bit clear).
 // Out-of-range values clamp and set the flag.
 hal::HalStatus EncodeFootFtFrame(const FootFtSample& sample, std::array<std::uint8_t, kFootFtFrameLen>* out);
-// kParseError for a wrong length. Validity and clamping are in *status_out (may be null).
+// kParseError for a wrong length or a field holding the code 0x8000 (-32768, never sent: it
+// would decode to -8192 N / -655.36 Nm, outside the documented range; *out unchanged).
+// Validity and clamping are in *status_out (may be null).
 hal::HalStatus DecodeFootFtFrame(const std::uint8_t* data, std::uint8_t len, FootFtSample* out,
                                  std::uint8_t* status_out);
 

@@ -35,6 +35,7 @@ hal::HalStatus EncodeImuFrame(const ImuSample& s, std::array<std::uint8_t, kImuF
 hal::HalStatus DecodeImuFrame(const std::uint8_t* d, std::uint8_t len, ImuSample* out,
                               std::uint8_t* status_out) {
   if (len != kImuFrameLen) return hal::HalStatus::kParseError;
+  if (HasNeverSentCode(&d[4], 10)) return hal::HalStatus::kParseError;  // 4 quaternion + 6 rate/force fields
   std::array<double, 4> q{};
   double norm2 = 0.0;
   for (int i = 0; i < 4; ++i) {

@@ -34,8 +34,9 @@ inline constexpr std::uint8_t kImuStatusAccelClamped = 1u << 2;
 // kOk; kInvalidArgument when a value is non-finite (it is sent as 0 and its clamped flag set,
 // orientation as identity with the valid bit clear). Out-of-range values clamp and set the flag.
 hal::HalStatus EncodeImuFrame(const ImuSample& sample, std::array<std::uint8_t, kImuFrameLen>* out);
-// kParseError for a wrong length or a quaternion whose decoded norm is outside [0.99, 1.01]
-// (then *out is unchanged); on success the quaternion is renormalised. *status_out gets the
+// kParseError for a wrong length, a field holding the code 0x8000 (-32768, never sent: it would
+// decode outside the documented range) or a quaternion whose decoded norm is outside
+// [0.99, 1.01] (then *out is unchanged); on success the quaternion is renormalised. *status_out gets the
 // status byte (may be null).
 hal::HalStatus DecodeImuFrame(const std::uint8_t* data, std::uint8_t len, ImuSample* out,
                               std::uint8_t* status_out);

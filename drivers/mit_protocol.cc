@@ -124,4 +124,10 @@ hal::HalStatus DecodeMitReply(const std::uint8_t* d, std::uint8_t len, const Mit
   return hal::HalStatus::kOk;
 }
 
+bool MitReplySaturated(const std::uint8_t* d) {
+  const std::uint32_t q = (static_cast<std::uint32_t>(d[1]) << 8) | d[2];
+  const std::uint32_t qd = (static_cast<std::uint32_t>(d[3]) << 4) | (d[4] >> 4);
+  return q == 0 || q == 0xFFFF || qd == 0 || qd == kMax12;
+}
+
 }  // namespace fw::drivers

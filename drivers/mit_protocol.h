@@ -78,5 +78,10 @@ hal::HalStatus EncodeMitReply(const MitReply& reply, const MitRanges& ranges,
 // kParseError when len != 6.
 hal::HalStatus DecodeMitReply(const std::uint8_t* data, std::uint8_t len, const MitRanges& ranges,
                               MitReply* out);
+// True when a 6-byte reply's position or velocity code is an end code (q 0 or 0xFFFF, qd 0 or
+// 0xFFF): the encoder clamps there, so the actuator's value lay at or beyond the range and the
+// decoded value is not the joint's. (An end torque code is the actuator's peak torque, which a
+// joint can legitimately report, so it is not included.)
+bool MitReplySaturated(const std::uint8_t* data);
 
 }  // namespace fw::drivers

@@ -43,6 +43,8 @@ bool SensorReceivers::Consume(hal::BusId bus, const hal::CanFrame& f) {
       ++counters_.parse_errors;
     } else if ((status & kImuStatusOrientationValid) == 0) {
       ++counters_.invalid;
+    } else if ((status & (kImuStatusGyroClamped | kImuStatusAccelClamped)) != 0) {
+      ++counters_.clamped;
     } else if (Accept(imu_, s.sequence)) {
       imu_data_.quat_wxyz = s.quat_wxyz;
       imu_data_.gyro_radps = s.gyro_radps;
@@ -59,6 +61,8 @@ bool SensorReceivers::Consume(hal::BusId bus, const hal::CanFrame& f) {
       ++counters_.parse_errors;
     } else if ((status & kFootFtStatusValid) == 0) {
       ++counters_.invalid;
+    } else if ((status & (kFootFtStatusForceClamped | kFootFtStatusTorqueClamped)) != 0) {
+      ++counters_.clamped;
     } else if (Accept(slot, s.sequence)) {
       foot_data_[foot].force_N = s.force_N;
       foot_data_[foot].torque_Nm = s.torque_Nm;

@@ -15,14 +15,17 @@ namespace fw::drivers {
 
 struct SensorCounters {
   std::uint64_t frames = 0;         // sensor frames accepted
-  std::uint64_t parse_errors = 0;   // wrong length or bad quaternion
+  std::uint64_t parse_errors = 0;   // wrong length, a never-sent 0x8000 code or a bad quaternion
   std::uint64_t invalid = 0;        // frames with the status valid bit clear (data not used)
+  // Frames with a clamped bit set (IMU gyro/accel, F/T force/torque): the true value lies beyond
+  // the frame's range, so the sample is not used (the sensor goes stale as for a lost frame).
+  std::uint64_t clamped = 0;
   std::uint64_t duplicates = 0;     // same sequence number as the previous frame
 };
 
 // One IMU (the first kImu device of the wiring) and up to one F/T sensor per foot. A sensor is
-// fresh in a cycle when a valid frame with a new sequence number arrived since the last
-// EndCycle(); otherwise it is stale and keeps its last values.
+// fresh in a cycle when a valid, unclamped frame with a new sequence number arrived since the
+// last EndCycle(); otherwise it is stale and keeps its last values.
 class SensorReceivers final : public FrameSink {
  public:
   // kOk; kInvalidArgument for an invalid wiring. Sensors missing from the wiring stay invalid.

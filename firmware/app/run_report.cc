@@ -53,11 +53,11 @@ void WriteRunReport(std::FILE* out, const RobotConfig& config, const RobotRuntim
   const drivers::SensorCounters& sens = runtime.io().sensors().counters();
   std::fprintf(out,
                "fw-robot: drivers replies=%llu duplicate_replies=%llu unknown_frames=%llu parse_errors=%llu "
-               "bus_errors=%llu reenters=%llu sensor_frames=%llu sensor_parse_errors=%llu sensor_invalid=%llu "
-               "sensor_duplicates=%llu\n",
+               "saturated_replies=%llu bus_errors=%llu reenters=%llu sensor_frames=%llu sensor_parse_errors=%llu "
+               "sensor_invalid=%llu sensor_clamped=%llu sensor_duplicates=%llu\n",
                U(bank.replies), U(bank.duplicate_replies), U(bank.unknown_frames), U(bank.parse_errors),
-               U(bank.bus_errors), U(bank.reenters), U(sens.frames), U(sens.parse_errors), U(sens.invalid),
-               U(sens.duplicates));
+               U(bank.saturated_replies), U(bank.bus_errors), U(bank.reenters), U(sens.frames), U(sens.parse_errors),
+               U(sens.invalid), U(sens.clamped), U(sens.duplicates));
   const TripInfo& trip = runtime.safety().trip();
   const char* trip_name = "-";
   if (trip.reason == TripReason::kStaleActuator || (trip.reason == TripReason::kNonFiniteSensor && trip.index >= 0)) {
