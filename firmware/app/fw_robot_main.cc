@@ -4,9 +4,11 @@
 //   fw-robot --config FILE [--free-run] [--cycles N] [--fault-free-cycles N] [--report FILE]
 //            [--no-rt]
 //   fw-robot --bench RECORDING [--config FILE] [--bench-repeat N] [--no-rt]
-// Exit status: 0 after the requested cycles (or SIGINT/SIGTERM), 2 for a bad command line or
-// configuration (nothing is opened), 3 when a bus cannot be opened, 4 when start-up fails,
-// 5 when the benchmark recording cannot be read.
+// Exit status: 0 after the requested cycles (or SIGINT/SIGTERM), 1 when the report file could
+// not be written completely, 2 for a bad command line, configuration or report path (nothing is
+// opened), 3 when a bus cannot be opened (or this kernel has no SocketCAN), 4 when start-up
+// fails (also: --cycles ended before every actuator answered), 5 when the benchmark recording
+// cannot be read.
 //
 // The controller's static state (configuration, buses, controller, runtime) lives in the link
 // section .fw_state (firmware/app/static_state.h, ld/fw_state.ld); after the real-time set-up
@@ -17,6 +19,8 @@
 // memory) and prints per-component wall time per tick (firmware/app/bench_mode.h).
 #include <signal.h>
 
+#include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +35,7 @@
 #include "firmware/app/socketcan_waiter.h"
 #include "firmware/app/state_region.h"
 #include "firmware/app/static_state.h"
+#include "firmware/core/number_parse.h"
 #include "gen/robot_model.h"
 #include "hal/socketcan/socketcan_bus.h"
 
@@ -75,11 +80,17 @@ void Usage() {
                "       fw-robot --bench RECORDING [--config FILE] [--bench-repeat N] [--no-rt]\n");
 }
 
-bool ParseCount(const char* s, unsigned long long* out) {
-  char* end = nullptr;
-  *out = std::strtoull(s, &end, 10);
-  return end != s && *end == '\0';
+// A whole decimal number in [lo, hi] (fw::ParseInteger); prints why not.
+bool ParseCount(const char* option, const char* s, long long lo, long long hi, unsigned long long* out) {
+  std::int64_t v = 0;
+  if (fw::ParseInteger(s, lo, hi, /*allow_hex=*/false, &v) != fw::Status::kOk) {
+    std::fprintf(stderr, "fw-robot: %s: '%s' is not a whole number in [%lld, %lld]\n", option, s, lo, hi);
+    return false;
+  }
+  *out = static_cast<unsigned long long>(v);
+  return true;
 }
+constexpr long long kMaxCycles = 1000000000000LL;  // 1e12 cycles: 31 years at 1 kHz
 
 bool ParseArgs(int argc, char** argv, Args* a) {
   for (int i = 1; i < argc; ++i) {
@@ -92,11 +103,11 @@ bool ParseArgs(int argc, char** argv, Args* a) {
     } else if (std::strcmp(k, "--bench") == 0 && has_value) {
       a->bench = argv[++i];
     } else if (std::strcmp(k, "--bench-repeat") == 0 && has_value) {
-      if (!ParseCount(argv[++i], &a->bench_repeat) || a->bench_repeat == 0 || a->bench_repeat > 1000) return false;
+      if (!ParseCount(k, argv[++i], 1, 1000, &a->bench_repeat)) return false;
     } else if (std::strcmp(k, "--cycles") == 0 && has_value) {
-      if (!ParseCount(argv[++i], &a->cycles)) return false;
+      if (!ParseCount(k, argv[++i], 1, kMaxCycles, &a->cycles)) return false;
     } else if (std::strcmp(k, "--fault-free-cycles") == 0 && has_value) {
-      if (!ParseCount(argv[++i], &a->fault_free_cycles)) return false;
+      if (!ParseCount(k, argv[++i], 0, kMaxCycles, &a->fault_free_cycles)) return false;
     } else if (std::strcmp(k, "--free-run") == 0) {
       a->free_run = true;
     } else if (std::strcmp(k, "--no-rt") == 0) {
@@ -171,6 +182,13 @@ int OpenBus(std::size_t b) {
     return 0;
   }
   const int err = g_buses[b].stats().last_errno;
+  if (err == EAFNOSUPPORT) {  // retrying cannot help: the kernel has no CAN at all
+    std::fprintf(stderr,
+                 "fw-robot: bus %zu %s: this kernel has no SocketCAN (socket(AF_CAN): %s); fw-robot cannot run on "
+                 "this host (the vcan bench, make vcan-bench, runs it in a user-mode kernel with CAN)\n",
+                 b, g_config.bus_names[b].label.data(), std::strerror(err));
+    return 3;
+  }
   if (g_buses[b].configured()) {
     std::fprintf(stderr, "fw-robot: bus %zu %s: %s missing (%s); retrying while running\n", b,
                  g_config.bus_names[b].label.data(), o.ifname, std::strerror(err));
@@ -207,9 +225,29 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (std::size_t i = 0; i < g_joint_names.size(); ++i) g_joint_names[i] = fw::RobotModel::kJoints[i].name;
-  if (fw::app::CheckConfigCoversJoints(g_config, g_joint_names, &error) != fw::Status::kOk) {
-    std::fprintf(stderr, "fw-robot: %s: %s\nfw-robot: not starting\n", args.config, error.message.data());
+  std::array<fw::app::JointLimits, fw::RobotModel::kNumJoints> limits{};
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const fw::model::JointInfo& j = fw::RobotModel::kJoints[i];
+    limits[i] = fw::app::JointLimits{j.name, j.lower, j.upper, j.velocity_limit, j.effort_limit};
+  }
+  if (fw::app::CheckConfigCoversJoints(g_config, g_joint_names, &error) != fw::Status::kOk ||
+      fw::app::CheckConfigAgainstJointLimits(g_config, limits, &error) != fw::Status::kOk) {
+    if (error.line > 0) {
+      std::fprintf(stderr, "fw-robot: %s:%d: %s\nfw-robot: not starting\n", args.config, error.line, error.message.data());
+    } else {
+      std::fprintf(stderr, "fw-robot: %s: %s\nfw-robot: not starting\n", args.config, error.message.data());
+    }
     return 2;
+  }
+  // The report file is opened before anything starts, so a bad path stops here.
+  std::FILE* report = nullptr;
+  if (args.report != nullptr && args.bench == nullptr) {
+    report = std::fopen(args.report, "w");
+    if (report == nullptr) {
+      std::fprintf(stderr, "fw-robot: --report: cannot write %s: %s\nfw-robot: not starting\n", args.report,
+                   std::strerror(errno));
+      return 2;
+    }
   }
   if (g_controller.Configure() != fw::Status::kOk) {
     std::fprintf(stderr, "fw-robot: the controller rejects the robot model\n");
@@ -272,14 +310,19 @@ int main(int argc, char** argv) {
   g_runtime.Settle(50 * fw::hal::kNsPerMs);  // count the replies to the last commands
   const std::span<const fw::hal::socketcan::SocketCanBus* const> sc(sc_ptrs.data(), g_config.num_buses);
   fw::app::WriteRunReport(stdout, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);
-  if (args.report != nullptr) {
-    std::FILE* f = std::fopen(args.report, "w");
-    if (f == nullptr) {
-      std::fprintf(stderr, "fw-robot: cannot write %s\n", args.report);
-    } else {
-      fw::app::WriteRunReport(f, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);
-      std::fclose(f);
+  int rc = 0;
+  if (report != nullptr) {
+    fw::app::WriteRunReport(report, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);
+    const bool failed = std::ferror(report) != 0;
+    if (std::fclose(report) != 0 || failed) {
+      std::fprintf(stderr, "fw-robot: --report: writing %s failed\n", args.report);
+      rc = 1;
     }
   }
-  return 0;
+  if (!g_runtime.stats().started && g_stop == 0) {
+    std::fprintf(stderr, "fw-robot: %llu cycles ran and the robot never started: not every actuator answered\n",
+                 args.cycles);
+    return 4;
+  }
+  return rc;
 }

@@ -2,18 +2,29 @@
 #include "firmware/app/robot_config.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include <charconv>
+#include <cerrno>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
 
+#include "drivers/mit_protocol.h"
+#include "firmware/core/number_parse.h"
+
 namespace fw::app {
 namespace {
 
 constexpr std::size_t kMaxTokens = 16;
+// Longest silence of an actuator before the safety monitor trips, stale_cycles / rate_hz: a
+// sixth of the LIPM time constant sqrt(z / g) = 0.29 s of a 0.85 m CoM (thesis Ch. 5), so a
+// dead actuator is damped before a fall develops; the default is 5 ms.
+constexpr double kMaxSilence_s = 0.05;
+// Free-running loop (the vcan bench): every cycle with a silent actuator waits the whole reply
+// deadline, so the trip comes after stale_cycles x deadline; the bench needs 5 x 300 ms.
+constexpr double kMaxFreeRunSilence_s = 2.0;
 
 struct Line {
   int number = 0;
@@ -57,6 +68,9 @@ class Parser {
   bool Bool(std::string_view key, std::string_view v, bool* out);
   bool Name(std::string_view what, std::string_view v, char* dst, std::size_t cap);
   int FindBus(std::string_view label) const;
+  // Zero velocity and torque inside the ranges, and the damping and limp commands and the replies
+  // round-trip through the codec to finite values (the actuator decodes what is sent).
+  bool ActuatorRangesSafe(const char* name, const drivers::MitRanges& r, double damping_kd);
 
   bool Loop(const Line& l);
   bool Rt(const Line& l);
@@ -125,42 +139,23 @@ bool Parser::Leftover(const Attrs& a) {
 }
 
 bool Parser::Int(std::string_view key, std::string_view v, std::int64_t lo, std::int64_t hi, std::int64_t* out) {
-  bool negative = false;
-  std::string_view digits = v;
-  if (!digits.empty() && (digits.front() == '-' || digits.front() == '+')) {
-    negative = digits.front() == '-';
-    digits.remove_prefix(1);
+  const Status s = ParseInteger(v, lo, hi, /*allow_hex=*/true, out);
+  if (s == Status::kOutOfRange) {
+    return Fail("%.*s=%.*s out of range [%lld, %lld]", static_cast<int>(key.size()), key.data(),
+                static_cast<int>(v.size()), v.data(), static_cast<long long>(lo), static_cast<long long>(hi));
   }
-  int base = 10;
-  if (digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) {
-    base = 16;
-    digits.remove_prefix(2);
-  }
-  std::int64_t value = 0;
-  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), value, base);
-  if (digits.empty() || r.ec != std::errc() || r.ptr != digits.data() + digits.size()) {
+  if (s != Status::kOk) {
     return Fail("%.*s: '%.*s' is not an integer", static_cast<int>(key.size()), key.data(),
                 static_cast<int>(v.size()), v.data());
   }
-  if (negative) value = -value;
-  if (value < lo || value > hi) {
-    return Fail("%.*s=%lld out of range [%lld, %lld]", static_cast<int>(key.size()), key.data(),
-                static_cast<long long>(value), static_cast<long long>(lo), static_cast<long long>(hi));
-  }
-  *out = value;
   return true;
 }
 
 bool Parser::Real(std::string_view key, std::string_view v, double* out) {
-  double value = 0.0;
-  const char* begin = v.data();
-  if (!v.empty() && v.front() == '+') ++begin;  // from_chars takes no leading '+'
-  const auto r = std::from_chars(begin, v.data() + v.size(), value);
-  if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(value)) {
+  if (ParseFiniteReal(v, out) != Status::kOk) {
     return Fail("%.*s: '%.*s' is not a finite number", static_cast<int>(key.size()), key.data(),
                 static_cast<int>(v.size()), v.data());
   }
-  *out = value;
   return true;
 }
 
@@ -197,6 +192,59 @@ bool Parser::Name(std::string_view what, std::string_view v, char* dst, std::siz
   return true;
 }
 
+bool Parser::ActuatorRangesSafe(const char* name, const drivers::MitRanges& r, double damping_kd) {
+  const double tau_lsb = (r.tau_max_Nm - r.tau_min_Nm) / 4095.0;  // 12-bit fields
+  const double qd_lsb = (r.qd_max_radps - r.qd_min_radps) / 4095.0;
+  const double kd_lsb = r.kd_max_Nms_per_rad / 4095.0;
+  const double q_span = r.q_max_rad - r.q_min_rad;
+  if (!std::isfinite(tau_lsb) || !std::isfinite(qd_lsb) || !std::isfinite(q_span)) {
+    return Fail("actuator %s: a range spans more than a double holds (q=%g:%g qd=%g:%g tau=%g:%g): the codes "
+                "would decode to non-finite values",
+                name, r.q_min_rad, r.q_max_rad, r.qd_min_radps, r.qd_max_radps, r.tau_min_Nm, r.tau_max_Nm);
+  }
+  drivers::MitDecodedCommand limp;
+  const drivers::MitPayload limp_bytes = drivers::EncodeMitSpecial(drivers::MitFrameKind::kCommand, r);
+  (void)drivers::DecodeMitCommand(limp_bytes.data(), drivers::kMitCommandLen, r, &limp);
+  if (!(r.tau_min_Nm < 0.0 && r.tau_max_Nm > 0.0)) {
+    return Fail("actuator %s: tau=%g:%g must contain 0: the damping and limp commands send zero torque, which "
+                "this range turns into %g N m at the actuator",
+                name, r.tau_min_Nm, r.tau_max_Nm, limp.cmd.tau_ff_Nm);
+  }
+  if (!(r.qd_min_radps < 0.0 && r.qd_max_radps > 0.0)) {
+    return Fail("actuator %s: qd=%g:%g must contain 0 (the damping command asks for zero velocity)", name,
+                r.qd_min_radps, r.qd_max_radps);
+  }
+  // What the safety monitor sends (kp = 0, kd = damping_kd, zero velocity and torque), decoded
+  // as the actuator decodes it.
+  hal::JointCommand damping;
+  damping.q_rad = 0.5 * (r.q_min_rad + r.q_max_rad);
+  damping.kd_Nms_per_rad = damping_kd;
+  drivers::MitPayload bytes;
+  drivers::MitDecodedCommand got;
+  const bool encoded = drivers::EncodeMitCommand(damping, r, &bytes) == hal::HalStatus::kOk;
+  (void)drivers::DecodeMitCommand(bytes.data(), drivers::kMitCommandLen, r, &got);
+  std::array<std::uint8_t, drivers::kMitReplyLen> reply{};
+  drivers::MitReply back;
+  bool reply_finite = true;
+  for (double q : {r.q_min_rad, r.q_max_rad}) {
+    (void)drivers::EncodeMitReply(drivers::MitReply{1, q, r.qd_max_radps, r.tau_min_Nm}, r, &reply);
+    (void)drivers::DecodeMitReply(reply.data(), drivers::kMitReplyLen, r, &back);
+    reply_finite = reply_finite && std::isfinite(back.q_rad) && std::isfinite(back.qd_radps) && std::isfinite(back.tau_Nm);
+  }
+  const bool damping_ok = encoded && got.kind == drivers::MitFrameKind::kCommand && std::isfinite(got.cmd.q_rad) &&
+                          got.cmd.kp_Nm_per_rad == 0.0 && std::abs(got.cmd.kd_Nms_per_rad - damping_kd) <= kd_lsb &&
+                          std::abs(got.cmd.qd_radps) <= qd_lsb && std::abs(got.cmd.tau_ff_Nm) <= tau_lsb;
+  const bool limp_ok = limp.cmd.kp_Nm_per_rad == 0.0 && limp.cmd.kd_Nms_per_rad == 0.0 &&
+                       std::abs(limp.cmd.tau_ff_Nm) <= tau_lsb;
+  if (!damping_ok || !limp_ok || !reply_finite) {
+    return Fail("actuator %s: the ranges do not round-trip: the damping command decodes to kp=%g kd=%g qd=%g tau=%g, "
+                "the limp command to tau=%g%s",
+                name, got.cmd.kp_Nm_per_rad, got.cmd.kd_Nms_per_rad, got.cmd.qd_radps, got.cmd.tau_ff_Nm,
+                limp.cmd.tau_ff_Nm, reply_finite ? "" : ", replies to non-finite values");
+  }
+  return true;
+}
+
 int Parser::FindBus(std::string_view label) const {
   for (std::size_t b = 0; b < out_->num_buses; ++b) {
     if (label == std::string_view(out_->bus_names[b].label.data())) return static_cast<int>(b);
@@ -227,7 +275,22 @@ bool Parser::Loop(const Line& l) {
     if (!Int("stale_cycles", v, 1, 10000, &n)) return false;
     c.stale_limit_cycles = static_cast<std::uint16_t>(n);
   }
-  return Leftover(a);
+  if (!Leftover(a)) return false;
+  const double silence_s = c.stale_limit_cycles / c.rate_hz;
+  if (silence_s > kMaxSilence_s) {
+    return Fail("stale_cycles=%u at rate_hz=%g lets an actuator stay silent for %g s before the safety monitor "
+                "trips; at most %g s (%.0f cycles) is allowed",
+                static_cast<unsigned>(c.stale_limit_cycles), c.rate_hz, silence_s, kMaxSilence_s,
+                std::floor(kMaxSilence_s * c.rate_hz));
+  }
+  const double free_run_s = c.stale_limit_cycles * (static_cast<double>(c.reply_deadline_ns) * 1e-9);
+  if (free_run_s > kMaxFreeRunSilence_s) {
+    return Fail("reply_deadline_us=%lld with stale_cycles=%u: a free-running loop would take %g s to trip on a "
+                "silent actuator; stale_cycles x reply_deadline must be at most %g s",
+                static_cast<long long>(c.reply_deadline_ns / hal::kNsPerUs), static_cast<unsigned>(c.stale_limit_cycles),
+                free_run_s, kMaxFreeRunSilence_s);
+  }
+  return true;
 }
 
 bool Parser::Rt(const Line& l) {
@@ -324,6 +387,7 @@ bool Parser::Device(const Line& l, drivers::DeviceKind kind) {
   d = drivers::DeviceWiring{};
   d.name = out_->device_names[i].data();
   d.kind = kind;
+  out_->device_lines[i] = line_;
   Attrs a;
   if (!SplitAttrs(l, 2, &a)) return false;
   std::string_view v;
@@ -359,6 +423,7 @@ bool Parser::Device(const Line& l, drivers::DeviceKind kind) {
     if (!(kd > 0.0) || kd > r.kd_max_Nms_per_rad) {
       return Fail("actuator %s: damping_kd must lie in (0, kd_max=%g]", d.name, r.kd_max_Nms_per_rad);
     }
+    if (!ActuatorRangesSafe(d.name, r, kd)) return false;
     out_->damping_kd[i] = kd;
   } else if (kind == drivers::DeviceKind::kFootFt) {
     if (!Get(a, "foot", true, &v)) return false;
@@ -422,6 +487,7 @@ void Reset(RobotConfig* c) {
   c->bus_names = {};
   c->devices = {};
   c->device_names = {};
+  c->device_lines = {};
   c->damping_kd = {};
 }
 
@@ -452,6 +518,15 @@ Status ParseRobotConfig(std::string_view text, RobotConfig* out, ConfigError* er
     std::string_view raw = Sub(text, pos, end - pos);
     ++number;
     parser.set_line(number);
+    // Text only: a NUL or another control character (tab and the CR of CRLF aside) means a binary
+    // file or a damaged line; names must not hide one either.
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      const unsigned char c = static_cast<unsigned char>(raw[k]);
+      if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) {
+        parser.Fail("%s byte 0x%02x in column %zu (not a text file?)", c == 0 ? "NUL" : "control", c, k + 1);
+        return Status::kParseError;
+      }
+    }
     const std::size_t hash = raw.find('#');
     if (hash != std::string_view::npos) raw = Sub(raw, 0, hash);
     raw = Trim(raw);
@@ -483,8 +558,15 @@ Status LoadRobotConfigFile(const char* path, RobotConfig* out, ConfigError* erro
     std::snprintf(error->message.data(), error->message.size(), "cannot open %s: %s", path, std::strerror(errno));
     return Status::kNotFound;
   }
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    std::snprintf(error->message.data(), error->message.size(), "a directory, not a configuration file");
+    return Status::kNotFound;
+  }
   std::size_t used = 0;
   bool too_long = false;
+  int read_errno = 0;
   for (int rounds = 0; rounds < 1024; ++rounds) {
     if (used == g_file_buffer.size()) {
       char probe = 0;
@@ -492,10 +574,16 @@ Status LoadRobotConfigFile(const char* path, RobotConfig* out, ConfigError* erro
       break;
     }
     const ssize_t n = ::read(fd, g_file_buffer.data() + used, g_file_buffer.size() - used);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) read_errno = errno;
     if (n <= 0) break;
     used += static_cast<std::size_t>(n);
   }
   ::close(fd);
+  if (read_errno != 0) {
+    std::snprintf(error->message.data(), error->message.size(), "cannot read %s: %s", path, std::strerror(read_errno));
+    return Status::kNotFound;
+  }
   if (too_long) {
     std::snprintf(error->message.data(), error->message.size(), "%s is longer than %zu bytes", path,
                   kMaxConfigFileBytes);
@@ -523,6 +611,53 @@ Status CheckConfigCoversJoints(const RobotConfig& config, std::span<const char* 
       return Status::kNotFound;
     }
   }
+  return Status::kOk;
+}
+
+Status CheckConfigAgainstJointLimits(const RobotConfig& config, std::span<const JointLimits> joints,
+                                     ConfigError* error) {
+  *error = ConfigError{};
+  for (const JointLimits& j : joints) {
+    const int k = config.FindActuator(j.name);
+    if (k < 0) {
+      std::snprintf(error->message.data(), error->message.size(), "joint %s of the robot model has no actuator line",
+                    j.name);
+      return Status::kNotFound;
+    }
+    const drivers::MitRanges& r = config.devices[static_cast<std::size_t>(k)].ranges;
+    error->line = config.device_lines[static_cast<std::size_t>(k)];
+    const auto fail = [&](const char* what, double lo, double hi, const char* limit, double value, const char* unit) {
+      std::snprintf(error->message.data(), error->message.size(),
+                    "actuator %s: %s=%g:%g does not cover the robot model's %s +-%g %s", j.name, what, lo, hi, limit,
+                    value, unit);
+      return Status::kOutOfRange;
+    };
+    if ((std::isfinite(j.lower_rad) && r.q_min_rad > j.lower_rad) ||
+        (std::isfinite(j.upper_rad) && r.q_max_rad < j.upper_rad)) {
+      std::snprintf(error->message.data(), error->message.size(),
+                    "actuator %s: q=%g:%g does not cover the robot model's position limits [%g, %g] rad", j.name,
+                    r.q_min_rad, r.q_max_rad, j.lower_rad, j.upper_rad);
+      return Status::kOutOfRange;
+    }
+    if (std::isfinite(j.velocity_radps) && (r.qd_min_radps > -j.velocity_radps || r.qd_max_radps < j.velocity_radps)) {
+      return fail("qd", r.qd_min_radps, r.qd_max_radps, "velocity limit", j.velocity_radps, "rad/s");
+    }
+    if (std::isfinite(j.effort_Nm)) {
+      if (r.tau_min_Nm > -j.effort_Nm || r.tau_max_Nm < j.effort_Nm) {
+        return fail("tau", r.tau_min_Nm, r.tau_max_Nm, "effort limit", j.effort_Nm, "N m");
+      }
+      const double reach = std::fmax(-r.tau_min_Nm, r.tau_max_Nm);
+      if (reach > kMaxTorqueRangeOverEffort * j.effort_Nm) {
+        std::snprintf(error->message.data(), error->message.size(),
+                      "actuator %s: tau=%g:%g reaches %.1f x the robot model's effort limit %g N m (at most %g x: "
+                      "zero torque would be sent %g N m off)",
+                      j.name, r.tau_min_Nm, r.tau_max_Nm, reach / j.effort_Nm, j.effort_Nm, kMaxTorqueRangeOverEffort,
+                      0.5 * (r.tau_max_Nm - r.tau_min_Nm) / 4095.0);
+        return Status::kOutOfRange;
+      }
+    }
+  }
+  error->line = 0;
   return Status::kOk;
 }
 

@@ -58,6 +58,7 @@ struct RobotConfig {
   std::size_t num_devices = 0;
   std::array<drivers::DeviceWiring, kMaxConfigDevices> devices{};
   std::array<std::array<char, kConfigNameCapacity>, kMaxConfigDevices> device_names{};
+  std::array<int, kMaxConfigDevices> device_lines{};  // the line of each device, for messages
   // Damping gain the safety monitor commands to each actuator, N m s/rad (> 0, <= kd_max).
   std::array<double, kMaxConfigDevices> damping_kd{};
 
@@ -73,7 +74,7 @@ struct RobotConfig {
 // Where parsing stopped and why ("line 12: actuator l_leg_hpz: unknown bus 'left_lg'").
 struct ConfigError {
   int line = 0;  // 1-based; 0 when the error concerns the whole file
-  std::array<char, 192> message{};
+  std::array<char, 320> message{};
 };
 
 // Parses the text format below into *out (reset first). kOk, or kParseError with *error set
@@ -90,9 +91,14 @@ struct ConfigError {
 //
 // loop, rt and reply_id are optional (defaults above); every attribute of bus/actuator/imu/ft
 // lines is required except fd (default no) and data_bps (default nominal_bps). Numbers are
-// decimal or 0x-hex integers and decimal reals; ranges are MIN:MAX with MIN < MAX. A bus must be
-// declared before devices name it. The result must pass drivers::ValidateWiring (ids unique per
-// bus, actuator ids 1..255, sensors on FD buses, ...); each check names the offending line.
+// decimal or 0x-hex integers and decimal reals with at most one sign (fw::ParseInteger,
+// fw::ParseFiniteReal); ranges are MIN:MAX with MIN < MAX. A bus must be declared before devices
+// name it. The result must pass drivers::ValidateWiring (ids unique per bus, actuator ids 1..255,
+// sensors on FD buses, ...); each check names the offending line. Safety checks: an actuator's qd
+// and tau ranges contain 0 and its damping and limp commands and replies round-trip through the
+// codec to finite values near what was meant; stale_cycles / rate_hz <= 50 ms and
+// stale_cycles x reply_deadline <= 2 s (the silence before a trip); the text holds no NUL or
+// other control bytes.
 Status ParseRobotConfig(std::string_view text, RobotConfig* out, ConfigError* error);
 
 // Reads and parses a file (at most kMaxConfigFileBytes). kNotFound when it cannot be read,
@@ -104,5 +110,22 @@ Status LoadRobotConfigFile(const char* path, RobotConfig* out, ConfigError* erro
 // joint outside the list (kNotFound, *error names the joint).
 Status CheckConfigCoversJoints(const RobotConfig& config, std::span<const char* const> joint_names,
                                ConfigError* error);
+
+// A joint's limits from the robot description (URDF); +-infinity where it gives none.
+struct JointLimits {
+  const char* name = nullptr;
+  double lower_rad = 0.0;
+  double upper_rad = 0.0;
+  double velocity_radps = 0.0;
+  double effort_Nm = 0.0;
+};
+// Checks each named joint's actuator ranges against its limits: q covers [lower, upper], qd
+// covers +-velocity, tau covers +-effort and reaches at most kMaxTorqueRangeOverEffort x effort
+// (beyond that the 12-bit torque code wastes two bits and zero torque is sent with an error of
+// more than 0.1 % of the effort). kOutOfRange with *error (line of the actuator) naming the joint,
+// the range and the limit; kNotFound for a joint without an actuator line.
+inline constexpr double kMaxTorqueRangeOverEffort = 4.0;
+Status CheckConfigAgainstJointLimits(const RobotConfig& config, std::span<const JointLimits> joints,
+                                     ConfigError* error);
 
 }  // namespace fw::app

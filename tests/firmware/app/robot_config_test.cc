@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -175,6 +176,33 @@ TEST(RobotConfig, BadLinesAreRefusedWithTheLineAndAReason) {
       {"ft", "bus c if=vcan9 nominal_bps=500000", 9, "bus lines must come before the devices"},
       {"ft", "actuator j3 bus=a id=3 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1 x", 9,
        "expected key=value, got 'x'"},
+      // Issue 17 item 4 (each was accepted before): torque ranges that turn the damping and limp
+      // commands' zero torque into +500 N m, and ranges whose codes decode to NaN.
+      {"actuator j1", "actuator j1 bus=a id=1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=500:900 damping_kd=1", 6,
+       "tau=500:900 must contain 0: the damping and limp commands send zero torque, which this range turns into "
+       "500 N m at the actuator"},
+      {"actuator j1", "actuator j1 bus=a id=1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1e308:1e308 damping_kd=1", 6,
+       "a range spans more than a double holds"},
+      {"actuator j1", "actuator j1 bus=a id=1 q=-1e308:1e308 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1", 6,
+       "a range spans more than a double holds"},
+      {"actuator j1", "actuator j1 bus=a id=1 q=-1:1 qd=1:30 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1", 6,
+       "qd=1:30 must contain 0"},
+      // One sign only, and none after 0x (read as 1 and -1 before).
+      {"actuator j1", "actuator j1 bus=a id=--1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1", 6,
+       "id: '--1' is not an integer"},
+      {"actuator j1", "actuator j1 bus=a id=+-1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1", 6,
+       "id: '+-1' is not an integer"},
+      {"actuator j1", "actuator j1 bus=a id=1 q=--1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1", 6,
+       "q: '--1' is not a finite number"},
+      {"rt", "rt cpu=0x-1", 2, "cpu: '0x-1' is not an integer"},
+      {"rt", "rt cpu=99999999999999999999", 2, "cpu=99999999999999999999 out of range [-1, 1023]"},
+      // The silence before the safety monitor trips: 20 s, 52 ms at 500 Hz; 3 x 1 s free-running.
+      {"loop", "loop rate_hz=500 stale_cycles=10000", 1,
+       "stale_cycles=10000 at rate_hz=500 lets an actuator stay silent for 20 s before the safety monitor trips; "
+       "at most 0.05 s (25 cycles) is allowed"},
+      {"loop", "loop rate_hz=500 stale_cycles=26", 1, "stay silent for 0.052 s"},
+      {"loop", "loop rate_hz=500 reply_deadline_us=1000000 stale_cycles=3", 1,
+       "reply_deadline_us=1000000 with stale_cycles=3: a free-running loop would take 3 s to trip"},
   };
   for (const BadCase& bad : cases) {
     RobotConfig c;
@@ -191,6 +219,81 @@ TEST(RobotConfig, BadLinesAreRefusedWithTheLineAndAReason) {
   EXPECT_STREQ(e.message.data(), "no bus lines");
   EXPECT_EQ(ParseRobotConfig("bus a if=x nominal_bps=1000000\n", &c, &e), Status::kParseError);
   EXPECT_STREQ(e.message.data(), "no actuator lines");
+}
+
+TEST(RobotConfig, TheSilenceBoundsAcceptTheirLimits) {
+  RobotConfig c;
+  ConfigError e;
+  EXPECT_EQ(ParseRobotConfig(Replace(kMinimal, "loop", "loop rate_hz=500 stale_cycles=25"), &c, &e), Status::kOk)
+      << e.message.data();
+  // The vcan bench's slow kernel: 5 cycles x 300 ms (tools/vcan_bench/vcan_bench.sh).
+  EXPECT_EQ(ParseRobotConfig(Replace(kMinimal, "loop", "loop reply_deadline_us=300000 stale_cycles=5"), &c, &e),
+            Status::kOk)
+      << e.message.data();
+}
+
+// A NUL byte (binary file, or a NUL after bus=a that made the message say "unknown bus 'a'") or
+// another control character is refused with its line and column.
+TEST(RobotConfig, NulAndControlBytesAreRefused) {
+  const struct {
+    std::string line;
+    const char* message;
+  } cases[] = {
+      {std::string("actuator j1 bus=a") + '\0' + " id=1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1",
+       "NUL byte 0x00 in column 18 (not a text file?)"},
+      {std::string("actuator j") + '\0' + "1 bus=a id=1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1",
+       "NUL byte 0x00 in column 11"},
+      {"actuator j1 bus=a id=1 q=-1:1 qd=-1:1 kp_max=1 kd_max=1 tau=-1:1 damping_kd=1 # \x01", "control byte 0x01"},
+  };
+  for (const auto& k : cases) {
+    RobotConfig c;
+    ConfigError e;
+    EXPECT_EQ(ParseRobotConfig(Replace(kMinimal, "actuator j1", k.line), &c, &e), Status::kParseError);
+    EXPECT_EQ(e.line, 6);
+    EXPECT_NE(std::string(e.message.data()).find(k.message), std::string::npos) << e.message.data();
+  }
+}
+
+TEST(RobotConfig, RangesMustAgreeWithTheRobotModelsLimits) {
+  RobotConfig c;
+  ConfigError e;
+  ASSERT_EQ(ParseRobotConfig(kMinimal, &c, &e), Status::kOk);
+  const double inf = std::numeric_limits<double>::infinity();
+  // j1: q +-12.5, qd +-30, tau +-18; j2: q +-1, qd +-10, tau +-5.
+  std::array<JointLimits, 2> limits = {JointLimits{"j1", -2.0, 2.0, 20.0, 18.0}, JointLimits{"j2", -1.0, 1.0, 10.0, 5.0}};
+  EXPECT_EQ(CheckConfigAgainstJointLimits(c, limits, &e), Status::kOk) << e.message.data();
+  limits[0] = JointLimits{"j1", -inf, inf, inf, inf};  // continuous, no limits given
+  EXPECT_EQ(CheckConfigAgainstJointLimits(c, limits, &e), Status::kOk) << e.message.data();
+  const struct {
+    JointLimits j2;
+    const char* message;
+  } cases[] = {
+      {{"j2", -1.0, 1.0, 10.0, 900.0}, "actuator j2: tau=-5:5 does not cover the robot model's effort limit +-900 N m"},
+      {{"j2", -1.0, 1.0, 10.0, 1.0},
+       "actuator j2: tau=-5:5 reaches 5.0 x the robot model's effort limit 1 N m (at most 4 x"},
+      {{"j2", -1.0, 1.5, 10.0, 5.0}, "actuator j2: q=-1:1 does not cover the robot model's position limits [-1, 1.5] rad"},
+      {{"j2", -1.0, 1.0, 12.0, 5.0}, "actuator j2: qd=-10:10 does not cover the robot model's velocity limit +-12 rad/s"},
+  };
+  for (const auto& k : cases) {
+    limits[1] = k.j2;
+    EXPECT_EQ(CheckConfigAgainstJointLimits(c, limits, &e), Status::kOutOfRange) << k.message;
+    EXPECT_EQ(e.line, 7) << "the actuator's line";
+    EXPECT_NE(std::string(e.message.data()).find(k.message), std::string::npos) << e.message.data();
+  }
+  limits[1] = JointLimits{"j3", -1.0, 1.0, 1.0, 1.0};
+  EXPECT_EQ(CheckConfigAgainstJointLimits(c, limits, &e), Status::kNotFound);
+}
+
+TEST(RobotConfig, TheRobotFileAgreesWithTheUrdfLimits) {
+  RobotConfig c;
+  ConfigError e;
+  ASSERT_EQ(LoadRobotConfigFile(kConfigPath, &c, &e), Status::kOk) << e.message.data();
+  std::array<JointLimits, RobotModel::kNumJoints> limits{};
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const model::JointInfo& j = RobotModel::kJoints[i];
+    limits[i] = JointLimits{j.name, j.lower, j.upper, j.velocity_limit, j.effort_limit};
+  }
+  EXPECT_EQ(CheckConfigAgainstJointLimits(c, limits, &e), Status::kOk) << e.line << ": " << e.message.data();
 }
 
 TEST(RobotConfig, MissingAndUnknownJointsAreNamed) {
@@ -217,6 +320,9 @@ TEST(RobotConfig, FilesThatCannotBeReadOrAreTooLongAreRefused) {
   }
   EXPECT_EQ(LoadRobotConfigFile(path.c_str(), &c, &e), Status::kCapacityExceeded);
   std::remove(path.c_str());
+  // A directory said "no bus lines" before.
+  EXPECT_EQ(LoadRobotConfigFile("firmware/app", &c, &e), Status::kNotFound);
+  EXPECT_STREQ(e.message.data(), "a directory, not a configuration file");
 }
 
 TEST(RobotConfig, ParsingAllocatesNothing) {
