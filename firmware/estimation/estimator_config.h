@@ -9,6 +9,7 @@
 #include "firmware/estimation/com_offset_estimator.h"
 #include "firmware/estimation/contact_state.h"
 #include "firmware/estimation/pelvis_kalman_filter.h"
+#include "firmware/estimation/plausibility.h"
 #include "hal/robot_io_limits.h"
 
 namespace fw::estimation {
@@ -26,6 +27,9 @@ struct EstimatorConfig {
   Vec3 imu_pos_in_base_m = Vec3::Zero();
   // The IMU counts as stale (kFlagImuStale, health invalid) after this many missed cycles.
   std::uint16_t imu_max_missed_cycles = 5;
+  // Bounds beyond which a finite sample is rejected (plausibility.h; joint bounds relative to the
+  // model's URDF limits).
+  PlausibilityLimits plausibility;
 
   // Second-order Butterworth cut-off per joint (Hz), model joint order (thesis Table 3.5).
   std::array<double, hal::kMaxJoints> velocity_cutoff_Hz{};

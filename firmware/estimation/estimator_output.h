@@ -30,20 +30,31 @@ enum EstimatorFlag : std::uint32_t {
   kFlagBadTimeStep = 1u << 7,     // t_ns did not advance by a plausible step: nominal dt used
   kFlagFrameMismatch = 1u << 8,   // SensorFrame::num_joints differs from the model
   kFlagComOffsetSettling = 1u << 9,  // the CoM offset filter has not yet run for its settle time
+  // Finite but physically impossible samples (plausibility.h), rejected like non-finite ones:
+  kFlagJointImplausible = 1u << 10,  // a joint angle far beyond its limits or a rate far beyond its limit
+                                     // (kFlagJointInvalid is set too)
+  kFlagImuImplausible = 1u << 11,    // quaternion norm, rate, specific force or an orientation jump the
+                                     // gyro cannot explain (kFlagImuInvalid is set too)
+  kFlagTimeNotAdvancing = 1u << 12,  // t_ns equal to or before the previous tick's (kFlagBadTimeStep too)
 };
 
 struct EstimatorHealth {
   // kOk: every input fresh and finite. kNotReady: not configured or not initialised.
-  // kInvalidInput: some input was non-finite or missing (last good values used; see flags).
+  // kInvalidInput: some input was non-finite, implausible or missing (last good values used;
+  // see flags), or the time did not advance.
   // kStale: some input is stale (IMU beyond its limit or a joint this cycle).
   Status status = Status::kNotReady;
   std::uint32_t flags = kFlagNotInitialised;
-  // True when q and v may be used for control: initialised, IMU usable (valid, finite, not
-  // stale beyond the limit) and every joint valid and finite. Single stale ticks of joints or a
-  // missing contact do not clear it (they are flagged).
+  // True when q and v may be used for control: initialised, IMU usable (valid, finite,
+  // plausible, not stale beyond the limit), every joint valid, finite and plausible, and the time
+  // advancing. Single stale ticks of joints or a missing contact do not clear it (they are flagged).
   bool valid = false;
   std::uint64_t invalid_input_ticks = 0;  // ticks with status kInvalidInput since Configure
   std::uint64_t stale_ticks = 0;          // ticks with status kStale since Configure
+  // Plausibility outcomes since Configure (EstimatorConfig::plausibility): rejected samples.
+  std::uint64_t implausible_joint_samples = 0;  // one per joint and tick
+  std::uint64_t implausible_imu_samples = 0;
+  std::uint64_t time_not_advancing_ticks = 0;
 };
 
 // The CoM offset / external force estimate (thesis Eq. 3.43-3.44). Everything in world axes.

@@ -1,6 +1,8 @@
 // state_estimator.cc: the per-tick estimator pipeline (see state_estimator.h).
 #include "firmware/estimation/state_estimator.h"
 
+#include "firmware/estimation/plausibility.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,6 +66,7 @@ Status StateEstimator::Configure(const EstimatorConfig& config) {
   dyn_.SetGravity(Vec3(0.0, 0.0, -config.gravity_mps2));
   configured_ = true;
   invalid_ticks_ = stale_ticks_ = 0;
+  implausible_joint_samples_ = implausible_imu_samples_ = time_not_advancing_ticks_ = 0;
   Reset();
   return Status::kOk;
 }
@@ -71,6 +74,7 @@ Status StateEstimator::Configure(const EstimatorConfig& config) {
 void StateEstimator::Reset() {
   initialised_ = false;
   imu_seen_ = false;
+  imu_accept_tick_ = 0;
   joint_seen_.fill(false);
   for (Butterworth2& f : rate_filters_) f.Reset();
   detector_.Reset();
@@ -107,6 +111,10 @@ void StateEstimator::ReadJoints(const hal::SensorFrame& s, std::uint32_t* flags)
         *flags |= kFlagJointInvalid;
       } else if (!std::isfinite(m.q_rad) || !std::isfinite(m.qd_radps) || !std::isfinite(m.tau_Nm)) {
         *flags |= kFlagJointInvalid;
+      } else if (!JointSamplePlausible(m.q_rad, m.qd_radps, RobotModel::kJoints[i].lower, RobotModel::kJoints[i].upper,
+                                       RobotModel::kJoints[i].velocity_limit, config_.plausibility)) {
+        *flags |= kFlagJointInvalid | kFlagJointImplausible;
+        ++implausible_joint_samples_;
       } else {
         if (m.freshness.stale) *flags |= kFlagJointStale;
         // Eq. 3.56: q_c = q - K_e tau.
@@ -134,14 +142,27 @@ bool StateEstimator::ReadImu(const hal::SensorFrame& s, std::uint32_t* flags) {
     acc_world_.setZero();  // prediction without acceleration; orientation and rate held
     return false;
   }
+  const Mat3 r_imu = q_imu.normalized().toRotationMatrix();   // IMU axes -> world
+  Quat base_quat = Quat(Mat3(r_imu * config_.imu_rot_in_base.transpose())).normalized();  // base -> world
+  if (base_quat.w() < 0.0) base_quat.coeffs() *= -1.0;
+  const Vec3 omega_base = config_.imu_rot_in_base * ToVec3(imu.gyro_radps);
+  // Finite but impossible: rejected like a non-finite sample (orientation and rate held). The
+  // orientation may move from the last accepted one only as far as the gyro explains.
+  const double since_accept_s = static_cast<double>(tick_ - imu_accept_tick_) * config_.dt_s;
+  if (!ImuSamplePlausible(q_imu, ToVec3(imu.gyro_radps), ToVec3(imu.accel_mps2), config_.plausibility) ||
+      (imu_seen_ && !OrientationStepPlausible(base_quat_, base_quat, omega_base_.norm(), omega_base.norm(),
+                                              since_accept_s, config_.plausibility))) {
+    *flags |= kFlagImuInvalid | kFlagImuImplausible;
+    ++implausible_imu_samples_;
+    acc_world_.setZero();
+    return false;
+  }
+  imu_accept_tick_ = tick_;
   const bool too_old = imu.freshness.missed_cycles > config_.imu_max_missed_cycles;
   if (too_old) *flags |= kFlagImuStale;
-  const Mat3 r_imu = q_imu.normalized().toRotationMatrix();   // IMU axes -> world
-  base_rot_ = r_imu * config_.imu_rot_in_base.transpose();     // base axes -> world
-  base_quat_ = Quat(base_rot_).normalized();
-  if (base_quat_.w() < 0.0) base_quat_.coeffs() *= -1.0;
+  base_quat_ = base_quat;
   base_rot_ = base_quat_.toRotationMatrix();
-  omega_base_ = config_.imu_rot_in_base * ToVec3(imu.gyro_radps);
+  omega_base_ = omega_base;
   const Vec3 omega_world = base_rot_ * omega_base_;
   // Specific force f = a - g in IMU axes: a_imu = R_imu f + g (g = (0, 0, -gravity)).
   Vec3 a_imu = r_imu * ToVec3(imu.accel_mps2);
@@ -280,14 +301,18 @@ void StateEstimator::WriteOutput(const hal::SensorFrame& s, std::uint32_t flags)
   if (!out_.com_offset.valid) flags |= kFlagComOffsetSettling;
   EstimatorHealth& h = out_.health;
   h.flags = flags;
-  const bool invalid = (flags & (kFlagImuInvalid | kFlagJointInvalid | kFlagFootInvalid | kFlagFrameMismatch)) != 0;
+  const bool invalid =
+      (flags & (kFlagImuInvalid | kFlagJointInvalid | kFlagFootInvalid | kFlagFrameMismatch | kFlagTimeNotAdvancing)) != 0;
   const bool stale = (flags & (kFlagImuStale | kFlagJointStale)) != 0;
   h.status = invalid ? Status::kInvalidInput : (stale ? Status::kStale : Status::kOk);
-  h.valid = (flags & (kFlagImuInvalid | kFlagImuStale | kFlagJointInvalid | kFlagFrameMismatch)) == 0;
+  h.valid = (flags & (kFlagImuInvalid | kFlagImuStale | kFlagJointInvalid | kFlagFrameMismatch | kFlagTimeNotAdvancing)) == 0;
   if (invalid) ++invalid_ticks_;
   else if (stale) ++stale_ticks_;
   h.invalid_input_ticks = invalid_ticks_;
   h.stale_ticks = stale_ticks_;
+  h.implausible_joint_samples = implausible_joint_samples_;
+  h.implausible_imu_samples = implausible_imu_samples_;
+  h.time_not_advancing_ticks = time_not_advancing_ticks_;
 }
 
 Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
@@ -327,7 +352,11 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
   double dt_s = config_.dt_s;
   if (!just_initialised) {
     dt_s = static_cast<double>(s.t_ns - last_t_ns_) * 1e-9;
-    if (!(dt_s > 0.0) || dt_s > kMaxTickGap * config_.dt_s) {
+    if (!(dt_s > 0.0)) {  // frozen or stepping back: the estimate is not valid for this tick
+      flags |= kFlagBadTimeStep | kFlagTimeNotAdvancing;
+      ++time_not_advancing_ticks_;
+      dt_s = config_.dt_s;
+    } else if (dt_s > kMaxTickGap * config_.dt_s) {
       flags |= kFlagBadTimeStep;
       dt_s = config_.dt_s;
     }

@@ -8,7 +8,7 @@
 //   est.Configure(cfg);                            // designs the Kalman gains (Riccati), once
 //   est.Step(sensors, &out);                       // every tick
 //
-// Per tick: joints (last good value for missing or non-finite ones, elasticity compensation,
+// Per tick: joints (last good value for missing, non-finite or implausible ones, elasticity compensation,
 // Butterworth rate filters) -> IMU orientation and rate -> kinematics of both soles relative to
 // the pelvis (model FK, base at the origin with the IMU orientation) -> contact detector ->
 // prediction with the IMU acceleration -> anchor feet that just touched down -> measurement
@@ -100,6 +100,7 @@ class StateEstimator {
   Vec3 omega_prev_world_ = Vec3::Zero();
   Vec3 acc_world_ = Vec3::Zero();
   bool imu_seen_ = false;
+  std::uint64_t imu_accept_tick_ = 0;  // tick_ of the last IMU sample that passed the checks
 
   // Relative kinematics (world axes, relative to the pelvis origin).
   std::array<Vec3, hal::kNumFeet> sole_rel_pos_{};
@@ -115,6 +116,7 @@ class StateEstimator {
   std::uint64_t tick_ = 0;
   EstimatorOutput out_;
   std::uint64_t invalid_ticks_ = 0, stale_ticks_ = 0;
+  std::uint64_t implausible_joint_samples_ = 0, implausible_imu_samples_ = 0, time_not_advancing_ticks_ = 0;
 };
 
 }  // namespace fw::estimation

@@ -234,6 +234,107 @@ TEST_F(StateEstimatorTest, StaleAndMismatchedFrames) {
   EXPECT_TRUE(out_.health.flags & kFlagBadTimeStep);
 }
 
+// Issue 17 item 3: finite but impossible samples (the probe's open-loop replays) were used as they
+// were, with status ok. Each is now rejected like a non-finite sample: the last good value stays,
+// the health says why and counts it, and the estimate is not valid for that tick.
+TEST_F(StateEstimatorTest, ImplausibleJointSamplesAreRejectedAndCounted) {
+  Run(200);
+  ASSERT_TRUE(out_.health.valid);
+  const int knee = model::FindJoint<RobotModel>("l_leg_kny");
+  ASSERT_GE(knee, 0);
+  const double q_good = scene_.q(knee);
+  struct Case {
+    double q, qd;
+  };
+  // q = 1e6 rad; far past the knee's [0, 2.36] rad; qd = 1e4 rad/s (limit 12 rad/s).
+  const Case cases[] = {{1e6, 0.0}, {-1.0, 0.0}, {q_good, 1e4}, {q_good, -50.0}};
+  std::uint64_t rejected = 0;
+  for (const Case& c : cases) {
+    hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
+    t_ns_ += 1000000;
+    f.joints[static_cast<std::size_t>(knee)].q_rad = c.q;
+    f.joints[static_cast<std::size_t>(knee)].qd_radps = c.qd;
+    EXPECT_EQ(est_->Step(f, &out_), Status::kInvalidInput) << c.q << " " << c.qd;
+    EXPECT_FALSE(out_.health.valid);
+    EXPECT_TRUE(out_.health.flags & kFlagJointImplausible);
+    EXPECT_TRUE(out_.health.flags & kFlagJointInvalid);
+    EXPECT_EQ(out_.joint_q_rad(knee), q_good) << "the last good value is kept";
+    EXPECT_EQ(out_.health.implausible_joint_samples, ++rejected);
+  }
+  // Just inside the bounds (limit + 0.25 rad, 2.5x the velocity limit) is accepted.
+  hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
+  t_ns_ += 1000000;
+  f.joints[static_cast<std::size_t>(knee)].q_rad = RobotModel::kJoints[static_cast<std::size_t>(knee)].upper + 0.25;
+  f.joints[static_cast<std::size_t>(knee)].qd_radps = 2.5 * RobotModel::kJoints[static_cast<std::size_t>(knee)].velocity_limit;
+  EXPECT_EQ(est_->Step(f, &out_), Status::kOk);
+  EXPECT_EQ(out_.health.implausible_joint_samples, rejected);
+  EXPECT_EQ(Run(1), Status::kOk);
+}
+
+TEST_F(StateEstimatorTest, ImplausibleImuSamplesAreRejectedAndCounted) {
+  Run(200);
+  ASSERT_TRUE(out_.health.valid);
+  const Quat upright = Quat(out_.q(3), out_.q(4), out_.q(5), out_.q(6));
+  // Upside down (0, 1, 0, 0) with the valid flag set, for 50 ticks: the gyro reads no rotation,
+  // so the orientation cannot have jumped there; it stays rejected while it disagrees.
+  for (int k = 0; k < 50; ++k) {
+    hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
+    t_ns_ += 1000000;
+    f.imu.quat_wxyz = {0.0, 1.0, 0.0, 0.0};
+    EXPECT_EQ(est_->Step(f, &out_), Status::kInvalidInput);
+    EXPECT_TRUE(out_.health.flags & kFlagImuImplausible);
+    EXPECT_FALSE(out_.health.valid);
+  }
+  EXPECT_EQ(out_.health.implausible_imu_samples, 50u);
+  EXPECT_LT(upright.angularDistance(Quat(out_.q(3), out_.q(4), out_.q(5), out_.q(6))), 1e-12)
+      << "the last accepted orientation is held";
+  EXPECT_EQ(Run(1), Status::kOk);  // the upright sample agrees again
+  // A gyro at the frame's clamp value (32.767 rad/s), a quaternion of norm 2, 13 g of specific force.
+  for (int k = 0; k < 3; ++k) {
+    hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
+    t_ns_ += 1000000;
+    if (k == 0) f.imu.gyro_radps = {32.767, 0.0, 0.0};
+    if (k == 1) {
+      for (double& c : f.imu.quat_wxyz) c *= 2.0;
+    }
+    if (k == 2) f.imu.accel_mps2 = {0.0, 0.0, 131.0};
+    EXPECT_EQ(est_->Step(f, &out_), Status::kInvalidInput) << "case " << k;
+    EXPECT_TRUE(out_.health.flags & kFlagImuImplausible) << "case " << k;
+  }
+  EXPECT_EQ(out_.health.implausible_imu_samples, 53u);
+  // A real rotation the gyro reports (0.5 rad/s about z for 0.2 s) is followed.
+  const double rate = 0.5;
+  for (int k = 1; k <= 200; ++k) {
+    scene_.pelvis_rot = Quat(Eigen::AngleAxisd(rate * 1e-3 * k, Vec3::UnitZ()));
+    hal::SensorFrame f = MakeFrame(scene_, t_ns_, dyn_.get());
+    t_ns_ += 1000000;
+    f.imu.gyro_radps = {0.0, 0.0, rate};
+    EXPECT_EQ(est_->Step(f, &out_), Status::kOk) << "tick " << k;
+  }
+  EXPECT_EQ(out_.health.implausible_imu_samples, 53u);
+}
+
+TEST_F(StateEstimatorTest, FrozenOrBackwardTimeInvalidatesTheTickAndIsCounted) {
+  Run(100);
+  ASSERT_TRUE(out_.health.valid);
+  // Frozen: the same t_ns again, twice.
+  for (int k = 0; k < 2; ++k) {
+    const hal::SensorFrame f = MakeFrame(scene_, t_ns_ - 1000000, dyn_.get());
+    EXPECT_EQ(est_->Step(f, &out_), Status::kInvalidInput);
+    EXPECT_TRUE(out_.health.flags & kFlagTimeNotAdvancing);
+    EXPECT_FALSE(out_.health.valid);
+  }
+  // One second back.
+  const hal::SensorFrame back = MakeFrame(scene_, t_ns_ - 1000000000, dyn_.get());
+  EXPECT_EQ(est_->Step(back, &out_), Status::kInvalidInput);
+  EXPECT_EQ(out_.health.time_not_advancing_ticks, 3u);
+  EXPECT_TRUE(out_.q.allFinite() && out_.v.allFinite());
+  // Advancing again from there is fine.
+  t_ns_ -= 1000000000 - 1000000;
+  EXPECT_EQ(Run(1), Status::kOk);
+  EXPECT_EQ(out_.health.time_not_advancing_ticks, 3u);
+}
+
 TEST_F(StateEstimatorTest, RejectsBadConfigurations) {
   auto e = std::make_unique<StateEstimator>();
   EstimatorConfig c = Config();
