@@ -35,6 +35,7 @@
 #include "firmware/app/socketcan_waiter.h"
 #include "firmware/app/state_region.h"
 #include "firmware/app/static_state.h"
+#include "firmware/app/tick_record.h"
 #include "firmware/core/number_parse.h"
 #include "gen/robot_model.h"
 #include "hal/socketcan/socketcan_bus.h"
@@ -136,6 +137,14 @@ fw::app::RtReport SetUpRealtime(const fw::app::RtConfig& config) {
 int RunBenchMode(const Args& args) {
   const fw::app::RtConfig rt_config = args.config != nullptr ? g_config.rt : fw::app::RtConfig{};
   if (args.rt) SetUpRealtime(rt_config);
+  {
+    static fw::app::TickReader probe;  // static: its 4 KB buffer stays off the stack
+    if (probe.Open(args.bench) != fw::Status::kOk) {
+      std::fprintf(stderr, "fw-robot: %s: %s\n", args.bench, probe.error());
+      return 5;
+    }
+    probe.Close();
+  }
   const fw::Status cs = fw::app::ConfigureFromRecording(args.bench, &g_controller);
   if (cs != fw::Status::kOk) {
     std::fprintf(stderr, "fw-robot: %s: cannot configure the controller from the recording (%s)\n", args.bench,

@@ -1,6 +1,10 @@
 // tick_record.cc: encoding and decoding of tick files (little-endian, bit-exact doubles).
 #include "firmware/app/tick_record.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdarg>
 #include <cstring>
 
 namespace fw::app {
@@ -12,6 +16,20 @@ constexpr std::size_t kJointBytes = 3 * 8 + kFreshnessBytes;
 constexpr std::size_t kImuBytes = 10 * 8 + kFreshnessBytes;
 constexpr std::size_t kFootBytes = 6 * 8 + kFreshnessBytes;
 constexpr std::size_t kJointCommandBytes = 5 * 8;
+constexpr std::size_t kCrcBytes = 4;
+constexpr std::size_t kHeaderCrcOffset = 8 + 4 * 3;  // magic, version, contents, num_joints
+
+struct CrcTable {
+  std::array<std::uint32_t, 256> v{};
+  constexpr CrcTable() {
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      v[i] = c;
+    }
+  }
+};
+constexpr CrcTable kCrcTable;
 
 // Sequential little-endian writer into a fixed buffer (the caller sized it).
 struct Out {
@@ -75,15 +93,28 @@ struct In {
   }
 };
 
+constexpr std::uint32_t kKnownContents = kTickHasSensors | kTickHasCommands;
+
 bool HeaderValid(const TickFileHeader& h) {
-  const std::uint32_t known = kTickHasSensors | kTickHasCommands;
-  return h.contents != 0 && (h.contents & ~known) == 0 && h.num_joints <= hal::kMaxJoints && h.period_ns >= 0;
+  return h.contents != 0 && (h.contents & ~kKnownContents) == 0 && h.num_joints <= hal::kMaxJoints &&
+         h.period_ns >= kTickMinPeriodNs && h.period_ns <= kTickMaxPeriodNs;
+}
+
+// True when v is a fw::Status value (StatusName knows every enumerator).
+bool IsStatus(std::uint32_t v) {
+  return v <= 0xFFu && std::strcmp(StatusName(static_cast<Status>(v)), "unknown_status") != 0;
 }
 
 }  // namespace
 
+std::uint32_t TickCrc32(const unsigned char* data, std::size_t n, std::uint32_t crc) {
+  crc = ~crc;
+  for (std::size_t i = 0; i < n; ++i) crc = kCrcTable.v[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
+  return ~crc;
+}
+
 std::size_t TickRecordBytes(const TickFileHeader& h) {
-  std::size_t n = 8 + 8;
+  std::size_t n = 8 + 8 + kCrcBytes;
   if ((h.contents & kTickHasSensors) != 0) {
     n += 8 + 2 + h.num_joints * kJointBytes + kImuBytes + hal::kNumFeet * kFootBytes;
   }
@@ -93,7 +124,7 @@ std::size_t TickRecordBytes(const TickFileHeader& h) {
 
 // The largest record (kMaxJoints, both contents) must fit the fixed buffers.
 static_assert(8 + 8 + 8 + 2 + hal::kMaxJoints * kJointBytes + kImuBytes + hal::kNumFeet * kFootBytes + 4 + 1 + 2 +
-                      hal::kMaxJoints * kJointCommandBytes <=
+                      hal::kMaxJoints * kJointCommandBytes + kCrcBytes <=
                   4096,
               "tick record buffer too small");
 
@@ -111,7 +142,7 @@ Status TickWriter::Open(const char* path, const TickFileHeader& header) {
   o.U32(kTickRecordVersion);
   o.U32(header.contents);
   o.U32(header.num_joints);
-  o.U32(0);
+  o.U32(0);  // header_crc, filled in below
   o.I64(header.period_ns);
   for (char c : header.source) o.U8(static_cast<std::uint8_t>(c));
   for (char c : header.controller) o.U8(static_cast<std::uint8_t>(c));
@@ -119,6 +150,8 @@ Status TickWriter::Open(const char* path, const TickFileHeader& header) {
   header_.controller.back() = '\0';
   buffer_[8 + 4 * 4 + 8 + 31] = 0;  // both texts are always NUL-terminated in the file
   buffer_[kTickHeaderBytes - 1] = 0;
+  Out crc{buffer_.data() + kHeaderCrcOffset};
+  crc.U32(TickCrc32(buffer_.data(), kTickHeaderBytes));
   if (std::fwrite(buffer_.data(), 1, kTickHeaderBytes, file_) != kTickHeaderBytes) failed_ = true;
   return failed_ ? Status::kUnavailable : Status::kOk;
 }
@@ -167,6 +200,7 @@ Status TickWriter::Write(const TickRecord& r) {
       o.F64(j.tau_ff_Nm);
     }
   }
+  o.U32(TickCrc32(buffer_.data(), static_cast<std::size_t>(o.p - buffer_.data())));
   const std::size_t n = static_cast<std::size_t>(o.p - buffer_.data());
   if (std::fwrite(buffer_.data(), 1, n, file_) != n) {
     failed_ = true;
@@ -183,29 +217,71 @@ Status TickWriter::Close() {
   return failed_ ? Status::kUnavailable : Status::kOk;
 }
 
+Status TickReader::Fail(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(error_.data(), error_.size(), fmt, args);
+  va_end(args);
+  return Status::kParseError;
+}
+
 Status TickReader::Open(const char* path) {
   Close();
+  error_[0] = '\0';
+  records_ = 0;
   file_ = std::fopen(path, "rb");
-  if (file_ == nullptr) return Status::kUnavailable;
-  if (std::fread(buffer_.data(), 1, kTickHeaderBytes, file_) != kTickHeaderBytes ||
-      std::memcmp(buffer_.data(), kMagic.data(), kMagic.size()) != 0) {
+  if (file_ == nullptr) {
+    std::snprintf(error_.data(), error_.size(), "cannot open: %s", std::strerror(errno));
+    return Status::kUnavailable;
+  }
+  struct stat st {};
+  if (::fstat(::fileno(file_), &st) == 0 && S_ISDIR(st.st_mode)) {
     Close();
-    return Status::kParseError;
+    std::snprintf(error_.data(), error_.size(), "is a directory, not a tick recording");
+    return Status::kUnavailable;
+  }
+  const std::size_t got = std::fread(buffer_.data(), 1, kTickHeaderBytes, file_);
+  if (got != kTickHeaderBytes) {
+    Close();
+    return Fail("%zu bytes, shorter than the %zu-byte header of a tick recording", got, kTickHeaderBytes);
+  }
+  if (std::memcmp(buffer_.data(), kMagic.data(), kMagic.size()) != 0) {
+    Close();
+    return Fail("not a tick recording (it does not start with the FWTICK magic)");
   }
   In in{buffer_.data() + kMagic.size()};
   const std::uint32_t version = in.U32();
   TickFileHeader h;
   h.contents = in.U32();
   h.num_joints = in.U32();
-  const std::uint32_t reserved = in.U32();
+  const std::uint32_t stored_crc = in.U32();
   h.period_ns = in.I64();
   for (char& c : h.source) c = static_cast<char>(in.U8());
   for (char& c : h.controller) c = static_cast<char>(in.U8());
   h.source.back() = '\0';
   h.controller.back() = '\0';
-  if (version != kTickRecordVersion || reserved != 0 || !HeaderValid(h)) {
+  if (version != kTickRecordVersion) {
     Close();
-    return Status::kParseError;
+    return Fail("version %u; this build reads version %u (record it again)", version, kTickRecordVersion);
+  }
+  std::memset(buffer_.data() + kHeaderCrcOffset, 0, kCrcBytes);
+  const std::uint32_t crc = TickCrc32(buffer_.data(), kTickHeaderBytes);
+  if (crc != stored_crc) {
+    Close();
+    return Fail("header checksum mismatch (stored %08x, computed %08x): the header is damaged", stored_crc, crc);
+  }
+  Status bad = Status::kOk;
+  if (h.contents == 0 || (h.contents & ~kKnownContents) != 0) {
+    bad = Fail("contents 0x%x: must be sensors (0x1), commands (0x2) or both", h.contents);
+  } else if (h.num_joints > hal::kMaxJoints) {
+    bad = Fail("%u joints; the firmware holds at most %zu", h.num_joints, hal::kMaxJoints);
+  } else if (h.period_ns < kTickMinPeriodNs || h.period_ns > kTickMaxPeriodNs) {
+    bad = Fail("period_ns %lld outside [%lld, %lld]", static_cast<long long>(h.period_ns),
+               static_cast<long long>(kTickMinPeriodNs), static_cast<long long>(kTickMaxPeriodNs));
+  }
+  if (bad != Status::kOk) {
+    Close();
+    return bad;
   }
   header_ = h;
   return Status::kOk;
@@ -215,8 +291,13 @@ Status TickReader::Next(TickRecord* r) {
   if (file_ == nullptr) return Status::kNotReady;
   const std::size_t n = TickRecordBytes(header_);
   const std::size_t got = std::fread(buffer_.data(), 1, n, file_);
+  const unsigned long long index = static_cast<unsigned long long>(records_);
   if (got == 0 && std::feof(file_) != 0) return Status::kNotFound;
-  if (got != n) return Status::kParseError;
+  if (got != n) return Fail("record %llu: truncated (%zu of %zu bytes)", index, got, n);
+  In crc_in{buffer_.data() + n - kCrcBytes};
+  if (crc_in.U32() != TickCrc32(buffer_.data(), n - kCrcBytes)) {
+    return Fail("record %llu: checksum mismatch (the record is damaged)", index);
+  }
   In in{buffer_.data()};
   const std::uint32_t nj = header_.num_joints;
   // Joints beyond the stored ones read back as zero; a part the file lacks reads back empty.
@@ -237,7 +318,7 @@ Status TickReader::Next(TickRecord* r) {
     hal::SensorFrame& s = r->sensors;
     s.t_ns = in.I64();
     s.num_joints = in.U16();
-    if (s.num_joints > nj) return Status::kParseError;
+    if (s.num_joints > nj) return Fail("record %llu: the sensor frame has %u joints, the header %u", index, s.num_joints, nj);
     for (std::size_t i = 0; i < nj; ++i) {
       hal::JointMeasurement& j = s.joints[i];
       j.q_rad = in.F64();
@@ -258,12 +339,13 @@ Status TickReader::Next(TickRecord* r) {
   if ((header_.contents & kTickHasCommands) != 0) {
     hal::CommandFrame& c = r->commands;
     const std::uint32_t status = in.U32();
-    if (status > 0xFFu) return Status::kParseError;  // fw::Status is 8 bits wide
+    if (!IsStatus(status)) return Fail("record %llu: status %u is not a fw::Status", index, status);
     r->status = static_cast<Status>(status);
     const std::uint8_t enabled = in.U8();
     c.motors_enabled = enabled != 0;
     c.num_joints = in.U16();
-    if (enabled > 1 || c.num_joints > nj) return Status::kParseError;
+    if (enabled > 1) return Fail("record %llu: motors_enabled byte %u is not 0 or 1", index, enabled);
+    if (c.num_joints > nj) return Fail("record %llu: the command frame has %u joints, the header %u", index, c.num_joints, nj);
     for (std::size_t i = 0; i < nj; ++i) {
       hal::JointCommand& j = c.joints[i];
       j.q_rad = in.F64();
@@ -273,7 +355,9 @@ Status TickReader::Next(TickRecord* r) {
       j.tau_ff_Nm = in.F64();
     }
   }
-  return in.ok ? Status::kOk : Status::kParseError;
+  if (!in.ok) return Fail("record %llu: a freshness flag byte is not 0 or 1", index);
+  ++records_;
+  return Status::kOk;
 }
 
 void TickReader::Close() {

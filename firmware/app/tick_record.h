@@ -2,11 +2,14 @@
 // from the simulation or the robot, command streams from the replay runner).
 //
 // Layout (all integers and IEEE-754 doubles little-endian, no padding, fixed record size):
-//   header, 128 bytes: magic "FWTICK\0\1" | u32 version (1) | u32 contents (bit 0 sensors,
-//     bit 1 commands) | u32 num_joints | u32 reserved (0) | i64 period_ns | char source[32]
-//     (NUL-padded free text: who wrote it) | char controller[64] (NUL-padded: the controller
-//     variant the commands came from, firmware/app/robot_controller.h)
-//   record per tick: u64 tick | i64 t_ns (controller time) | sensors? | commands?
+//   header, 128 bytes: magic "FWTICK\0\1" | u32 version (3) | u32 contents (bit 0 sensors,
+//     bit 1 commands) | u32 num_joints | u32 header_crc | i64 period_ns (1 us .. 1 s) |
+//     char source[32] (NUL-padded free text: who wrote it) | char controller[64] (NUL-padded:
+//     the controller variant the commands came from, firmware/app/robot_controller.h)
+//   record per tick: u64 tick | i64 t_ns (controller time) | sensors? | commands? | u32 crc
+//     crc: CRC-32 (IEEE 802.3, as zlib's crc32) of the record's bytes before it; header_crc:
+//     CRC-32 of the 128 header bytes with header_crc itself taken as 0. A flipped bit anywhere
+//     is a parse error naming the record (or the header).
 //     sensors: i64 t_ns | u16 num_joints | num_joints x (q, qd, tau doubles, freshness) |
 //              imu (quat_wxyz[4], gyro[3], accel[3] doubles, freshness) |
 //              2 feet x (force[3], torque[3] doubles, freshness)
@@ -30,16 +33,20 @@
 
 namespace fw::app {
 
-// 2: 128-byte header with the controller variant text (version 1 had a 64-byte header).
-inline constexpr std::uint32_t kTickRecordVersion = 2;
+// 3: header and record checksums (2: 128-byte header with the controller variant text; 1: a
+// 64-byte header).
+inline constexpr std::uint32_t kTickRecordVersion = 3;
 inline constexpr std::uint32_t kTickHasSensors = 1u << 0;
 inline constexpr std::uint32_t kTickHasCommands = 1u << 1;
 inline constexpr std::size_t kTickHeaderBytes = 128;
 
+inline constexpr hal::TimeNs kTickMinPeriodNs = 1000;        // 1 us
+inline constexpr hal::TimeNs kTickMaxPeriodNs = 1000000000;  // 1 s
+
 struct TickFileHeader {
   std::uint32_t contents = kTickHasSensors;
   std::uint32_t num_joints = 0;  // <= hal::kMaxJoints
-  hal::TimeNs period_ns = 0;     // nominal tick period
+  hal::TimeNs period_ns = 1000000;  // nominal tick period, [kTickMinPeriodNs, kTickMaxPeriodNs]
   std::array<char, 32> source{};
   std::array<char, 64> controller{};  // e.g. "task=stand balance=on fcomp=on gravity=9.81"
 };
@@ -53,13 +60,18 @@ struct TickRecord {
   hal::CommandFrame commands;
 };
 
-// Bytes of one record for a header (fixed for the whole file).
+// Bytes of one record for a header (fixed for the whole file), checksum included.
 std::size_t TickRecordBytes(const TickFileHeader& header);
+
+// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320, zlib's crc32) of n bytes, continuing
+// from crc (0 to start).
+std::uint32_t TickCrc32(const unsigned char* data, std::size_t n, std::uint32_t crc = 0);
 
 // Writes a tick file. Fixed buffers, no heap (the FILE's own buffer aside).
 class TickWriter {
  public:
-  // kOk; kInvalidInput (no contents, num_joints > kMaxJoints); kUnavailable (cannot create).
+  // kOk; kInvalidInput (no or unknown contents, num_joints > kMaxJoints, period outside
+  // [kTickMinPeriodNs, kTickMaxPeriodNs]); kUnavailable (cannot create).
   Status Open(const char* path, const TickFileHeader& header);
   // kOk; kNotReady (not open); kInvalidInput (a frame with more joints than the header);
   // kUnavailable (write failed).
@@ -85,14 +97,20 @@ class TickWriter {
 // Reads a tick file record by record.
 class TickReader {
  public:
-  // kOk; kUnavailable (cannot open); kParseError (not a tick file, wrong version, bad header).
+  // kOk; kUnavailable (cannot open, or a directory); kParseError (not a tick file, another
+  // version, a damaged header, a bad field); error() says which.
   Status Open(const char* path);
   // kOk with *record filled (joints beyond num_joints zeroed; a part the file lacks: no joints,
-  // status kOk, motors disabled); kNotFound at the clean end of the file;
-  // kParseError for a truncated record or an out-of-range field; kNotReady when not open.
+  // status kOk, motors disabled); kNotFound at the clean end of the file; kParseError for a
+  // truncated record, a checksum mismatch or an out-of-range field (error() says which);
+  // kNotReady when not open.
   Status Next(TickRecord* record);
   void Close();
   const TickFileHeader& header() const { return header_; }
+  // Why the last Open or Next failed (NUL-terminated, "" when it did not), e.g.
+  // "version 1; this build reads version 3" or "record 1500: checksum mismatch".
+  const char* error() const { return error_.data(); }
+  std::uint64_t records_read() const { return records_; }
 
   TickReader() = default;
   TickReader(const TickReader&) = delete;
@@ -100,8 +118,12 @@ class TickReader {
   ~TickReader() { Close(); }
 
  private:
+  Status Fail(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+
   std::FILE* file_ = nullptr;
   TickFileHeader header_;
+  std::uint64_t records_ = 0;
+  std::array<char, 160> error_{};
   std::array<unsigned char, 4096> buffer_{};
 };
 

@@ -9,3 +9,4 @@ $(REPLAY_BIN): $(BUILD)/obj/tools/replay/replay_main.o $(LIB_REPLAY) $$(LIB_FW_A
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
 PROGRAMS += $(REPLAY_BIN)
+$(call obj_of,tools/replay/replay_main.cc): | $(CLI11_LINK)

@@ -50,7 +50,7 @@ bool Replay(app::Controller* controller, const std::string& recording_path, cons
   *stats = ReplayStats{};
   app::TickReader reader;
   if (reader.Open(recording_path.c_str()) != Status::kOk) {
-    *error = recording_path + ": not a readable tick recording";
+    *error = recording_path + ": not a readable tick recording: " + reader.error();
     return false;
   }
   if ((reader.header().contents & app::kTickHasSensors) == 0) {
@@ -81,7 +81,7 @@ bool Replay(app::Controller* controller, const std::string& recording_path, cons
     const Status rs = reader.Next(in.get());
     if (rs == Status::kNotFound) break;
     if (rs != Status::kOk) {
-      *error = recording_path + ": bad record after tick " + std::to_string(stats->ticks);
+      *error = recording_path + ": bad record after tick " + std::to_string(stats->ticks) + ": " + reader.error();
       return false;
     }
     out->tick = in->tick;

@@ -13,33 +13,23 @@
 //   compare: ticks=N identical=yes|no differing_ticks=N differing_values=N max_abs=X max_ulp=N
 // exiting 0 when identical (or when every value is within --tolerance-ulp ULPs, or within
 // --tolerance-abs X in the command's own units: rad, rad/s, Nm, Nm/rad, Nms/rad), 1 otherwise. Status 2: bad usage/files.
+// --out is written to a temporary file next to it and renamed when complete, so an existing
+// file is never left half-written; an --out that is the --in file is refused.
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
+#include <vector>
 
 #include "firmware/app/robot_controller.h"
+#include "tools/cli/cli_options.h"
 #include "tools/replay/replay_loop.h"
 #include "tools/replay/stream_compare.h"
 
 namespace {
 
 fw::app::RobotController g_controller;
-
-bool ToU64(const char* s, std::uint64_t* out) {
-  char* end = nullptr;
-  const unsigned long long v = std::strtoull(s, &end, 10);
-  if (end == s || *end != '\0') return false;
-  *out = v;
-  return true;
-}
-
-int Usage() {
-  std::fprintf(stderr,
-               "usage: fw-replay --in RECORDING [--out COMMANDS] [--pace-us N] [--jitter-us N] [--seed N] [--ticks N] "
-               "[--no-check]\n       fw-replay --compare A B [--tolerance-ulp N] [--tolerance-abs X]\n");
-  return 2;
-}
 
 int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_ulp, double tolerance_abs) {
   fw::replay::StreamDiff d;
@@ -61,55 +51,74 @@ int Compare(const std::string& a, const std::string& b, std::uint64_t tolerance_
   return d.identical() || within ? 0 : 1;
 }
 
+// True when both paths name the same existing file (hard links and other spellings included).
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string in, out, cmp_a, cmp_b;
+  std::string in, out;
+  std::vector<std::string> compare;
   fw::replay::ReplayOptions options;
   std::uint64_t tolerance_ulp = 0;
   double tolerance_abs = -1.0;  // < 0: not used
-  for (int i = 1; i < argc; ++i) {
-    const char* k = argv[i];
-    const bool v = i + 1 < argc;
-    std::uint64_t x = 0;
-    if (std::strcmp(k, "--in") == 0 && v) {
-      in = argv[++i];
-    } else if (std::strcmp(k, "--out") == 0 && v) {
-      out = argv[++i];
-    } else if (std::strcmp(k, "--compare") == 0 && i + 2 < argc) {
-      cmp_a = argv[++i];
-      cmp_b = argv[++i];
-    } else if (std::strcmp(k, "--tolerance-ulp") == 0 && v && ToU64(argv[++i], &x)) {
-      tolerance_ulp = x;
-    } else if (std::strcmp(k, "--tolerance-abs") == 0 && v) {
-      tolerance_abs = std::strtod(argv[++i], nullptr);
-    } else if (std::strcmp(k, "--pace-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
-      options.pace_us = static_cast<std::uint32_t>(x);
-    } else if (std::strcmp(k, "--jitter-us") == 0 && v && ToU64(argv[++i], &x) && x <= 1000000) {
-      options.jitter_us = static_cast<std::uint32_t>(x);
-    } else if (std::strcmp(k, "--seed") == 0 && v && ToU64(argv[++i], &x)) {
-      options.jitter_seed = x;
-    } else if (std::strcmp(k, "--ticks") == 0 && v && ToU64(argv[++i], &x)) {
-      options.max_ticks = x;
-    } else if (std::strcmp(k, "--no-check") == 0) {
-      options.check_recorded = false;
-    } else {
-      std::fprintf(stderr, "fw-replay: unknown or incomplete option %s\n", k);
-      return Usage();
+  bool no_check = false;
+  CLI::App app{"Replays a tick recording through the robot's controller alone (no plant, no buses) and writes its "
+               "command stream; or compares two command streams.",
+               "fw-replay"};
+  auto* in_opt = app.add_option("--in", in, "recording to replay (sim --record, or the robot)")->check(CLI::ExistingFile);
+  app.add_option("--out", out, "write the command stream here (a tick file with commands)")->needs(in_opt);
+  auto* cmp_opt = app.add_option("--compare", compare, "compare two command streams A B")->expected(2)->excludes(in_opt);
+  app.add_option("--pace-us", options.pace_us, "pause between ticks, us")->check(tools_cli::Integer(0, 1000000))->needs(in_opt);
+  app.add_option("--jitter-us", options.jitter_us, "extra random pause in [0, N] us")->check(tools_cli::Integer(0, 1000000))->needs(in_opt);
+  app.add_option("--seed", options.jitter_seed, "seed of the jitter")->check(tools_cli::Integer(0, INT64_MAX))->needs(in_opt);
+  app.add_option("--ticks", options.max_ticks, "replay at most N ticks (0: all)")->check(tools_cli::Integer(0, INT64_MAX))->needs(in_opt);
+  app.add_flag("--no-check", no_check, "do not compare with the commands stored in the recording")->needs(in_opt);
+  app.add_option("--tolerance-ulp", tolerance_ulp, "--compare: equal within N ULPs")->check(tools_cli::Integer(0, INT64_MAX))->needs(cmp_opt);
+  app.add_option("--tolerance-abs", tolerance_abs, "--compare: equal within X in the command's units")
+      ->check(tools_cli::Real(0.0, 1e300))
+      ->needs(cmp_opt);
+  app.footer("Exit status: 0 same commands (or identical streams), 1 different, 2 bad usage or files.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
+  options.check_recorded = !no_check;
+  if (!compare.empty()) return Compare(compare[0], compare[1], tolerance_ulp, tolerance_abs);
+  if (in.empty()) {
+    std::fprintf(stderr, "fw-replay: --in RECORDING or --compare A B is required\n(see fw-replay --help)\n");
+    return 2;
+  }
+  if (!out.empty() && SameFile(in, out)) {
+    std::fprintf(stderr, "fw-replay: --out %s is the --in file: refusing to overwrite the recording\n", out.c_str());
+    return 2;
+  }
+  {
+    fw::app::TickReader probe;  // the header's own reason, when there is one
+    if (probe.Open(in.c_str()) != fw::Status::kOk) {
+      std::fprintf(stderr, "fw-replay: %s: %s\n", in.c_str(), probe.error());
+      return 2;
     }
   }
-  if (!cmp_a.empty()) return Compare(cmp_a, cmp_b, tolerance_ulp, tolerance_abs);
-  if (in.empty()) return Usage();
   const fw::Status cs = fw::app::ConfigureFromRecording(in.c_str(), &g_controller);
   if (cs != fw::Status::kOk) {
     std::fprintf(stderr, "fw-replay: %s: cannot configure the controller from its header (%s)\n", in.c_str(),
                  fw::StatusName(cs));
     return 2;
   }
+  // Written under a temporary name and renamed when complete.
+  const std::string tmp = out.empty() ? std::string() : out + ".tmp" + std::to_string(::getpid());
   fw::replay::ReplayStats stats;
   std::string error;
-  if (!fw::replay::Replay(&g_controller, in, out, options, nullptr, &stats, &error)) {
+  if (!fw::replay::Replay(&g_controller, in, tmp, options, nullptr, &stats, &error)) {
+    if (!tmp.empty()) std::remove(tmp.c_str());
+    if (!tmp.empty() && error.rfind(tmp, 0) == 0) error = out + error.substr(tmp.size());  // name the file asked for
     std::fprintf(stderr, "fw-replay: %s\n", error.c_str());
+    return 2;
+  }
+  if (!tmp.empty() && std::rename(tmp.c_str(), out.c_str()) != 0) {
+    std::perror(("fw-replay: cannot rename " + tmp + " to " + out).c_str());
+    std::remove(tmp.c_str());
     return 2;
   }
   char variant[96];

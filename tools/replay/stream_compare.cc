@@ -27,13 +27,15 @@ std::uint64_t UlpDistance(double a, double b) {
 bool CompareStreams(const std::string& a_path, const std::string& b_path, StreamDiff* d, std::string* error) {
   *d = StreamDiff{};
   app::TickReader a, b;
-  if (a.Open(a_path.c_str()) != Status::kOk || (a.header().contents & app::kTickHasCommands) == 0) {
-    *error = a_path + ": not a command stream";
-    return false;
-  }
-  if (b.Open(b_path.c_str()) != Status::kOk || (b.header().contents & app::kTickHasCommands) == 0) {
-    *error = b_path + ": not a command stream";
-    return false;
+  for (auto [r, path] : {std::pair<app::TickReader*, const std::string*>{&a, &a_path}, {&b, &b_path}}) {
+    if (r->Open(path->c_str()) != Status::kOk) {
+      *error = *path + ": not a command stream: " + r->error();
+      return false;
+    }
+    if ((r->header().contents & app::kTickHasCommands) == 0) {
+      *error = *path + ": not a command stream (it holds no commands)";
+      return false;
+    }
   }
   if (a.header().num_joints != b.header().num_joints) {
     *error = "the streams have different joint counts";
@@ -50,7 +52,7 @@ bool CompareStreams(const std::string& a_path, const std::string& b_path, Stream
       break;
     }
     if (sa != Status::kOk || sb != Status::kOk) {
-      *error = "bad record at tick " + std::to_string(d->ticks);
+      *error = sa != Status::kOk ? a_path + ": " + a.error() : b_path + ": " + b.error();
       return false;
     }
     ++d->ticks;

@@ -75,7 +75,7 @@ TEST(Replay, ReproducesTheRecordedCommandsAndRepeatsByteForByte) {
   ASSERT_TRUE(fw::replay::Replay(&controller, rec, b, {}, nullptr, &s2, &error)) << error;
   EXPECT_EQ(s1.digest, s2.digest);
   const std::vector<unsigned char> ba = ReadAll(a), bb = ReadAll(b);
-  EXPECT_EQ(ba.size(), fw::app::kTickHeaderBytes + kTicks * (16 + 4 + 1 + 2 + fw::RobotModel::kNumJoints * 40u));
+  EXPECT_EQ(ba.size(), fw::app::kTickHeaderBytes + kTicks * (16 + 4 + 1 + 2 + fw::RobotModel::kNumJoints * 40u + 4));  // + CRC
   EXPECT_TRUE(ba == bb);
   fw::replay::StreamDiff d;
   ASSERT_TRUE(fw::replay::CompareStreams(a, b, &d, &error)) << error;

@@ -2,7 +2,7 @@
 # the replay of a simulation recording (host) and the aarch64-versus-host stream comparison
 # (cross toolchains only; it needs the host simulation and replay, built by a host sub-make).
 TEST_DEPS_test_tools_replay += $(LIB_REPLAY) $(LIB_FW_APP)
-SCRIPT_TESTS += tests/tools/replay/replay_sim_test.sh
+SCRIPT_TESTS += tests/tools/replay/replay_sim_test.sh tests/tools/replay/replay_cli_test.sh
 ifneq ($(IS_HOST),1)
 SCRIPT_TESTS_ALL += tests/tools/replay/replay_cross_test.sh
 .PHONY: host-replay-tools

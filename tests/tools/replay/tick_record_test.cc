@@ -162,7 +162,7 @@ TEST(TickRecord, ByteLayoutIsLittleEndianAsDocumented) {
   TickFileHeader h;
   h.contents = fw::app::kTickHasSensors;
   h.num_joints = 1;
-  h.period_ns = 0x0102030405060708;
+  h.period_ns = 0x01020304;  // 16.9 ms
   const std::string path = TempPath("layout");
   auto rec = std::make_unique<TickRecord>();
   rec->tick = 0x1122334455667788ull;
@@ -177,11 +177,22 @@ TEST(TickRecord, ByteLayoutIsLittleEndianAsDocumented) {
   const std::vector<unsigned char> b = ReadAll(path);
   ASSERT_EQ(b.size(), 128 + fw::app::TickRecordBytes(h));
   EXPECT_EQ(std::string(b.begin(), b.begin() + 6), "FWTICK");
-  EXPECT_EQ(b[8], 2);   // version, u32 LE
+  EXPECT_EQ(b[8], 3);   // version, u32 LE
   EXPECT_EQ(b[12], 1);  // contents: sensors
   EXPECT_EQ(b[16], 1);  // num_joints
-  EXPECT_EQ(b[24], 0x08);  // period_ns LE
-  EXPECT_EQ(b[31], 0x01);
+  EXPECT_EQ(b[24], 0x04);  // period_ns LE
+  EXPECT_EQ(b[27], 0x01);
+  EXPECT_EQ(b[31], 0x00);
+  // header_crc (offset 20): CRC-32 of the header with the field taken as zero.
+  std::vector<unsigned char> header(b.begin(), b.begin() + 128);
+  const std::uint32_t stored = header[20] | header[21] << 8 | header[22] << 16 | static_cast<std::uint32_t>(header[23]) << 24;
+  std::fill(header.begin() + 20, header.begin() + 24, 0);
+  EXPECT_EQ(stored, fw::app::TickCrc32(header.data(), header.size()));
+  // The record ends with the CRC-32 of its other bytes.
+  const std::size_t n = fw::app::TickRecordBytes(h);
+  const unsigned char* end = b.data() + 128 + n - 4;
+  EXPECT_EQ(end[0] | end[1] << 8 | end[2] << 16 | static_cast<std::uint32_t>(end[3]) << 24,
+            fw::app::TickCrc32(b.data() + 128, n - 4));
   const unsigned char* rec0 = b.data() + 128;
   EXPECT_EQ(rec0[0], 0x88);  // tick LE
   EXPECT_EQ(rec0[7], 0x11);
@@ -248,6 +259,167 @@ TEST(TickRecord, RejectsBadHeadersFramesAndFiles) {
   EXPECT_EQ(r.Next(rec.get()), Status::kParseError);
   EXPECT_EQ(r.Open("/nonexistent-dir/x.tick"), Status::kUnavailable);
   EXPECT_EQ(r.Next(rec.get()), Status::kNotReady);
+}
+
+// The checksum is the standard CRC-32 (zlib's crc32): its check value.
+TEST(TickRecord, Crc32IsTheIeeeCrc) {
+  const char* text = "123456789";
+  EXPECT_EQ(fw::app::TickCrc32(reinterpret_cast<const unsigned char*>(text), 9), 0xCBF43926u);
+  EXPECT_EQ(fw::app::TickCrc32(reinterpret_cast<const unsigned char*>(text + 4), 5,
+                               fw::app::TickCrc32(reinterpret_cast<const unsigned char*>(text), 4)),
+            0xCBF43926u)
+      << "continues across calls";
+}
+
+// A file of 20 records (sensors and commands, 2 joints) and helpers to damage it.
+struct Damage {
+  Damage() {
+    TickFileHeader h;
+    h.contents = fw::app::kTickHasSensors | fw::app::kTickHasCommands;
+    h.num_joints = 2;
+    path = TempPath("damage_ok");
+    TickWriter w;
+    EXPECT_EQ(w.Open(path.c_str(), h), Status::kOk);
+    auto rec = std::make_unique<TickRecord>();
+    rec->sensors.num_joints = 2;
+    rec->commands.num_joints = 2;
+    for (int k = 0; k < 20; ++k) {
+      rec->tick = static_cast<std::uint64_t>(k);
+      rec->sensors.joints[0].tau_Nm = 0.5 * k;
+      EXPECT_EQ(w.Write(*rec), Status::kOk);
+    }
+    EXPECT_EQ(w.Close(), Status::kOk);
+    bytes = ReadAll(path);
+    record_bytes = fw::app::TickRecordBytes(h);
+  }
+  static void PutU32(unsigned char* p, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) p[i] = static_cast<unsigned char>(v >> (8 * i));
+  }
+  // Rewrites the checksums so that a deliberate edit reaches the field checks.
+  void FixHeaderCrc(std::vector<unsigned char>* b) const {
+    PutU32(b->data() + 20, 0);
+    PutU32(b->data() + 20, fw::app::TickCrc32(b->data(), 128));
+  }
+  void FixRecordCrc(std::vector<unsigned char>* b, std::size_t k) const {
+    unsigned char* r = b->data() + 128 + k * record_bytes;
+    PutU32(r + record_bytes - 4, fw::app::TickCrc32(r, record_bytes - 4));
+  }
+  std::string Write(const std::vector<unsigned char>& b, const std::string& name) const {
+    const std::string p = TempPath(name);
+    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<long>(b.size()));
+    return p;
+  }
+  std::string path;
+  std::vector<unsigned char> bytes;
+  std::size_t record_bytes = 0;
+};
+
+// Issue 17 item 13: every header problem gave the same parse_error; now each says which check.
+TEST(TickRecord, EachHeaderProblemIsNamed) {
+  const Damage d;
+  struct Case {
+    const char* name;
+    std::vector<unsigned char> bytes;
+    const char* reason;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"empty", {}, "0 bytes, shorter than the 128-byte header"});
+  cases.push_back({"short", std::vector<unsigned char>(d.bytes.begin(), d.bytes.begin() + 100), "100 bytes, shorter"});
+  auto edit = [&](const char* name, std::size_t offset, unsigned char value, bool fix, const char* reason) {
+    std::vector<unsigned char> b = d.bytes;
+    b[offset] = value;
+    if (fix) d.FixHeaderCrc(&b);
+    cases.push_back({name, b, reason});
+  };
+  edit("magic", 0, 'X', true, "not a tick recording (it does not start with the FWTICK magic)");
+  edit("lower", 0, 'f', true, "not a tick recording");
+  edit("v1", 8, 1, true, "version 1; this build reads version 3 (record it again)");
+  edit("v2", 8, 2, true, "version 2; this build reads version 3");
+  edit("source", 40, 'Z', false, "header checksum mismatch");
+  edit("controller", 100, 1, false, "header checksum mismatch");
+  edit("contents0", 12, 0, true, "contents 0x0: must be sensors (0x1), commands (0x2) or both");
+  edit("contents83", 12, 0x83, true, "contents 0x83");
+  edit("joints41", 16, 41, true, "41 joints; the firmware holds at most 40");
+  {
+    std::vector<unsigned char> b = d.bytes;
+    for (int i = 0; i < 8; ++i) b[24 + i] = 0;  // period 0
+    d.FixHeaderCrc(&b);
+    cases.push_back({"period0", b, "period_ns 0 outside [1000, 1000000000]"});
+    for (int i = 0; i < 8; ++i) b[24 + i] = 0xFF;  // -1
+    d.FixHeaderCrc(&b);
+    cases.push_back({"period-1", b, "period_ns -1 outside"});
+    for (int i = 0; i < 8; ++i) b[24 + i] = 0;
+    b[31] = 0x40;  // 2^62
+    d.FixHeaderCrc(&b);
+    cases.push_back({"period2^62", b, "period_ns 4611686018427387904 outside"});
+  }
+  for (const Case& c : cases) {
+    TickReader r;
+    EXPECT_EQ(r.Open(d.Write(c.bytes, c.name).c_str()), Status::kParseError) << c.name;
+    EXPECT_NE(std::string(r.error()).find(c.reason), std::string::npos) << c.name << ": " << r.error();
+  }
+  TickReader r;
+  EXPECT_EQ(r.Open(::testing::TempDir().c_str()), Status::kUnavailable);
+  EXPECT_STREQ(r.error(), "is a directory, not a tick recording");
+  ASSERT_EQ(r.Open(d.path.c_str()), Status::kOk);
+  EXPECT_STREQ(r.error(), "");
+}
+
+// Before the checksum, one flipped bit in a torque during start-up, or in the tick counter,
+// replayed with the same digest (the probe's section 5).
+TEST(TickRecord, AFlippedBitAnywhereInARecordIsDetected) {
+  const Damage d;
+  auto rec = std::make_unique<TickRecord>();
+  for (std::size_t offset : {std::size_t{0}, std::size_t{9}, std::size_t{42}, d.record_bytes - 5, d.record_bytes - 1}) {
+    for (int bit = 0; bit < 8; bit += 7) {
+      std::vector<unsigned char> b = d.bytes;
+      b[128 + 10 * d.record_bytes + offset] ^= static_cast<unsigned char>(1u << bit);
+      TickReader r;
+      ASSERT_EQ(r.Open(d.Write(b, "flip").c_str()), Status::kOk);
+      Status s = Status::kOk;
+      int k = 0;
+      for (; k < 20 && s == Status::kOk; ++k) s = r.Next(rec.get());
+      EXPECT_EQ(s, Status::kParseError) << "offset " << offset << " bit " << bit;
+      EXPECT_EQ(k, 11) << "fails at record 10";
+      EXPECT_STREQ(r.error(), "record 10: checksum mismatch (the record is damaged)");
+    }
+  }
+}
+
+TEST(TickRecord, FieldChecksAreNamed) {
+  const Damage d;
+  // Sensors: tick 8 | t_ns 8 | t_ns 8 | num_joints 2 | 2 joints x 28 | imu 84 | 2 feet x 52;
+  // commands: status 4 | enabled 1 | num_joints 2 | ...
+  const std::size_t sensors = 16, commands = 16 + 8 + 2 + 2 * 28 + 84 + 2 * 52;
+  const struct {
+    std::size_t offset;
+    unsigned char value;
+    const char* reason;
+  } cases[] = {
+      {commands, 200, "record 3: status 200 is not a fw::Status"},
+      {commands + 4, 2, "record 3: motors_enabled byte 2 is not 0 or 1"},
+      {commands + 5, 3, "record 3: the command frame has 3 joints, the header 2"},
+      {sensors + 8, 3, "record 3: the sensor frame has 3 joints, the header 2"},
+      {sensors + 10 + 24, 2, "record 3: a freshness flag byte is not 0 or 1"},
+  };
+  auto rec = std::make_unique<TickRecord>();
+  for (const auto& c : cases) {
+    std::vector<unsigned char> b = d.bytes;
+    b[128 + 3 * d.record_bytes + c.offset] = c.value;
+    d.FixRecordCrc(&b, 3);
+    TickReader r;
+    ASSERT_EQ(r.Open(d.Write(b, "field").c_str()), Status::kOk);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(r.Next(rec.get()), Status::kOk);
+    EXPECT_EQ(r.Next(rec.get()), Status::kParseError) << c.reason;
+    EXPECT_STREQ(r.error(), c.reason);
+  }
+  std::vector<unsigned char> b = d.bytes;
+  b.resize(128 + 5 * d.record_bytes + 7);
+  TickReader r;
+  ASSERT_EQ(r.Open(d.Write(b, "cut").c_str()), Status::kOk);
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(r.Next(rec.get()), Status::kOk);
+  EXPECT_EQ(r.Next(rec.get()), Status::kParseError);
+  EXPECT_NE(std::string(r.error()).find("record 5: truncated (7 of"), std::string::npos) << r.error();
 }
 
 }  // namespace
