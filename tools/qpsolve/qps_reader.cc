@@ -1,13 +1,16 @@
 // qps_reader.cc: line-by-line QPS parser with errors naming the file and line.
 #include "tools/qpsolve/qps_reader.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
+
+#include "firmware/core/number_parse.h"
 
 namespace qps {
 namespace {
@@ -24,13 +27,9 @@ std::vector<std::string> Tokens(const std::string& line) {
   return t;
 }
 
-bool ParseNumber(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  *v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && errno == 0 && std::isfinite(*v);
-}
+// A finite decimal real (fw::ParseFiniteReal: "nan", "inf" and 1e400 are refused; 1e-400, below
+// the smallest double, reads as 0).
+bool ParseNumber(const std::string& s, double* v) { return fw::ParseFiniteReal(s, v) == fw::Status::kOk; }
 
 class Parser {
  public:
@@ -44,6 +43,14 @@ class Parser {
     while (std::getline(in, line)) {
       ++line_no_;
       if (!line.empty() && line.back() == '\r') line.pop_back();
+      for (std::size_t k = 0; k < line.size(); ++k) {
+        const unsigned char c = static_cast<unsigned char>(line[k]);
+        if ((c < 0x20 && c != '\t') || c == 0x7F) {
+          char what[96];
+          std::snprintf(what, sizeof(what), "byte 0x%02x in column %zu: not a QPS text file", c, k + 1);
+          return Fail(what);
+        }
+      }
       if (line.empty() || line[0] == '*') continue;
       const auto t = Tokens(line);
       if (t.empty()) continue;
@@ -71,6 +78,7 @@ class Parser {
 
   bool Header(const std::vector<std::string>& t) {
     const std::string& h = t[0];
+    if (!sections_seen_.insert(h == "QMATRIX" ? "QUADOBJ" : h).second) return Fail("section " + h + " given twice");
     if (h == "NAME") {
       section_ = Section::kName;
       m_->name = t.size() > 1 ? t[1] : "";
@@ -171,6 +179,9 @@ class Parser {
           if (!ParseNumber(t[k + 1], &v)) return Fail("bad number '" + t[k + 1] + "'");
           const int r = RowIndex(t[k]);
           if (r == kUnknown) return Fail("unknown row '" + t[k] + "'");
+          if (!entries_seen_.insert(t[0] + '\n' + t[k]).second) {
+            return Fail("COLUMNS entry (" + t[0] + ", " + t[k] + ") given twice (entries are not summed)");
+          }
           if (r == kObjective) {
             m_->c[col] += v;
           } else if (r >= 0) {
@@ -192,6 +203,9 @@ class Parser {
           if (!ParseNumber(t[k + 1], &v)) return Fail("bad number '" + t[k + 1] + "'");
           const int r = RowIndex(t[k]);
           if (r == kUnknown) return Fail("unknown row '" + t[k] + "'");
+          if (!(rhs ? rhs_seen_ : ranges_seen_).insert(t[k]).second) {
+            return Fail(std::string(rhs ? "RHS" : "RANGES") + " entry for row '" + t[k] + "' given twice");
+          }
           if (r == kObjective) {
             if (!rhs) return Fail("RANGES on the objective row");
             m_->constant = -v;
@@ -244,6 +258,9 @@ class Parser {
     const std::size_t col_pos = t.size() == need + 1 ? 2 : 1;
     const int col = Column(t[col_pos], false);
     if (col < 0) return Fail("unknown column '" + t[col_pos] + "'");
+    if (!bounds_seen_.insert(type + '\n' + t[col_pos]).second) {
+      return Fail(type + " bound on '" + t[col_pos] + "' given twice");
+    }
     double v = 0.0;
     if (valued && !ParseNumber(t.back(), &v)) return Fail("bad number '" + t.back() + "'");
     double& lo = m_->lower[col];
@@ -281,6 +298,7 @@ class Parser {
   std::map<std::string, int> free_rows_;
   std::map<std::string, int> col_index_;
   std::map<long long, int> q_seen_;
+  std::set<std::string> sections_seen_, entries_seen_, rhs_seen_, ranges_seen_, bounds_seen_;
 };
 
 }  // namespace
@@ -311,6 +329,11 @@ bool ParseQps(const std::string& text, const std::string& name, Model* model, st
 }
 
 bool ReadQps(const std::string& path, Model* model, std::string* error, std::string* warnings) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = path + ": a directory, not a QPS file";
+    return false;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *error = path + ": cannot open file";

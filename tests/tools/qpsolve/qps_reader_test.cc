@@ -90,6 +90,44 @@ TEST(QpsReader, ErrorsNameTheLine) {
   EXPECT_NE(Error("NAME X\nOBJSENSE\n    MAX\nENDATA\n").find("t.qps:3: objective sense 'MAX'"), std::string::npos);
 }
 
+// Issue 17 items 12 and 14: duplicates were summed (2x >= 1 instead of x >= 1) or overwrote,
+// repeated sections were accepted, binary bytes were echoed as a section name, and 1e-400 was a
+// bad number. Each case below was accepted (or misreported) before.
+TEST(QpsReader, DuplicatesRepeatedSectionsAndBinaryBytesAreRefused) {
+  const std::string head = "NAME X\nROWS\n N OBJ\n G C1\nCOLUMNS\n    X1 C1 1.0\n";
+  const struct {
+    std::string text;
+    const char* message;
+  } cases[] = {
+      {head + "    X1 C1 1.0\nENDATA\n", "t.qps:7: COLUMNS entry (X1, C1) given twice (entries are not summed)"},
+      {head + "    X1 OBJ 1.0 OBJ 2.0\nENDATA\n", "t.qps:7: COLUMNS entry (X1, OBJ) given twice"},
+      {head + "RHS\n    RHS C1 1.0\n    RHS C1 4.0\nENDATA\n", "t.qps:9: RHS entry for row 'C1' given twice"},
+      {head + "RHS\n    RHS OBJ 1.0 OBJ 2.0\nENDATA\n", "t.qps:8: RHS entry for row 'OBJ' given twice"},
+      {head + "RANGES\n    R C1 1.0\n    R C1 2.0\nENDATA\n", "t.qps:9: RANGES entry for row 'C1' given twice"},
+      {head + "BOUNDS\n UP B X1 1\n UP B X1 2\nENDATA\n", "t.qps:9: UP bound on 'X1' given twice"},
+      {head + "ROWS\n E C2\nENDATA\n", "t.qps:7: section ROWS given twice"},
+      {head + "QUADOBJ\n X1 X1 1\nQUADOBJ\n X1 X1 1\nENDATA\n", "t.qps:9: section QUADOBJ given twice"},
+      {head + "   X2 C1 1\x01\nENDATA\n", "t.qps:7: byte 0x01 in column 11: not a QPS text file"},
+      {std::string("NAME X\n\0ROWS\n", 13), "t.qps:2: byte 0x00 in column 1: not a QPS text file"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = Error(c.text);
+    EXPECT_NE(e.find(c.message), std::string::npos) << "got: " << e << "\nwant: " << c.message;
+  }
+  // Different bound types on one column stay allowed (FR then UP: (-inf, 3]).
+  qps::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(qps::ParseQps(head + "BOUNDS\n FR B X1\n UP B X1 3\nENDATA\n", "t.qps", &m, &err, &warn)) << err;
+  EXPECT_EQ(m.upper[0], 3.0);
+  // Below the smallest double: zero, not a bad number.
+  ASSERT_TRUE(qps::ParseQps(head + "    X2 C1 1e-400\nENDATA\n", "t.qps", &m, &err, &warn)) << err;
+  EXPECT_EQ(m.rows[0].coefficients.back().second, 0.0);
+  EXPECT_NE(Error(head + "    X2 C1 1e400\nENDATA\n").find("bad number '1e400'"), std::string::npos);
+  EXPECT_NE(Error(head + "    X2 C1 nan\nENDATA\n").find("bad number 'nan'"), std::string::npos);
+  EXPECT_FALSE(qps::ReadQps("tests/tools/qpsolve/hs", &m, &err, &warn));
+  EXPECT_EQ(err, "tests/tools/qpsolve/hs: a directory, not a QPS file");
+}
+
 TEST(QpsReader, TooLargeForCapacityIsRejectedNotTruncated) {
   std::string text = "NAME\nROWS\n N O\nCOLUMNS\n";
   for (int i = 0; i < 33; ++i) text += " X" + std::to_string(i) + " O 1\n";

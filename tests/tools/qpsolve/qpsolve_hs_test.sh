@@ -54,5 +54,40 @@ if [[ $rc -eq 2 && $msg == *"needs 300 variables"*"capacity is 256"* ]]; then ok
 # Missing file.
 msg=$($run "$bin" "$tmp/none.qps" 2>&1); rc=$?
 if [[ $rc -eq 2 && $msg == *"cannot open"* ]]; then ok; else bad "missing file: rc=$rc msg=$msg"; fi
+# expect RC STATUS|- MESSAGE FILE ARGS...: exit status, the status= field (- for none), a stderr part.
+expect() {
+  local want_rc=$1 want_status=$2 want_msg=$3; shift 3
+  local out err rc
+  out=$($run "$bin" "$@" 2>"$tmp/err"); rc=$?; err=$(cat "$tmp/err")
+  local status; status=$(grep -oE 'status=[a-z_]+' <<<"$out" | cut -d= -f2)
+  if [[ $rc -ne $want_rc || ( $want_status != - && $status != "$want_status" ) || $err != *"$want_msg"* ]]; then
+    bad "qpsolve $*: rc=$rc status=$status err=$err (want $want_rc $want_status '$want_msg')"
+  else ok; fi
+}
+# Issue 17 item 12. A Q indefinite by -2e-8 (the true minimum is -1 at x2 = +-1e4): the automatic
+# regularisation reported status=ok objective=0 at the saddle point.
+printf 'NAME NC\nROWS\n N OBJ\nCOLUMNS\n    X1 OBJ 0\n    X2 OBJ 0\nBOUNDS\n FR BND X1\n LO BND X2 -1e4\n UP BND X2 1e4\nQUADOBJ\n    X1 X1 2\n    X2 X2 -2e-8\nENDATA\n' > "$tmp/nc.qps"
+expect 1 not_convex "Q is indefinite (smallest eigenvalue -2e-08, mostly along X2" "$tmp/nc.qps" --repeat 1
+# HS21 with -2 x2^2 and --reg 10: status=ok objective=-99.96 (the minimum is -2599.96).
+sed 's/X2        X2               2.0/X2        X2              -2.0/' "$here/hs/hs21.qps" > "$tmp/nc21.qps"
+expect 1 not_convex "Q is indefinite" "$tmp/nc21.qps" --reg 10 --repeat 1
+# An unbounded LP reported iteration_limit objective=0.
+printf 'NAME U\nROWS\n N OBJ\nCOLUMNS\n    X1 OBJ 1.0\nBOUNDS\n FR BND X1\nENDATA\n' > "$tmp/unb.qps"
+expect 1 unbounded "the objective has no lower bound" "$tmp/unb.qps" --repeat 1
+# A semi-definite bounded problem still solves (x1 + x2 >= 1, min x2^2 / 2 + x1: x = (0, 1)).
+printf 'NAME S\nROWS\n N OBJ\n G C1\nCOLUMNS\n    X1 OBJ 1.0\n    X1 C1 1.0\n    X2 C1 1.0\nRHS\n    RHS C1 1.0\nQUADOBJ\n    X2 X2 1.0\nENDATA\n' > "$tmp/semi.qps"
+expect 0 ok "" "$tmp/semi.qps" --repeat 1
+# The duplicated COLUMNS entry (summed to 2x >= 1: objective 0.25 instead of 1).
+printf 'NAME D\nROWS\n N OBJ\n G C1\nCOLUMNS\n    X1 C1 1.0\n    X1 C1 1.0\nRHS\n    RHS C1 1.0\nBOUNDS\n FR BND X1\nQUADOBJ\n    X1 X1 2.0\nENDATA\n' > "$tmp/d.qps"
+expect 2 - "d.qps:7: COLUMNS entry (X1, C1) given twice" "$tmp/d.qps"
+# Option values that were ignored: --repeat abc, --reg nan, --reg -1.
+expect 2 - "--repeat: 'abc' is not a whole number" "$here/hs/hs21.qps" --repeat abc
+expect 2 - "--repeat: '-5' is outside [1, 100000]" "$here/hs/hs21.qps" --repeat -5
+expect 2 - "--reg: 'nan' is not a finite number" "$here/hs/hs21.qps" --reg nan
+expect 2 - "--reg: '-1' is outside" "$here/hs/hs21.qps" --reg -1
+# Issue 17 item 14: a directory said "missing ENDATA"; binary bytes were echoed as a section name.
+expect 2 - "hs: a directory, not a QPS file" "$here/hs"
+head -c 2048 /dev/urandom | tr '\n' x > "$tmp/bin.qps"
+expect 2 - "not a QPS text file" "$tmp/bin.qps"
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
