@@ -5,6 +5,17 @@
 #include <string_view>
 
 namespace fw::controller {
+namespace {
+
+// Step writes one hal::JointCommand per model joint into a CommandFrame: the model must fit the
+// frame (model-gen refuses larger robots; a 42-joint header overflowed the frame, ASan found it).
+static_assert(wbc::kNumJoints <= static_cast<int>(hal::kMaxJoints),
+              "the robot model has more joints than hal::CommandFrame holds (hal::kMaxJoints)");
+// Joints Step writes: the model's, bounded by the frame's capacity.
+constexpr int kCommandJoints = wbc::kNumJoints < static_cast<int>(hal::kMaxJoints) ? wbc::kNumJoints
+                                                                                  : static_cast<int>(hal::kMaxJoints);
+
+}  // namespace
 
 Status MakeDefaultJointStageConfig(JointStageConfig* config) {
   JointStageConfig c;
@@ -54,8 +65,8 @@ Status JointStage::Step(const wbc::JointVec& qdd, const wbc::JointVec& tau_Nm, c
                         const wbc::JointVec& q_ref_rad, hal::CommandFrame* out) {
   Status status = Status::kOk;
   out->motors_enabled = true;
-  out->num_joints = static_cast<std::uint16_t>(wbc::kNumJoints);
-  for (int j = 0; j < wbc::kNumJoints; ++j) {
+  out->num_joints = static_cast<std::uint16_t>(kCommandJoints);
+  for (int j = 0; j < kCommandJoints; ++j) {
     const std::size_t i = static_cast<std::size_t>(j);
     const bool vel = config_.integrate_velocity[i];
     joint::ServoTarget target;

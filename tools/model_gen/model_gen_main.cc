@@ -2,7 +2,9 @@
 //
 //   model-gen --urdf ROBOT.urdf --out HEADER [--namespace NAME] [--default-alias]
 // Writes HEADER only when its content changes (so dependants are not rebuilt needlessly).
-// Exit status 0 on success, 1 on a rejected robot description, 2 on a usage or I/O error.
+// Exit status 0 on success, 1 on a rejected robot description (also: more joints than the
+// firmware holds, names that cannot be written), 2 on a usage or I/O error (also: a directory,
+// an empty or a binary file, a --namespace that is not a C++ identifier).
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -10,15 +12,14 @@
 #include <sstream>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
+#include "tools/cli/cli_options.h"
 #include "tools/model_gen/header_writer.h"
+#include "tools/model_gen/model_checks.h"
 #include "tools/model_gen/urdf_tree.h"
 
 namespace {
-
-int Usage() {
-  std::cerr << "usage: model-gen --urdf ROBOT.urdf --out HEADER [--namespace NAME] [--default-alias]\n";
-  return 2;
-}
 
 std::string Fnv1a64(const std::string& bytes) {
   std::uint64_t h = 14695981039346656037ull;
@@ -41,17 +42,21 @@ std::string BaseName(const std::string& path) {
 int main(int argc, char** argv) {
   std::string urdf_path, out_path, name_space;
   bool default_alias = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--default-alias") {
-      default_alias = true;
-    } else if ((arg == "--urdf" || arg == "--out" || arg == "--namespace") && i + 1 < argc) {
-      (arg == "--urdf" ? urdf_path : arg == "--out" ? out_path : name_space) = argv[++i];
-    } else {
-      return Usage();
+  CLI::App app{"Turns a floating-base URDF tree into the compile-time C++ robot model header of the firmware.",
+               "model-gen"};
+  app.add_option("--urdf", urdf_path, "robot description (URDF)")->required();
+  app.add_option("--out", out_path, "header to write (only when its content changes)")->required();
+  app.add_option("--namespace", name_space, "the model goes into fw::robot::NAME (default: from the robot name)");
+  app.add_flag("--default-alias", default_alias, "also emit fw::RobotModel = this model");
+  app.footer("Exit status: 0 written or unchanged, 1 a rejected robot description, 2 bad usage or files.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
+  if (!name_space.empty()) {
+    const std::string e = model_gen::CheckNamespace(name_space);
+    if (!e.empty()) {
+      std::cerr << "model-gen: error: " << e << "\n";
+      return 2;
     }
   }
-  if (urdf_path.empty() || out_path.empty()) return Usage();
 
   std::ifstream in(urdf_path, std::ios::binary);
   if (!in) {
@@ -61,6 +66,10 @@ int main(int argc, char** argv) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string xml = buffer.str();
+  if (const std::string e = model_gen::CheckInputFile(urdf_path, xml); !e.empty()) {
+    std::cerr << "model-gen: error: " << e << "\n";
+    return 2;
+  }
 
   model_gen::GenModel model;
   try {
@@ -68,6 +77,12 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "model-gen: error: " << e.what() << "\n";
     return 1;
+  }
+  for (const std::string& e : {model_gen::CheckJointCapacity(model), model_gen::CheckNames(model)}) {
+    if (!e.empty()) {
+      std::cerr << "model-gen: error: " << urdf_path << ": " << e << "\n";
+      return 1;
+    }
   }
   for (const std::string& w : model.warnings) std::cerr << "model-gen: warning: " << urdf_path << ": " << w << "\n";
 
