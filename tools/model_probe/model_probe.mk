@@ -7,3 +7,4 @@ $(MODEL_PROBE): $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
 PROGRAMS += $(MODEL_PROBE)
 endif
+$(call obj_of,tools/model_probe/model_probe_main.cc): | $(CLI11_LINK)

@@ -9,7 +9,9 @@
 // link: the moving links, then the named frames on fixed joints) {"pos": [3], "rot": [9
 // row-major], "J": [6 rows of nv], "Jdot_v": [6]}. Conventions: the generated model header.
 // Any bad line (bad JSON, missing or unknown key, wrong length, non-finite number, quaternion not
-// of unit norm) is reported on stderr with its line number and ends the run with exit status 1.
+// of unit norm, or finite numbers so large that a result overflows to inf or NaN, which JSON
+// cannot hold) is reported on stderr with its line number and ends the run with exit status 1.
+// Exit status 2: a bad command line (the probe takes no arguments besides --help).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +19,7 @@
 #include <string>
 
 #include "firmware/model/robot.h"
+#include "tools/cli/cli_options.h"
 #include "tools/model_probe/json_value.h"
 
 namespace {
@@ -29,7 +32,9 @@ class BadInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A JSON number; a non-finite value has no JSON spelling ("nan", "inf" made the output invalid).
 std::string Num(double x) {
+  if (!std::isfinite(x)) throw BadInput("a result is not finite");
   char buf[40];
   std::snprintf(buf, sizeof(buf), "%.17g", x);
   return buf;
@@ -108,6 +113,25 @@ std::string Evaluate(Dyn& dyn, const std::string& line) {
   dyn.ComputeMassMatrix();
   Dyn::ComJacobian jcom;
   dyn.CoMJacobian(&jcom);
+  // Finite inputs can still overflow (v = 1e308 squares to inf): name the first such result.
+  const struct {
+    const char* name;
+    bool finite;
+  } results[] = {{"M", dyn.M().allFinite()},
+                 {"h", dyn.h().allFinite()},
+                 {"tau", tau.allFinite()},
+                 {"com_vel", dyn.CoMVelocity().allFinite()},
+                 {"Jcom_dot_v", dyn.CoMJdotV().allFinite()},
+                 {"Cdot_v", dyn.CmmDotV().allFinite()},
+                 {"momentum", dyn.CentroidalMomentum().allFinite()},
+                 {"kinetic_energy", std::isfinite(dyn.KineticEnergy())},
+                 {"potential_energy", std::isfinite(dyn.PotentialEnergy())}};
+  for (const auto& r : results) {
+    if (!r.finite) {
+      throw BadInput(std::string("\"") + r.name +
+                     "\" is not finite for this state (the inputs are finite but too large for double arithmetic)");
+    }
+  }
   std::string s = "{\"M\":" + Rows(dyn.M()) + ",\"h\":" + Array(dyn.h()) + ",\"tau\":" + Array(tau) +
                   ",\"com\":" + Array(dyn.CoM()) + ",\"com_vel\":" + Array(dyn.CoMVelocity()) +
                   ",\"Jcom\":" + Rows(jcom) + ",\"Jcom_dot_v\":" + Array(dyn.CoMJdotV()) +
@@ -133,7 +157,12 @@ std::string Evaluate(Dyn& dyn, const std::string& line) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  CLI::App app{"JSON-lines probe of the build robot's dynamics: reads {\"q\": [...], \"v\": [...], \"a\": [...]} lines "
+               "on stdin, writes a header object and one result object per line on stdout.",
+               "model-probe"};
+  app.footer("Exit status: 0 every line evaluated, 1 a bad input line (named on stderr), 2 bad usage.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
   std::ios::sync_with_stdio(false);
   static Dyn dyn;
   std::cout << Header(dyn) << "\n";

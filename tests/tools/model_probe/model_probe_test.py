@@ -32,7 +32,14 @@ def check(ok, what):
 
 def run(lines):
     p = subprocess.run([PROBE], input=''.join(l + '\n' for l in lines), capture_output=True, text=True)
-    return p.returncode, [json.loads(l) for l in p.stdout.splitlines()], p.stderr
+    # Strict JSON: Python's parser takes NaN and Infinity, which JSON does not have.
+    def no_constant(name):
+        raise ValueError('not JSON: ' + name)
+    try:
+        out = [json.loads(l, parse_constant=no_constant) for l in p.stdout.splitlines()]
+    except ValueError as e:
+        return 99, [], 'invalid JSON on stdout: %s' % e
+    return p.returncode, out, p.stderr
 
 
 def random_state(header, rng):
@@ -101,11 +108,18 @@ bad_cases = {
     'not a number': json.dumps({'q': q, 'v': v, 'a': a[:-1] + ['1']}),
     'not an object': json.dumps([q, v, a]),
     'quaternion': json.dumps({'q': q[:3] + [2 * x for x in q[3:7]] + q[7:], 'v': v, 'a': a}),
+    # Issue 17 item 15: finite but huge input printed nan/inf (not JSON) with exit 0.
+    'huge velocity': json.dumps({'q': q, 'v': [1e308] + v[1:], 'a': a}),
+    'huge position': json.dumps({'q': q[:2] + [1e308] + q[3:], 'v': v, 'a': a}),  # m g z overflows
 }
 for name, line in bad_cases.items():
     rc, out, err = run([good, line, good])
-    check(rc != 0 and 'input line 2' in err and len(out) == 2 and (name != 'overflow' or 'not finite' in err),
+    check(rc != 0 and 'input line 2' in err and len(out) == 2 and
+          (name not in ('overflow', 'huge velocity', 'huge position') or 'not finite' in err),
           '%s: exit %d, %d output lines, stderr %r' % (name, rc, len(out), err.strip()))
+
+p = subprocess.run([PROBE, '--bogus'], capture_output=True, text=True)
+check(p.returncode == 2 and 'not expected: --bogus' in p.stderr, '--bogus: exit %d %r' % (p.returncode, p.stderr))
 
 print('%d passed, %d failed' % (passed, failed))
 sys.exit(1 if failed else 0)
