@@ -22,5 +22,13 @@ grep -q 'left_leg .* 6 .* 1 .* 13 ' <<<"$out"; report $? "left leg bus: 6 actuat
 [[ $rc -eq 2 ]]; report $? "unknown option is an error"
 "$bin" --rate -3 >/dev/null 2>&1; rc=$?
 [[ $rc -eq 2 ]]; report $? "bad value is an error"
+# Issue 17 item 15: --check nan disabled the check (exit 0), --data-bps 1 was silently raised to
+# the nominal rate, --rate 1e-300 printed a 300-digit period. Each is a usage error now.
+for bad in "--check nan" "--check inf" "--check 0" "--data-bps 1" "--rate 1e-300" "--rate 1e9" "--nominal-bps 1e6" \
+           "--nominal-bps 1000000 --data-bps 500000" "--classic --data-bps 5000000" "--check"; do
+  # shellcheck disable=SC2086
+  err=$("$bin" $bad 2>&1 >/dev/null); rc=$?
+  [[ $rc -eq 2 && $err == bus_load:* ]]; report $? "bus_load $bad: exit 2 with a message ($err)"
+done
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

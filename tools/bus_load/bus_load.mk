@@ -5,3 +5,4 @@ $(BUS_LOAD_BIN): $(BUILD)/obj/tools/bus_load/bus_load_main.o $(STACK_LIBS)
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(STACK_LIBS)
 PROGRAMS += $(BUS_LOAD_BIN)
 SCRIPT_TESTS += tests/tools/bus_load_test.sh
+$(call obj_of,tools/bus_load/bus_load_main.cc): | $(CLI11_LINK)

@@ -5,74 +5,48 @@
 // --data-bps / --classic override every bus (what-if); with --classic the sensors, whose frames
 // need CAN FD, are left out and named. --check LIMIT exits 1 when a bus is above LIMIT (0..1).
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
 #include "drivers/bus_load.h"
 #include "drivers/wiring.h"
-
-namespace {
-
-int Usage(const char* why) {
-  if (why != nullptr) std::fprintf(stderr, "bus_load: %s\n", why);
-  std::fprintf(why != nullptr ? stderr : stdout,
-               "usage: bus_load [--rate HZ] [--nominal-bps N] [--data-bps N] [--classic] [--check LIMIT]\n"
-               "  worst-case load per bus of the default wiring (drivers/wiring.cc)\n"
-               "  --rate HZ         bus cycles per second (default 1000)\n"
-               "  --nominal-bps N   arbitration bit rate of every bus (what-if)\n"
-               "  --data-bps N      CAN FD data-phase bit rate of every bus (what-if)\n"
-               "  --classic         make every bus classic CAN (sensors, which need FD, are left out)\n"
-               "  --check LIMIT     exit 1 if any bus load exceeds LIMIT (fraction, e.g. 0.7)\n");
-  return why != nullptr ? 2 : 0;
-}
-
-bool ParseNumber(const char* text, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(text, &end);
-  return end != text && *end == '\0';
-}
-
-}  // namespace
+#include "tools/cli/cli_options.h"
 
 int main(int argc, char** argv) {
   double rate = fw::drivers::kDefaultCycleRate_Hz;
-  double nominal = 0.0, data = 0.0, check = -1.0;
+  std::uint32_t nominal = 0, data = 0;
+  double check = -1.0;
   bool classic = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](double* out) {
-      if (i + 1 >= argc) return false;
-      return ParseNumber(argv[++i], out);
-    };
-    if (arg == "--help" || arg == "-h") return Usage(nullptr);
-    if (arg == "--rate") {
-      if (!value(&rate) || rate <= 0) return Usage("--rate needs a positive number (Hz)");
-    } else if (arg == "--nominal-bps") {
-      if (!value(&nominal) || nominal < 1) return Usage("--nominal-bps needs a positive bit rate");
-    } else if (arg == "--data-bps") {
-      if (!value(&data) || data < 1) return Usage("--data-bps needs a positive bit rate");
-    } else if (arg == "--check") {
-      if (!value(&check) || check <= 0) return Usage("--check needs a positive fraction");
-    } else if (arg == "--classic") {
-      classic = true;
-    } else {
-      return Usage(("unknown option " + arg).c_str());
-    }
-  }
+  CLI::App app{"Worst-case load per CAN bus of the default wiring (drivers/wiring.cc) at a cycle rate.", "bus_load"};
+  // The ranges are fw-robot's (firmware/app/robot_config.h): 1 Hz .. 10 kHz, CAN's 10 kbit/s ..
+  // 1 Mbit/s arbitration and up to 16 Mbit/s data phase.
+  app.add_option("--rate", rate, "bus cycles per second, Hz (default 1000)")->check(tools_cli::Real(1.0, 10000.0));
+  app.add_option("--nominal-bps", nominal, "arbitration bit rate of every bus (what-if)")
+      ->check(tools_cli::Integer(10000, 1000000));
+  auto* classic_opt = app.add_flag("--classic", classic, "every bus classic CAN (the sensors, which need FD, are left out)");
+  app.add_option("--data-bps", data, "CAN FD data-phase bit rate of every bus (what-if; at least the nominal rate)")
+      ->check(tools_cli::Integer(10000, 16000000))
+      ->excludes(classic_opt);
+  app.add_option("--check", check, "exit 1 if a bus load exceeds LIMIT (a fraction, e.g. 0.7)")
+      ->check(tools_cli::Real(1e-6, 1.0));
+  app.footer("Exit status: 0 listed (and under --check), 1 a bus over --check, 2 bad usage.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
 
   const fw::drivers::Wiring& base = fw::drivers::DefaultWiring();
   std::vector<fw::drivers::BusConfig> buses(base.buses.begin(), base.buses.end());
   std::vector<fw::drivers::DeviceWiring> devices;
   for (auto& b : buses) {
-    if (nominal > 0) b.rates.nominal_bps = static_cast<std::uint32_t>(nominal);
-    if (data > 0) b.rates.data_bps = static_cast<std::uint32_t>(data);
-    if (classic) {
+    if (nominal > 0) b.rates.nominal_bps = nominal;
+    if (data > 0) b.rates.data_bps = data;
+    if (classic || !b.fd) {
       b.fd = false;
       b.rates.data_bps = b.rates.nominal_bps;
     }
-    if (b.rates.data_bps < b.rates.nominal_bps) b.rates.data_bps = b.rates.nominal_bps;
+    if (b.rates.data_bps < b.rates.nominal_bps) {  // it was raised to the nominal rate without a word
+      std::fprintf(stderr, "bus_load: --data-bps %u is below bus %s's nominal rate %u bit/s\n(see bus_load --help)\n",
+                   b.rates.data_bps, b.name, b.rates.nominal_bps);
+      return 2;
+    }
   }
   for (const auto& d : base.devices) {
     if (classic && d.kind != fw::drivers::DeviceKind::kActuator) {
