@@ -20,6 +20,7 @@ struct PushOutcome {
   double max_pelvis_dev_m = 0.0;
   double recover_time_s = -1.0;  // time after the push start when the pelvis came back for good
   double max_sole_move_m = 0.0;
+  double applied_impulse_Ns = 0.0;  // |sum of F * applied time| the plant received
 };
 
 struct PushTrial {
@@ -75,6 +76,7 @@ inline PushOutcome RunPushTrial(const sim::SimOptions& base, const PushTrial& tr
       back_since = t;
     }
   }
+  out.applied_impulse_Ns = r.stats().push_impulse_Ns.norm();
   out.stepped = out.max_sole_move_m > trial.step_limit_m;
   out.fallback = r.controller().mode() != controller::ControllerMode::kBalance;
   out.recover_time_s = back_since >= 0.0 ? back_since - trial.push_t_s : -1.0;

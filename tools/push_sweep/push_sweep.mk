@@ -8,3 +8,4 @@ PROGRAMS += $(PUSH_SWEEP_BIN)
 TEST_SCRIPT_DEPS += $(PUSH_SWEEP_BIN)
 endif
 SCRIPT_TESTS += tests/sim_host/balance/push_sweep_test.sh
+$(call obj_of,tools/push_sweep/push_sweep_main.cc): | $(CLI11_LINK)
