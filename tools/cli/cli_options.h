@@ -58,6 +58,24 @@ inline CLI::Validator Real(double lo, double hi) {
       "NUMBER in " + range);
 }
 
+// "NAME@N" (a fault schedule: joint or bus NAME at cycle N): true with both parts when NAME is
+// non-empty and N a whole number >= 0.
+inline bool SplitNameAt(const std::string& text, std::string* name, std::int64_t* n) {
+  const std::size_t at = text.rfind('@');
+  if (at == std::string::npos || at == 0) return false;
+  *name = text.substr(0, at);
+  return fw::ParseInteger(std::string_view(text).substr(at + 1), 0, INT64_MAX, /*allow_hex=*/false, n) == fw::Status::kOk;
+}
+inline CLI::Validator NameAtCount() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string name;
+        std::int64_t n = 0;
+        return SplitNameAt(text, &name, &n) ? std::string() : "'" + text + "' is not NAME@N (N a whole number)";
+      },
+      "NAME@N");
+}
+
 // Parses the command line. Returns -1 to go on; otherwise the exit status after printing: 0 for
 // --help (on stdout), 2 for a usage error ("PROGRAM: message" and a hint, on stderr).
 inline int Parse(CLI::App& app, int argc, char** argv) {

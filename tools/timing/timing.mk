@@ -39,3 +39,4 @@ else
 size:
 	$(Q)echo 'size: run it without CROSS= (it reports the host and aarch64 builds)' >&2; exit 2
 endif
+$(call obj_of,tools/timing/timing_main.cc): | $(CLI11_LINK)

@@ -22,6 +22,8 @@
 
 #include "firmware/app/robot_controller.h"
 #include "firmware/app/tick_record.h"
+#include "firmware/core/number_parse.h"
+#include "tools/cli/cli_options.h"
 #include "tools/replay/replay_loop.h"
 #include "tools/timing/planner_cases.h"
 #include "tools/timing/callgrind_sink.h"
@@ -75,53 +77,50 @@ int Fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   std::string cg_out, report_path, per_tick_path, budget_path;
+  std::vector<std::string> recording_specs;
   std::vector<std::pair<std::string, std::string>> recordings;
   std::vector<std::uint64_t> from;
   std::uint64_t max_ticks = 0;
   bool planner = false;
   int planner_calls = 0;
   int max_qp_iterations = -1, max_ddp_iterations = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    const bool v = i + 1 < argc;
-    if (k == "--callgrind-out" && v) {
-      cg_out = argv[++i];
-    } else if (k == "--recording" && v) {
-      const std::string spec = argv[++i];
-      const std::size_t eq = spec.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) return Fail("--recording needs NAME=FILE[@FROM]");
-      std::string file = spec.substr(eq + 1);
-      const std::size_t at = file.rfind('@');
-      std::uint64_t f = 0;
-      if (at != std::string::npos) {
-        char* end = nullptr;
-        f = std::strtoull(file.c_str() + at + 1, &end, 10);
-        if (end == file.c_str() + at + 1 || *end != '\0') return Fail("--recording NAME=FILE@FROM: bad FROM");
-        file.resize(at);
+  CLI::App app{"Per-tick instruction counts of the robot's controller replaying recordings under callgrind, per "
+               "component, with a budget check (run it through tools/timing/run_timing.sh or make timing).",
+               "fw-timing"};
+  app.add_option("--callgrind-out", cg_out, "callgrind's --callgrind-out-file (the dumps are read from it)")->required();
+  app.add_option("--recording", recording_specs, "NAME=FILE[@FROM]: replay FILE, count from tick FROM (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_flag("--planner", planner, "add the per-call DDP and flywheel cases (tools/timing/planner_cases.h)");
+  app.add_option("--planner-calls", planner_calls, "--planner: the first N calls of each (0: all)")
+      ->check(tools_cli::Integer(0, 1000000));
+  app.add_option("--max-qp-iterations", max_qp_iterations, "force the QP iteration cap (tests)")
+      ->check(tools_cli::Integer(0, 1000000));
+  app.add_option("--max-ddp-iterations", max_ddp_iterations, "force the DDP iteration cap (tests; 0: the default)")
+      ->check(tools_cli::Integer(0, 1000000));
+  app.add_option("--report", report_path, "also write the report here");
+  app.add_option("--per-tick", per_tick_path, "write the per-tick counts here");
+  app.add_option("--budget", budget_path, "budget file (tools/timing/budget.txt)")->check(CLI::ExistingFile);
+  app.add_option("--ticks", max_ticks, "count at most N ticks per recording (0: all)")
+      ->check(tools_cli::Integer(0, INT64_MAX));
+  app.footer("Exit status: 0; 1 a budget is exceeded; 2 bad usage, unreadable files, or not under callgrind.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
+  for (const std::string& spec : recording_specs) {
+    const std::size_t eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) return Fail("--recording needs NAME=FILE[@FROM]");
+    std::string file = spec.substr(eq + 1);
+    const std::size_t at = file.rfind('@');
+    std::int64_t f = 0;
+    if (at != std::string::npos) {
+      if (fw::ParseInteger(std::string_view(file).substr(at + 1), 0, INT64_MAX, false, &f) != fw::Status::kOk) {
+        return Fail("--recording " + spec + ": FROM must be a tick number");
       }
-      recordings.emplace_back(spec.substr(0, eq), file);
-      from.push_back(f);
-    } else if (k == "--planner") {
-      planner = true;
-    } else if (k == "--planner-calls" && v) {
-      planner_calls = std::atoi(argv[++i]);
-    } else if (k == "--max-qp-iterations" && v) {
-      max_qp_iterations = std::atoi(argv[++i]);
-    } else if (k == "--max-ddp-iterations" && v) {
-      max_ddp_iterations = std::atoi(argv[++i]);
-    } else if (k == "--report" && v) {
-      report_path = argv[++i];
-    } else if (k == "--per-tick" && v) {
-      per_tick_path = argv[++i];
-    } else if (k == "--budget" && v) {
-      budget_path = argv[++i];
-    } else if (k == "--ticks" && v) {
-      max_ticks = std::strtoull(argv[++i], nullptr, 10);
-    } else {
-      return Fail("unknown or incomplete option " + k);
+      file.resize(at);
     }
+    recordings.emplace_back(spec.substr(0, eq), file);
+    from.push_back(static_cast<std::uint64_t>(f));
   }
-  if (cg_out.empty() || (recordings.empty() && !planner)) return Fail("usage: see tools/timing/timing_main.cc");
+  if (recordings.empty() && !planner) return Fail("give at least one --recording, or --planner (see fw-timing --help)");
   if (!fw::timing::CallgrindSink::UnderValgrind()) {
     return Fail("not running under valgrind --tool=callgrind (use make timing or tools/timing/run_timing.sh)");
   }
@@ -149,9 +148,10 @@ int main(int argc, char** argv) {
     std::string error;
     if (!fw::timing::CoverageOf(recordings[r].second, from[r], max_ticks, &c.coverage, &error)) return Fail(error);
     fw::app::TickReader header;
-    if (header.Open(recordings[r].second.c_str()) == fw::Status::kOk) {
-      c.source = std::string(header.header().source.data()) + ", " + header.header().controller.data();
+    if (header.Open(recordings[r].second.c_str()) != fw::Status::kOk) {
+      return Fail(recordings[r].second + ": " + header.error());
     }
+    c.source = std::string(header.header().source.data()) + ", " + header.header().controller.data();
     const fw::Status cs = fw::app::ConfigureFromRecording(recordings[r].second.c_str(), &g_controller);
     if (cs != fw::Status::kOk) return Fail(recordings[r].second + ": cannot configure the controller: " + fw::StatusName(cs));
     fw::replay::ReplayOptions options;

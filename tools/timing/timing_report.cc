@@ -36,7 +36,11 @@ std::vector<const RecordingCosts*> All(const std::vector<RecordingCosts>& r) {
 bool CoverageOf(const std::string& path, std::uint64_t from, std::uint64_t max_ticks, Coverage* c, std::string* error) {
   *c = Coverage{};
   app::TickReader reader;
-  if (reader.Open(path.c_str()) != Status::kOk || (reader.header().contents & app::kTickHasSensors) == 0) {
+  if (reader.Open(path.c_str()) != Status::kOk) {
+    *error = path + ": " + reader.error();
+    return false;
+  }
+  if ((reader.header().contents & app::kTickHasSensors) == 0) {
     *error = path + ": not a tick recording with sensor frames";
     return false;
   }
@@ -61,7 +65,7 @@ bool CoverageOf(const std::string& path, std::uint64_t from, std::uint64_t max_t
     prev = state;
   }
   if (s != Status::kNotFound && s != Status::kOk) {
-    *error = path + ": bad record";
+    *error = path + ": " + reader.error();
     return false;
   }
   return true;

@@ -19,6 +19,7 @@
 
 #include "drivers/mit_protocol.h"
 #include "firmware/app/robot_config.h"
+#include "tools/cli/cli_options.h"
 
 namespace {
 
@@ -85,14 +86,6 @@ bool ParseDumpLine(const std::string& line, DumpFrame* f) {
   return true;
 }
 
-bool SplitAt(const std::string& s, std::string* name, long long* n) {
-  const std::size_t at = s.rfind('@');
-  if (at == std::string::npos) return false;
-  *name = s.substr(0, at);
-  *n = std::atoll(s.c_str() + at + 1);
-  return true;
-}
-
 fw::app::RobotConfig g_config;
 int g_failures = 0;
 
@@ -110,14 +103,22 @@ std::string Fmt(const char* f, long long a, long long b) {
 
 int main(int argc, char** argv) {
   std::map<std::string, std::string> a;
-  for (int i = 1; i + 1 < argc; i += 2) a[argv[i]] = argv[i + 1];
-  for (const char* k : {"--config", "--fw", "--emu", "--candump", "--candump-bus", "--cycles", "--silence", "--malformed",
-                        "--bus-off"}) {
-    if (a.count(k) == 0) {
-      std::fprintf(stderr, "vcan-bench-check: missing %s (see the header of bench_check.cc)\n", k);
-      return 2;
-    }
+  long long cycles = 0, restart_after = 0, candump_bus = 0;
+  double hold_tol = 0.05;
+  CLI::App app{"The independent verdict on a vcan bench run: the reports of fw-robot and the emulator against each "
+               "other and against a candump capture of one bus.",
+               "vcan-bench-check"};
+  for (const char* k : {"--config", "--fw", "--emu", "--candump"}) app.add_option(k, a[k], "input file")->required();
+  app.add_option("--candump-bus", candump_bus, "the bus the capture is of")->required()->check(tools_cli::Integer(0, 7));
+  app.add_option("--cycles", cycles, "cycles fw-robot ran")->required()->check(tools_cli::Integer(1, INT64_MAX));
+  for (const char* k : {"--silence", "--malformed", "--bus-off"}) {
+    app.add_option(k, a[k], "NAME@CYCLE of the emulator's fault")->required()->check(tools_cli::NameAtCount());
   }
+  app.add_option("--restart-after", restart_after, "the emulator's --restart-after")->check(tools_cli::Integer(0, INT64_MAX));
+  app.add_option("--hold-tol-rad", hold_tol, "largest hold-posture error of an emulated joint, rad")
+      ->check(tools_cli::Real(1e-9, 10.0));
+  app.footer("Exit status: 0 PASS, 1 FAIL, 2 unusable input.");
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
   fw::app::ConfigError error;
   if (fw::app::LoadRobotConfigFile(a["--config"].c_str(), &g_config, &error) != fw::Status::kOk) {
     std::fprintf(stderr, "vcan-bench-check: %s:%d: %s\n", a["--config"].c_str(), error.line, error.message.data());
@@ -133,15 +134,12 @@ int main(int argc, char** argv) {
   }
   const KeyValues& run = fw.at("run");
   const KeyValues& drv = fw.at("drivers");
-  const long long cycles = std::atoll(a["--cycles"].c_str());
   const long long stale_limit = g_config.loop.stale_limit_cycles;
   std::string silence_joint, malformed_label, bus_off_label;
-  long long silence_at = 0, malformed_at = 0, bus_off_at = 0;
-  SplitAt(a["--silence"], &silence_joint, &silence_at);
-  SplitAt(a["--malformed"], &malformed_label, &malformed_at);
-  SplitAt(a["--bus-off"], &bus_off_label, &bus_off_at);
-  const long long restart_after = a.count("--restart-after") ? std::atoll(a["--restart-after"].c_str()) : 0;
-  const double hold_tol = a.count("--hold-tol-rad") ? std::atof(a["--hold-tol-rad"].c_str()) : 0.05;
+  std::int64_t silence_at = 0, malformed_at = 0, bus_off_at = 0;
+  (void)tools_cli::SplitNameAt(a["--silence"], &silence_joint, &silence_at);  // validated by the parser
+  (void)tools_cli::SplitNameAt(a["--malformed"], &malformed_label, &malformed_at);
+  (void)tools_cli::SplitNameAt(a["--bus-off"], &bus_off_label, &bus_off_at);
   int bus_off_bus = -1;
   for (std::size_t b = 0; b < g_config.num_buses; ++b) {
     if (bus_off_label == g_config.bus_names[b].label.data()) bus_off_bus = static_cast<int>(b);
@@ -228,7 +226,7 @@ int main(int argc, char** argv) {
   }
 
   // --- candump capture of one bus, checked independently
-  const std::size_t cb = static_cast<std::size_t>(std::atoi(a["--candump-bus"].c_str()));
+  const std::size_t cb = static_cast<std::size_t>(candump_bus);
   std::ifstream dump(a["--candump"]);
   std::string line;
   long long total = 0, commands = 0, listened = 0, others = 0, drops = 0;

@@ -30,3 +30,4 @@ else
 vcan-bench:
 	$(Q)echo 'vcan-bench: runs on the host only (make vcan-bench without CROSS=)' >&2; exit 2
 endif
+$(call obj_of,tools/vcan_bench/vcan_emulator_main.cc tools/vcan_bench/bench_check.cc): | $(CLI11_LINK)

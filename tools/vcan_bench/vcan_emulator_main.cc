@@ -25,6 +25,7 @@
 #include "firmware/app/robot_config.h"
 #include "hal/socketcan/bus_waiter.h"
 #include "hal/socketcan/socketcan_bus.h"
+#include "tools/cli/cli_options.h"
 #include "tools/vcan_bench/emulator.h"
 
 namespace {
@@ -61,15 +62,6 @@ class SocketCanErrorInjector final : public fw::vcan_bench::ErrorInjector {
   }
   std::vector<std::string> ifnames_;
 };
-
-bool SplitAt(const std::string& s, std::string* name, unsigned long long* n) {
-  const std::size_t at = s.rfind('@');
-  if (at == std::string::npos || at == 0) return false;
-  *name = s.substr(0, at);
-  char* end = nullptr;
-  *n = std::strtoull(s.c_str() + at + 1, &end, 10);
-  return end != s.c_str() + at + 1 && *end == '\0';
-}
 
 int BusIndex(const fw::app::RobotConfig& c, const std::string& label) {
   for (std::size_t b = 0; b < c.num_buses; ++b) {
@@ -115,39 +107,37 @@ int main(int argc, char** argv) {
   std::string malformed_label, bus_off_label;
   double mass_kg = 175.0;
   long idle_exit_ms = 3000;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    const bool v = i + 1 < argc;
-    unsigned long long n = 0;
-    std::string name;
-    if (k == "--config" && v) {
-      config_path = argv[++i];
-    } else if (k == "--ready" && v) {
-      ready_path = argv[++i];
-    } else if (k == "--report" && v) {
-      report_path = argv[++i];
-    } else if (k == "--mass" && v) {
-      mass_kg = std::atof(argv[++i]);
-    } else if (k == "--idle-exit-ms" && v) {
-      idle_exit_ms = std::atol(argv[++i]);
-    } else if (k == "--restart-after" && v) {
-      plan.restart_after = std::strtoull(argv[++i], nullptr, 10);
-    } else if ((k == "--silence" || k == "--malformed" || k == "--bus-off") && v && SplitAt(argv[i + 1], &name, &n)) {
-      ++i;
-      if (k == "--silence") {
-        plan.silence_joint = name;
-        plan.silence_at = n;
-      } else if (k == "--malformed") {
-        malformed_label = name;
-        plan.malformed_at = n;
-      } else {
-        bus_off_label = name;
-        plan.bus_off_at = n;
-      }
-    } else {
-      std::fprintf(stderr, "vcan-emulator: bad option %s (see the header of vcan_emulator_main.cc)\n", k.c_str());
-      return 2;
-    }
+  std::string silence, malformed, bus_off;
+  long long restart_after = 0;
+  CLI::App app{"The vcan bench's actuators and sensors on SocketCAN: every device of an fw-robot configuration "
+               "answering on its bus, with scheduled faults.",
+               "vcan-emulator"};
+  app.add_option("--config", config_path, "fw-robot configuration (firmware/app/robot_config.h)")->required();
+  app.add_option("--silence", silence, "JOINT@CYCLE: that actuator stops answering")->check(tools_cli::NameAtCount());
+  app.add_option("--malformed", malformed, "BUS@CYCLE: a burst of malformed frames")->check(tools_cli::NameAtCount());
+  app.add_option("--bus-off", bus_off, "BUS@CYCLE: a bus-off error frame")->check(tools_cli::NameAtCount());
+  app.add_option("--restart-after", restart_after, "cycles from the bus-off to the restart (0: none)")
+      ->check(tools_cli::Integer(0, INT64_MAX));
+  app.add_option("--mass", mass_kg, "robot mass of the one-joint plants, kg")->check(tools_cli::Real(0.1, 10000.0));
+  app.add_option("--ready", ready_path, "touch this file once every bus is open");
+  app.add_option("--report", report_path, "also write the report here");
+  app.add_option("--idle-exit-ms", idle_exit_ms, "exit after this long without a frame (after the first one)")
+      ->check(tools_cli::Integer(1, 3600000));
+  if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
+  std::int64_t at = 0;
+  std::string name;
+  plan.restart_after = static_cast<unsigned long long>(restart_after);
+  if (!silence.empty() && tools_cli::SplitNameAt(silence, &name, &at)) {
+    plan.silence_joint = name;
+    plan.silence_at = static_cast<std::uint64_t>(at);
+  }
+  if (!malformed.empty() && tools_cli::SplitNameAt(malformed, &name, &at)) {
+    malformed_label = name;
+    plan.malformed_at = static_cast<std::uint64_t>(at);
+  }
+  if (!bus_off.empty() && tools_cli::SplitNameAt(bus_off, &name, &at)) {
+    bus_off_label = name;
+    plan.bus_off_at = static_cast<std::uint64_t>(at);
   }
   fw::app::ConfigError error;
   if (config_path.empty() || fw::app::LoadRobotConfigFile(config_path.c_str(), &g_config, &error) != fw::Status::kOk) {
