@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
       ->check(tools_cli::Integer(0, 1000000));
   app.add_option("--report", report_path, "also write the report here");
   app.add_option("--per-tick", per_tick_path, "write the per-tick counts here");
-  app.add_option("--budget", budget_path, "budget file (tools/timing/budget.txt)")->check(CLI::ExistingFile);
+  app.add_option("--budget", budget_path, "budget file (tools/timing/budget.txt; empty: none)");
   app.add_option("--ticks", max_ticks, "count at most N ticks per recording (0: all)")
       ->check(tools_cli::Integer(0, INT64_MAX));
   app.footer("Exit status: 0; 1 a budget is exceeded; 2 bad usage, unreadable files, or not under callgrind.");
