@@ -127,10 +127,11 @@ int main(int argc, char** argv) {
   std::vector<fw::timing::BudgetEntry> budget;
   if (!budget_path.empty()) {
     std::ifstream f(budget_path);
+    if (!f) return Fail("--budget " + budget_path + ": cannot read it");
     std::stringstream text;
     text << f.rdbuf();
     std::string error;
-    if (!f || !fw::timing::ParseBudget(text.str(), &budget, &error)) return Fail(budget_path + ": " + error);
+    if (!fw::timing::ParseBudget(text.str(), &budget, &error)) return Fail(budget_path + ": " + error);
   }
 
   fw::timing::CallgrindSink sink(cg_out);
