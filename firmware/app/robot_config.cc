@@ -204,7 +204,8 @@ bool Parser::ActuatorRangesSafe(const char* name, const drivers::MitRanges& r, d
   }
   drivers::MitDecodedCommand limp;
   const drivers::MitPayload limp_bytes = drivers::EncodeMitSpecial(drivers::MitFrameKind::kCommand, r);
-  (void)drivers::DecodeMitCommand(limp_bytes.data(), drivers::kMitCommandLen, r, &limp);
+  IgnoreStatus(drivers::DecodeMitCommand(limp_bytes.data(), drivers::kMitCommandLen, r, &limp),
+               "an 8-byte frame always decodes; its values are checked below");
   if (!(r.tau_min_Nm < 0.0 && r.tau_max_Nm > 0.0)) {
     return Fail("actuator %s: tau=%g:%g must contain 0: the damping and limp commands send zero torque, which "
                 "this range turns into %g N m at the actuator",
@@ -221,14 +222,17 @@ bool Parser::ActuatorRangesSafe(const char* name, const drivers::MitRanges& r, d
   damping.kd_Nms_per_rad = damping_kd;
   drivers::MitPayload bytes;
   drivers::MitDecodedCommand got;
-  const bool encoded = drivers::EncodeMitCommand(damping, r, &bytes) == hal::HalStatus::kOk;
-  (void)drivers::DecodeMitCommand(bytes.data(), drivers::kMitCommandLen, r, &got);
+  const bool encoded = drivers::EncodeMitCommand(damping, r, &bytes) == Status::kOk;
+  IgnoreStatus(drivers::DecodeMitCommand(bytes.data(), drivers::kMitCommandLen, r, &got),
+               "an 8-byte frame always decodes; its values are checked below");
   std::array<std::uint8_t, drivers::kMitReplyLen> reply{};
   drivers::MitReply back;
   bool reply_finite = true;
   for (double q : {r.q_min_rad, r.q_max_rad}) {
-    (void)drivers::EncodeMitReply(drivers::MitReply{1, q, r.qd_max_radps, r.tau_min_Nm}, r, &reply);
-    (void)drivers::DecodeMitReply(reply.data(), drivers::kMitReplyLen, r, &back);
+    IgnoreStatus(drivers::EncodeMitReply(drivers::MitReply{1, q, r.qd_max_radps, r.tau_min_Nm}, r, &reply),
+                 "the inputs are finite (range ends)");
+    IgnoreStatus(drivers::DecodeMitReply(reply.data(), drivers::kMitReplyLen, r, &back),
+                 "a 6-byte reply always decodes; its values are checked below");
     reply_finite = reply_finite && std::isfinite(back.q_rad) && std::isfinite(back.qd_radps) && std::isfinite(back.tau_Nm);
   }
   const bool damping_ok = encoded && got.kind == drivers::MitFrameKind::kCommand && std::isfinite(got.cmd.q_rad) &&
@@ -473,7 +477,7 @@ bool Parser::Finish() {
   }
   if (actuators == 0) return Fail("no actuator lines");
   if (actuators > hal::kMaxJoints) return Fail("more than %zu actuators", hal::kMaxJoints);
-  if (drivers::ValidateWiring(out_->wiring()) != hal::HalStatus::kOk) return Fail("the wiring does not validate");
+  if (drivers::ValidateWiring(out_->wiring()) != Status::kOk) return Fail("the wiring does not validate");
   return true;
 }
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 
 namespace fw {
 

@@ -25,7 +25,7 @@ std::array<std::uint8_t, kImuFrameLen> GoodImuBytes(std::uint8_t sequence) {
   s.gyro_radps = {0.1, -0.2, 0.3};
   s.accel_mps2 = {0.0, 0.0, 9.81};
   std::array<std::uint8_t, kImuFrameLen> b{};
-  EXPECT_EQ(EncodeImuFrame(s, &b), hal::HalStatus::kOk);
+  EXPECT_EQ(EncodeImuFrame(s, &b), Status::kOk);
   return b;
 }
 
@@ -34,7 +34,7 @@ std::array<std::uint8_t, kFootFtFrameLen> GoodFtBytes(std::uint8_t sequence) {
   s.sequence = sequence;
   s.force_N = {1.0, 2.0, 800.0};
   std::array<std::uint8_t, kFootFtFrameLen> b{};
-  EXPECT_EQ(EncodeFootFtFrame(s, &b), hal::HalStatus::kOk);
+  EXPECT_EQ(EncodeFootFtFrame(s, &b), Status::kOk);
   return b;
 }
 
@@ -48,7 +48,7 @@ TEST(SensorPlausibility, TheNeverSentCode0x8000IsAParseError) {
     b[5 + 2 * field] = 0x00;
     ImuSample d;
     d.gyro_radps = {7.0, 7.0, 7.0};
-    EXPECT_EQ(DecodeImuFrame(b.data(), kImuFrameLen, &d, nullptr), hal::HalStatus::kParseError) << "IMU field " << field;
+    EXPECT_EQ(DecodeImuFrame(b.data(), kImuFrameLen, &d, nullptr), Status::kParseError) << "IMU field " << field;
     EXPECT_EQ(d.gyro_radps[0], 7.0) << "*out is unchanged";
   }
   for (int field = 0; field < 6; ++field) {
@@ -56,7 +56,7 @@ TEST(SensorPlausibility, TheNeverSentCode0x8000IsAParseError) {
     b[4 + 2 * field] = 0x80;
     b[5 + 2 * field] = 0x00;
     FootFtSample d;
-    EXPECT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, nullptr), hal::HalStatus::kParseError)
+    EXPECT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, nullptr), Status::kParseError)
         << "F/T field " << field;
   }
   // The extreme codes that are sent (+-32767) still decode.
@@ -64,12 +64,12 @@ TEST(SensorPlausibility, TheNeverSentCode0x8000IsAParseError) {
   b[8] = 0x80;
   b[9] = 0x01;
   FootFtSample d;
-  ASSERT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, nullptr), hal::HalStatus::kOk);
+  ASSERT_EQ(DecodeFootFtFrame(b.data(), kFootFtFrameLen, &d, nullptr), Status::kOk);
   EXPECT_DOUBLE_EQ(d.force_N[2], -8191.75);
 }
 
 struct SensorRig {
-  SensorRig() { EXPECT_EQ(rx.Init(DefaultWiring()), hal::HalStatus::kOk); }
+  SensorRig() { EXPECT_EQ(rx.Init(DefaultWiring()), Status::kOk); }
   const DeviceWiring& Device(DeviceKind kind, int foot) const {
     for (const DeviceWiring& d : DefaultWiring().devices) {
       if (d.kind == kind && (kind != DeviceKind::kFootFt || d.foot == foot)) return d;
@@ -105,13 +105,13 @@ TEST(SensorPlausibility, ClampedSamplesAreCountedAndNotUsed) {
   spin.sequence = 2;
   spin.gyro_radps = {40.0, 0.0, 0.0};  // beyond the frame's +-32.767 rad/s: sent clamped
   std::array<std::uint8_t, kImuFrameLen> clamped_imu{};
-  ASSERT_EQ(EncodeImuFrame(spin, &clamped_imu), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeImuFrame(spin, &clamped_imu), Status::kOk);
   ASSERT_NE(clamped_imu[1] & kImuStatusGyroClamped, 0);
   FootFtSample stomp;
   stomp.sequence = 2;
   stomp.force_N = {0.0, 0.0, 9000.0};  // beyond +-8191.75 N
   std::array<std::uint8_t, kFootFtFrameLen> clamped_ft{};
-  ASSERT_EQ(EncodeFootFtFrame(stomp, &clamped_ft), hal::HalStatus::kOk);
+  ASSERT_EQ(EncodeFootFtFrame(stomp, &clamped_ft), Status::kOk);
   rig.Feed(imu, clamped_imu);
   rig.Feed(left, clamped_ft);
   rig.rx.EndCycle();
@@ -139,29 +139,29 @@ TEST(ActuatorPlausibility, RepliesAtAnEndCodeAreCountedAndLeaveTheJointStale) {
   const std::array<const char*, 1> joints = {"l_leg_kny"};
   const DeviceWiring& knee = w.devices[static_cast<std::size_t>(FindDevice(w, "l_leg_kny", DeviceKind::kActuator))];
   auto bank = std::make_unique<ActuatorBank>();
-  ASSERT_EQ(bank->Init(w, std::span<hal::CanBus* const>(ports.data(), w.buses.size()), joints), hal::HalStatus::kOk);
+  ASSERT_EQ(bank->Init(w, std::span<hal::CanBus* const>(ports.data(), w.buses.size()), joints), Status::kOk);
   auto reply = [&](double q, double qd) {
     std::array<std::uint8_t, kMitReplyLen> p{};
-    EncodeMitReply(MitReply{static_cast<std::uint8_t>(knee.can_id), q, qd, 5.0}, knee.ranges, &p);
+    EXPECT_EQ(EncodeMitReply(MitReply{static_cast<std::uint8_t>(knee.can_id), q, qd, 5.0}, knee.ranges, &p), Status::kOk);
     hal::CanFrame f = FrameForBus(w.buses[knee.bus], w.reply_id, kMitReplyLen);
     std::memcpy(f.data.data(), p.data(), p.size());
     net->Port(knee.bus, hal::sim::Side::kDevices)->Send(std::span<const hal::CanFrame>(&f, 1));
     return bank->ReceiveReplies(nullptr);
   };
-  ASSERT_EQ(reply(0.4, 1.0), hal::HalStatus::kOk);
+  ASSERT_EQ(reply(0.4, 1.0), Status::kOk);
   EXPECT_FALSE(bank->joint(0).freshness.stale);
   EXPECT_NEAR(bank->joint(0).q_rad, 0.4, 1e-3);
   // Beyond the +-12.5 rad position range and the velocity range: the codes clamp to their ends.
   const double cases[][2] = {{1e6, 0.0}, {-1e6, 0.0}, {0.4, 1e4}, {0.4, -1e4}};
   for (const auto& c : cases) {
-    reply(c[0], c[1]);
+    EXPECT_EQ(reply(c[0], c[1]), Status::kOk);
     EXPECT_TRUE(bank->joint(0).freshness.stale) << "q " << c[0] << " qd " << c[1];
     EXPECT_NEAR(bank->joint(0).q_rad, 0.4, 1e-3) << "the last good value stays";
   }
   EXPECT_EQ(bank->counters().saturated_replies, 4u);
   EXPECT_EQ(bank->counters().replies, 1u);
   std::array<std::uint8_t, kMitReplyLen> peak{};
-  EncodeMitReply(MitReply{1, 0.0, 0.0, 1e4}, knee.ranges, &peak);  // torque at the actuator's peak
+  EXPECT_EQ(EncodeMitReply(MitReply{1, 0.0, 0.0, 1e4}, knee.ranges, &peak), Status::kOk);  // torque at its peak
   EXPECT_FALSE(MitReplySaturated(peak.data()));
 }
 

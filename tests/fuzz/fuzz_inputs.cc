@@ -166,7 +166,7 @@ Tally FuzzConfig(const std::string& root, const std::string& scratch, std::uint6
       continue;
     }
     ++t.accepted;
-    if (fw::drivers::ValidateWiring(config.wiring()) != fw::hal::HalStatus::kOk) t.Violation("wiring invalid", text);
+    if (fw::drivers::ValidateWiring(config.wiring()) != fw::Status::kOk) t.Violation("wiring invalid", text);
     for (std::size_t d = 0; d < config.num_devices; ++d) {
       const fw::drivers::DeviceWiring& w = config.devices[d];
       if (w.kind != fw::drivers::DeviceKind::kActuator) continue;
@@ -218,7 +218,7 @@ Tally FuzzQps(const std::string& root, std::uint64_t iterations, Rng& rng) {
       if (!std::isfinite(m.c[j]) || std::isnan(m.lower[j]) || std::isnan(m.upper[j])) t.Violation("bad column", text);
     }
     std::string why;
-    (void)qps::ToProblem(m, &problem, &why);  // either fits the capacity or says why not
+    if (!qps::ToProblem(m, &problem, &why) && why.empty()) t.Violation("ToProblem refused without a reason", text);
   }
   return t;
 }
@@ -269,9 +269,9 @@ std::vector<std::string> TickSeeds(const std::string& scratch, Rng& rng) {
       rec->commands.num_joints = 3;
       rec->sensors.joints[1].q_rad = static_cast<double>(rng.Next() % 1000) * 1e-3;
       rec->status = fw::Status::kStale;
-      (void)w.Write(*rec);
+      if (w.Write(*rec) != fw::Status::kOk) std::fprintf(stderr, "fuzz: cannot write the tick seed %s\n", path.c_str());
     }
-    (void)w.Close();
+    if (w.Close() != fw::Status::kOk) std::fprintf(stderr, "fuzz: cannot write the tick seed %s\n", path.c_str());
     seeds.push_back(ReadFile(path));
   }
   return seeds;

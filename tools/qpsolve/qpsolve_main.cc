@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/qp/qp_solver.h"
 #include "tools/cli/cli_options.h"
 #include "tools/qpsolve/qp_convexity.h"
