@@ -238,7 +238,7 @@ TEST_F(StateEstimatorTest, StaleAndMismatchedFrames) {
 // were, with status ok. Each is now rejected like a non-finite sample: the last good value stays,
 // the health says why and counts it, and the estimate is not valid for that tick.
 TEST_F(StateEstimatorTest, ImplausibleJointSamplesAreRejectedAndCounted) {
-  Run(200);
+  ASSERT_EQ(Run(200), Status::kOk);
   ASSERT_TRUE(out_.health.valid);
   const int knee = model::FindJoint<RobotModel>("l_leg_kny");
   ASSERT_GE(knee, 0);
@@ -272,7 +272,7 @@ TEST_F(StateEstimatorTest, ImplausibleJointSamplesAreRejectedAndCounted) {
 }
 
 TEST_F(StateEstimatorTest, ImplausibleImuSamplesAreRejectedAndCounted) {
-  Run(200);
+  ASSERT_EQ(Run(200), Status::kOk);
   ASSERT_TRUE(out_.health.valid);
   const Quat upright = Quat(out_.q(3), out_.q(4), out_.q(5), out_.q(6));
   // Upside down (0, 1, 0, 0) with the valid flag set, for 50 ticks: the gyro reads no rotation,
@@ -315,7 +315,7 @@ TEST_F(StateEstimatorTest, ImplausibleImuSamplesAreRejectedAndCounted) {
 }
 
 TEST_F(StateEstimatorTest, FrozenOrBackwardTimeInvalidatesTheTickAndIsCounted) {
-  Run(100);
+  ASSERT_EQ(Run(100), Status::kOk);
   ASSERT_TRUE(out_.health.valid);
   // Frozen: the same t_ns again, twice.
   for (int k = 0; k < 2; ++k) {
