@@ -55,10 +55,11 @@ fw::hal::SensorFrame Frame(int k, int push_tick) {
     w.freshness.valid = true;
     w.freshness.stale = false;
   }
-  // The pushed robot leans: the IMU is rolled by 8 degrees and turning, the left leg's joints
-  // are off the posture by 0.1 rad and moving.
+  // The pushed robot leans: the IMU rolls at the 1 rad/s its gyro reports up to 8 degrees (a
+  // jump there in one tick is an orientation the estimator rejects as implausible), the left
+  // leg's joints are off the posture by 0.1 rad and moving.
   if (pushed) {
-    const double half = 0.5 * 8.0 * M_PI / 180.0;
+    const double half = 0.5 * std::fmin(8.0 * M_PI / 180.0, 1.0 * static_cast<double>(k - push_tick + 1) * 1e-3);
     s.imu.quat_wxyz = {std::cos(half), std::sin(half), 0.0, 0.0};
     s.imu.gyro_radps = {1.0, 0.0, 0.0};
     for (int j = 0; j < 6; ++j) {
