@@ -28,6 +28,7 @@ Status EncodeFootFtFrame(const FootFtSample& s, std::array<std::uint8_t, kFootFt
 Status DecodeFootFtFrame(const std::uint8_t* d, std::uint8_t len, FootFtSample* out,
                                  std::uint8_t* status_out) {
   if (len != kFootFtFrameLen) return Status::kParseError;
+  if (HasNeverSentCode(&d[4], 6)) return Status::kParseError;  // fx fy fz tx ty tz
   out->sequence = d[0];
   out->sample_time_us = GetU16Be(&d[2]);
   for (int i = 0; i < 3; ++i) {

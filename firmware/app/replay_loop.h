@@ -75,6 +75,8 @@ class ReplayLoop {
   const ReplayStats& stats() const { return stats_; }
   ReplayFailure failure() const { return failure_; }
   const TickFileHeader& header() const { return reader_.header(); }
+  // The recording reader's reason for a kOpenInput / kBadRecord failure ("" otherwise).
+  const char* reader_error() const { return reader_.error(); }
 
  private:
   Status Fail(ReplayFailure failure, Status status);
