@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+template class fw::qp::Solver<fw::middle::kFlywheelVariables, 0, fw::middle::kFlywheelAngleRows>;
+
 namespace fw::middle {
 
 namespace {

@@ -99,3 +99,6 @@ Status SampleFlywheelPlan(const planner::NominalPlan<planner::LipFlywheelModel>&
                           double now_s, FlywheelQpInput& in);
 
 }  // namespace fw::middle
+
+// Compiled once, in flywheel_qp.cc.
+extern template class fw::qp::Solver<fw::middle::kFlywheelVariables, 0, fw::middle::kFlywheelAngleRows>;

@@ -49,19 +49,7 @@ class Solver {
   static constexpr int kMaxEqualities = NE;
   static constexpr int kMaxInequalities = NI;
 
-  Solver() {
-    J_.setZero();
-    R_.setZero();
-    J_eq_.setZero();
-    R_eq_.setZero();
-    G_key_.setZero();
-    CE_key_.setZero();
-    final_rows_.setZero();
-    for (Vec<NV>* v : {&x_, &u_, &d_, &z_, &r_, &w_, &y1_, &c_, &g_mod_, &x_prox_}) v->setZero();
-    inv_norm_.setZero();
-    res_.setZero();
-    Reset();
-  }
+  Solver();
 
   // Solves problem; returns the status, also stored in result->status (see qp_result.h for what
   // result holds on each status). Statuses: kOk; kInvalidInput (sizes out of range, non-finite
@@ -69,23 +57,10 @@ class Solver {
   // kNotPositiveDefinite (G + regularization I not positive definite); kIterationLimit
   // (Options::max_iterations or max_proximal_rounds reached); kNumericalFailure (a step broke
   // down). Never allocates.
-  Status Solve(const ProblemType& problem, const Options& options, ResultType* result) {
-    iterations_ = 0;
-    Status status = Run(problem, options, result);
-    if (status != Status::kOk) Fail(problem, status, result);
-    result->iterations = iterations_;
-    return status;
-  }
+  Status Solve(const ProblemType& problem, const Options& options, ResultType* result);
 
   // Forgets the remembered active set, the last solution and the cached factorisation.
-  void Reset() {
-    warm_.Clear();
-    have_last_x_ = false;
-    last_n_ = 0;
-    last_x_.setZero();
-    cache_valid_ = false;
-    final_valid_ = false;
-  }
+  void Reset();
 
   // Replaces the remembered active set used by the next Solve with Options::warm_start.
   void SetWarmStart(const ActiveSet<NV>& active) {
@@ -614,5 +589,42 @@ class Solver {
   int last_n_ = 0;
   bool have_last_x_ = false;
 };
+
+// The entry points are defined out of line (not inline), so that `extern template class
+// Solver<...>;` in a component's header keeps every other translation unit from compiling the
+// solver again at that size: the component's .cc instantiates it once (build time, issue 23).
+template <int NV, int NE, int NI>
+Solver<NV, NE, NI>::Solver() {
+  J_.setZero();
+  R_.setZero();
+  J_eq_.setZero();
+  R_eq_.setZero();
+  G_key_.setZero();
+  CE_key_.setZero();
+  final_rows_.setZero();
+  for (Vec<NV>* v : {&x_, &u_, &d_, &z_, &r_, &w_, &y1_, &c_, &g_mod_, &x_prox_}) v->setZero();
+  inv_norm_.setZero();
+  res_.setZero();
+  Reset();
+}
+
+template <int NV, int NE, int NI>
+Status Solver<NV, NE, NI>::Solve(const ProblemType& problem, const Options& options, ResultType* result) {
+  iterations_ = 0;
+  Status status = Run(problem, options, result);
+  if (status != Status::kOk) Fail(problem, status, result);
+  result->iterations = iterations_;
+  return status;
+}
+
+template <int NV, int NE, int NI>
+void Solver<NV, NE, NI>::Reset() {
+  warm_.Clear();
+  have_last_x_ = false;
+  last_n_ = 0;
+  last_x_.setZero();
+  cache_valid_ = false;
+  final_valid_ = false;
+}
 
 }  // namespace fw::qp

@@ -41,3 +41,7 @@ using WrenchVec = Vec<kNumWrench>;
 using VariableVec = Vec<kNumVariables>;
 
 }  // namespace fw::wbc
+
+// Compiled once, in id_qp_instances.cc (every includer would otherwise compile them again).
+extern template class fw::qp::Solver<fw::wbc::kNumVariables, fw::wbc::kNumEqualities, fw::wbc::kNumInequalities>;
+extern template class fw::qp::LeastSquaresCost<fw::wbc::kNumVariables, 32>;

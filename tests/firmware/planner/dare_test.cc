@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "firmware/planner/lip_flywheel_model.h"
@@ -12,6 +11,23 @@
 #include "firmware/planner/small_solve.h"
 
 namespace {
+
+// An upper bound on the spectral radius of m: rho(m) <= |m^k|^(1/k) for every k (Gelfand), here
+// k = 2^20 by repeated squaring with renormalisation; it tends to rho(m) as k grows. So a bound
+// below 1 proves the closed loop stable (cheaper to compile than an eigenvalue solver).
+template <int N>
+double SpectralRadiusBound(fw::Mat<N, N> m) {
+  double log_norm = 0.0;  // log |m^(2^j)| = log_norm (m renormalised to unit norm)
+  for (int j = 0; j < 20; ++j) {
+    const double c = m.norm();
+    if (!(c > 0.0)) return 0.0;  // nilpotent
+    m /= c;
+    log_norm += std::log(c);
+    m = (m * m).eval();
+    log_norm *= 2.0;
+  }
+  return std::exp((log_norm + std::log(m.norm())) / static_cast<double>(1 << 20));
+}
 
 TEST(SolveDare, ScalarMatchesClosedForm) {
   // x' = a x + b u: P solves b^2 P^2 + (r (1 - a^2) - q b^2) P - q r = 0 (positive root).
@@ -50,8 +66,7 @@ TEST(SolveDare, FlywheelModelMatchesRiccatiIteration) {
       (r + b.transpose() * pi * b).inverse() * b.transpose() * pi * a;
   EXPECT_LT((k - k_ref).norm(), 1e-8 * k_ref.norm());
   // Closed loop is stable.
-  const Eigen::EigenSolver<fw::Mat<4, 4>> eig(a - b * k);
-  EXPECT_LT(eig.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_LT(SpectralRadiusBound<4>(a - b * k), 1.0);
 }
 
 TEST(SolveDare, PointMassAtEquilibriumHasStableClosedLoop) {
@@ -68,8 +83,7 @@ TEST(SolveDare, PointMassAtEquilibriumHasStableClosedLoop) {
   const fw::Mat<6, 6> residual = fx.transpose() * p * fx -
                                  fx.transpose() * p * fu * k + m.DefaultQ() - p;
   EXPECT_LT(residual.norm(), 1e-9 * p.norm());
-  const Eigen::EigenSolver<fw::Mat<6, 6>> eig(fx - fu * k);
-  EXPECT_LT(eig.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_LT(SpectralRadiusBound<6>(fx - fu * k), 1.0);
 }
 
 TEST(SolveDare, RejectsNonFiniteAndIndefiniteR) {

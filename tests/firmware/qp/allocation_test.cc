@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "firmware/qp/least_squares_cost.h"
-#include "firmware/qp/qp_solver.h"
+#include "tests/firmware/qp/solver_sizes.h"
 #include "tests/firmware/qp/qp_test_support.h"
 #include "tests/support/alloc_counter.h"
 

@@ -4,7 +4,7 @@
 #include <Eigen/Dense>
 
 #include "firmware/qp/least_squares_cost.h"
-#include "firmware/qp/qp_solver.h"
+#include "tests/firmware/qp/solver_sizes.h"
 
 namespace {
 

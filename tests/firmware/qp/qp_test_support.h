@@ -1,12 +1,13 @@
 // qp_test_support.h: KKT residuals and random problem generators shared by the QP solver tests.
+//
+// The generators run on dynamic Eigen types in qp_test_support.cc, compiled once; the templates
+// here only copy into a Problem of the test's capacity (element loops), so that each test file
+// and capacity does not compile the dense algebra again (build time, issue 23).
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <random>
-#include <vector>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "firmware/qp/qp_problem.h"
 #include "firmware/qp/qp_result.h"
@@ -22,18 +23,7 @@ Kkt ComputeKkt(const fw::qp::Problem<NV, NE, NI>& p, const fw::qp::Result<NV, NE
 }
 
 // Symmetric positive definite n x n matrix with eigenvalues log-spaced in [1, cond], scaled by s.
-inline Eigen::MatrixXd RandomSpd(std::mt19937_64& rng, int n, double cond, double s = 1.0) {
-  std::normal_distribution<double> N(0.0, 1.0);
-  Eigen::MatrixXd a(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) a(i, j) = N(rng);
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  const Eigen::MatrixXd Q = qr.householderQ();
-  Eigen::VectorXd ev(n);
-  for (int i = 0; i < n; ++i) ev[i] = s * std::pow(cond, n > 1 ? double(i) / (n - 1) : 0.0);
-  Eigen::MatrixXd G = Q * ev.asDiagonal() * Q.transpose();
-  return 0.5 * (G + G.transpose());
-}
+Eigen::MatrixXd RandomSpd(std::mt19937_64& rng, int n, double cond, double s = 1.0);
 
 // A problem with a known optimum x*: random G (condition cond), random CE, CI; an active set of
 // n_active inequalities with positive multipliers (some zero when degenerate), duplicated active
@@ -43,76 +33,30 @@ struct KnownOptimum {
   double objective = 0.0;
 };
 
+// The generator on dense storage (lower = -inf, upper = +inf where unbounded).
+KnownOptimum MakeKnownDense(std::mt19937_64& rng, int n, int me, int mi, double cond, bool degenerate,
+                            bool with_bounds, qp_kkt::DenseQp* p);
+
 template <int NV, int NE, int NI>
 KnownOptimum MakeKnownProblem(std::mt19937_64& rng, int n, int me, int mi, double cond, bool degenerate,
                               bool with_bounds, fw::qp::Problem<NV, NE, NI>* p) {
-  std::normal_distribution<double> N(0.0, 1.0);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
+  qp_kkt::DenseQp d;
+  const KnownOptimum k = MakeKnownDense(rng, n, me, mi, cond, degenerate, with_bounds, &d);
   p->Clear(n, me, mi);
-  const Eigen::MatrixXd G = RandomSpd(rng, n, cond, std::pow(10.0, 2.0 * U(rng) - 1.0));
-  p->G.topLeftCorner(n, n) = G;
-  Eigen::VectorXd xs(n);
-  for (int j = 0; j < n; ++j) xs[j] = 3.0 * N(rng);
-  Eigen::VectorXd grad = G * xs;  // = -g + CE'y + CI'z + zb at the optimum
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < me; ++i) {
-    for (int j = 0; j < n; ++j) p->CE(i, j) = N(rng);
-    p->ce[i] = -p->CE.row(i).head(n).dot(xs);
-    rhs += p->CE.row(i).head(n).transpose() * N(rng);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) p->G(i, j) = d.G(i, j);
+    p->g[j] = d.g[j];
+    p->lower[j] = d.lower[j];
+    p->upper[j] = d.upper[j];
   }
-  // Active inequalities: up to n - me (less active bounds) with random multipliers (some zero when degenerate);
-  // weakly active rows (zero slack, zero multiplier); inactive rows with positive slack; and
-  // duplicated rows, a scaled copy of an earlier row with its slack scaled alike.
-  const int max_active = std::max(0, n - me);
-  int active = 0;
-  std::vector<double> slacks(mi, 0.0);
-  // Bounds first (an active bound counts towards the n - me independent actives).
-  if (with_bounds) {
-    for (int j = 0; j < n; ++j) {
-      const double kind = U(rng);
-      if (kind < 0.15 && active < max_active) {
-        ++active;
-        p->lower[j] = xs[j];
-        const double m = std::pow(10.0, 2.0 * U(rng) - 1.0);
-        rhs[j] += m;
-      } else if (kind < 0.3 && active < max_active) {
-        ++active;
-        p->upper[j] = xs[j];
-        const double m = std::pow(10.0, 2.0 * U(rng) - 1.0);
-        rhs[j] -= m;
-      } else if (kind < 0.6) {
-        p->lower[j] = xs[j] - 1.0 - U(rng);
-        p->upper[j] = xs[j] + 1.0 + U(rng);
-      }
-    }
+  for (int i = 0; i < me; ++i) {
+    for (int j = 0; j < n; ++j) p->CE(i, j) = d.CE(i, j);
+    p->ce[i] = d.ce[i];
   }
   for (int i = 0; i < mi; ++i) {
-    const double kind = U(rng);
-    double slack = 0.0, mult = 0.0;
-    if (degenerate && i > 0 && kind < 0.1) {
-      const int src = std::min(i - 1, static_cast<int>(U(rng) * i));
-      const double a = 0.5 + U(rng);
-      p->CI.row(i).head(n) = a * p->CI.row(src).head(n);
-      slack = a * slacks[src];
-    } else {
-      for (int j = 0; j < n; ++j) p->CI(i, j) = N(rng);
-      if (active < max_active && kind < 0.55) {
-        ++active;
-        mult = (degenerate && U(rng) < 0.2) ? 0.0 : std::pow(10.0, 3.0 * U(rng) - 1.5);
-      } else if (degenerate && kind < 0.65) {
-        slack = 0.0;
-      } else {
-        slack = std::pow(10.0, 2.0 * U(rng) - 1.0);
-      }
-    }
-    slacks[i] = slack;
-    p->ci[i] = -p->CI.row(i).head(n).dot(xs) + slack;
-    rhs += p->CI.row(i).head(n).transpose() * mult;
+    for (int j = 0; j < n; ++j) p->CI(i, j) = d.CI(i, j);
+    p->ci[i] = d.ci[i];
   }
-  p->g.head(n) = rhs - grad;
-  KnownOptimum k;
-  k.x = xs;
-  k.objective = 0.5 * xs.dot(G * xs) + p->g.head(n).dot(xs);
   return k;
 }
 

@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "firmware/qp/qp_solver.h"
+#include "tests/firmware/qp/solver_sizes.h"
 #include "tests/firmware/qp/qp_test_support.h"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "firmware/qp/qp_solver.h"
+#include "tests/firmware/qp/solver_sizes.h"
 #include "tests/firmware/qp/qp_test_support.h"
 
 namespace {
@@ -233,9 +233,9 @@ TEST(QpSolverStatus, IndefiniteOrSingularGIsNotPositiveDefinite) {
 }
 
 TEST(QpSolverStatus, IterationCapIsReportedAndNeverExceeded) {
-  static fw::qp::Solver<30, 1, 60> s;
-  static fw::qp::Problem<30, 1, 60> p;
-  fw::qp::Result<30, 1, 60> r;
+  static fw::qp::Solver<30, 3, 60> s;  // capacity above the sizes in use (30, 1, 60)
+  static fw::qp::Problem<30, 3, 60> p;
+  fw::qp::Result<30, 3, 60> r;
   std::mt19937_64 rng(7);
   qp_test::MakeKnownProblem(rng, 30, 1, 60, 1e3, false, true, &p);
   ASSERT_EQ(s.Solve(p, Options{}, &r), Status::kOk);

@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "firmware/qp/qp_solver.h"
+#include "tests/firmware/qp/solver_sizes.h"
 #include "tests/firmware/qp/qp_test_support.h"
 
 namespace {
@@ -65,7 +65,7 @@ void RunSequence(std::uint64_t seed, int n, int me, int mi, bool all_data) {
 TEST(QpWarmStart, IdShapeAllDataChanging) { RunSequence<48, 6, 90>(11, 48, 6, 90, true); }
 TEST(QpWarmStart, IdShapeVectorsChanging) { RunSequence<48, 6, 90>(12, 48, 6, 90, false); }
 TEST(QpWarmStart, TsidShapeAllDataChanging) { RunSequence<60, 36, 40>(13, 60, 36, 40, true); }
-TEST(QpWarmStart, SmallShapeVectorsChanging) { RunSequence<10, 2, 20>(14, 10, 2, 20, false); }
+TEST(QpWarmStart, SmallShapeVectorsChanging) { RunSequence<24, 10, 48>(14, 10, 2, 20, false); }
 
 TEST(QpWarmStart, FactorisationReuseIsBitIdentical) {
   static fw::qp::Solver<48, 6, 90> fresh, reusing;
@@ -86,14 +86,14 @@ TEST(QpWarmStart, FactorisationReuseIsBitIdentical) {
 }
 
 TEST(QpWarmStart, StaleWarmSetIsRepairedAndExplicitSetIsUsed) {
-  static fw::qp::Solver<20, 2, 40> s, cold;
-  static fw::qp::Problem<20, 2, 40> p;
-  fw::qp::Result<20, 2, 40> r, rc;
+  static fw::qp::Solver<24, 10, 48> s, cold;  // capacity above the sizes in use (20, 2, 40)
+  static fw::qp::Problem<24, 10, 48> p;
+  fw::qp::Result<24, 10, 48> r, rc;
   std::mt19937_64 rng(31);
   qp_test::MakeKnownProblem(rng, 20, 2, 40, 1e3, false, true, &p);
   ASSERT_EQ(cold.Solve(p, Options{}, &rc), Status::kOk);
   // A wrong guess: every inequality and bound, plus indices that do not exist.
-  fw::qp::ActiveSet<20> guess;
+  fw::qp::ActiveSet<24> guess;
   for (int i = 0; i < 20 && !guess.full(); ++i) {
     (void)guess.PushBack({fw::qp::ConstraintKind::kInequality, static_cast<std::int16_t>(i)});
   }

@@ -8,3 +8,4 @@ $(QP_ORACLE_DATA): tests/firmware/qp/oracle/make_oracle.py | $(SETUP_STAMP)
 ifneq ($(IS_HOST),)
 TEST_SCRIPT_DEPS += $(QP_ORACLE_DATA)
 endif
+TEST_DEPS_test_firmware_qp_oracle += $(BUILD)/lib/libqps.a
