@@ -56,7 +56,11 @@ endif
 EIGEN_INC := /usr/include/eigen3
 GTEST_DIR := /usr/src/googletest/googletest
 WARNINGS := -Wall -Wextra -Wshadow -Wdouble-promotion -Wnon-virtual-dtor -Werror
-COMMON_FLAGS := -std=c++20 -O2 -g -ffp-contract=off $(WARNINGS)
+# Debug information: line tables only (-g1) by default, so backtraces, valgrind and profilers keep
+# files, lines and functions, for about a quarter less compile time and memory than -g (issue 23,
+# tools/build_profile); `make DEBUG_INFO=-g` adds variables for a debugger. The code is the same.
+DEBUG_INFO ?= -g1
+COMMON_FLAGS := -std=c++20 -O2 $(DEBUG_INFO) -ffp-contract=off $(WARNINGS)
 CPPFLAGS := -I. -isystem $(EIGEN_INC) -MMD -MP
 FW_CXXFLAGS := $(COMMON_FLAGS) -fno-exceptions -fno-rtti
 HOST_CXXFLAGS := $(COMMON_FLAGS)
