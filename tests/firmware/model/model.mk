@@ -14,3 +14,10 @@ $(call obj_of,$(call find_cc,tests/firmware/model tools/bench)): | $(TEST_MODEL_
 # The MuJoCo oracle runs on the host only (Debian's libmujoco is x86-64 here).
 TEST_LIBS_test_firmware_model_mujoco += -lmujoco -lurdfdom_model
 HOST_ONLY_TESTS += test_firmware_model_mujoco
+
+# The test robots' dynamics, compiled once for both test binaries (test_robots.h declares them
+# extern); an archive, so that the link takes it only where it is used.
+LIB_TEST_ROBOT_DYNAMICS := $(BUILD)/lib/libtest_robot_dynamics.a
+$(LIB_TEST_ROBOT_DYNAMICS): $(call obj_of,tests/firmware/model/test_robot_dynamics.cc)
+TEST_DEPS_test_firmware_model += $(LIB_TEST_ROBOT_DYNAMICS)
+TEST_DEPS_test_firmware_model_mujoco += $(LIB_TEST_ROBOT_DYNAMICS)

@@ -6,8 +6,13 @@
 
 #include "firmware/core/types.h"
 #include "firmware/model/configuration.h"
+#include "firmware/model/dynamics.h"
 #include "gen/test_models/atlas_v5_model.h"
 #include "gen/test_models/h2_model.h"
+
+// Compiled once, in test_robot_dynamics.cc (each test file would otherwise compile both).
+extern template class fw::model::Dynamics<fw::robot::test_atlas_v5::Model>;
+extern template class fw::model::Dynamics<fw::robot::test_h2::Model>;
 
 namespace model_test {
 
