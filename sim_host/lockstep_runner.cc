@@ -148,6 +148,10 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (!FindSoles(urdf, error)) return false;
   PlaceRobot(hold);
   if (!BuildDevices(error)) return false;
+  if (!faults_.Init(options.faults, config_->wiring(), &devices(), network_.get(), error)) {
+    usage_error_ = true;
+    return false;
+  }
   push_links_.clear();
   for (const PushSpec& p : options.pushes) {
     push_links_.push_back(robot_.FindLink(p.body));
@@ -378,6 +382,8 @@ void LockstepRunner::AfterController(std::uint64_t cycle, hal::TimeNs t_ns, cons
 // One plant tick (the runtime's sleep until the next cycle): the devices take the frames sent
 // in this cycle, physics runs, the clock advances, the devices answer.
 void LockstepRunner::StepTick() {
+  // 1. The --fault windows at the time of this tick (before anything moves on the wire).
+  faults_.Update(static_cast<double>(tick_) * dt_s_);
   // 2. Devices take their command frames.
   devices().ReceiveFrom(device_ports_);
   devices().BeginTick();

@@ -19,6 +19,7 @@
 #include "firmware/controller/controller_variant.h"
 #include "hal/sim/sim_can_network.h"
 #include "sim_host/csv_log.h"
+#include "sim_host/fault_schedule.h"
 #include "sim_host/ode_devices.h"
 #include "sim_host/ode_world.h"
 #include "sim_host/plant_clock.h"
@@ -100,6 +101,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   devices::DeviceSet& devices() { return devices_.set(); }
   // The in-memory network (fault injection: bus-off, dropped frames).
   hal::sim::SimCanNetwork& network() { return *network_; }
+  const FaultSchedule& faults() const { return faults_; }
 
  private:
   void StepTick() override;
@@ -134,6 +136,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   std::vector<int> actuator_of_fw_joint_;  // firmware joint -> index into devices().actuators(), or -1
   std::vector<int> push_links_;
   OdeDevices devices_;
+  FaultSchedule faults_;  // --fault
   std::vector<hal::CanBus*> device_ports_;  // per bus, device side
   int pelvis_link_ = -1;
   std::array<int, hal::kNumFeet> sole_link_{{-1, -1}};

@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
   } else {
     std::printf("  safety: trips=0\n");
   }
+  if (!options.faults.empty()) {
+    std::printf("  faults: %zu given, %d switches, %d on at the end\n", options.faults.size(), runner.faults().switches(),
+                runner.faults().active());
+  }
   if (fw::sim::IsBalanceScenario(options.scenario)) {
     const fw::controller::Controller& c = runner.controller();
     const fw::controller::ControllerStats& cs = c.stats();

@@ -122,7 +122,7 @@ Exit status: 0 the scenario's outcome was reached ("result: standing", or floati
 )";
 
 struct RawOptions {
-  std::vector<std::string> pushes, mass_scales;
+  std::vector<std::string> pushes, mass_scales, faults;
   std::string force_comp = "on";
   std::string seed = "1";
 };
@@ -199,6 +199,11 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
       ->check(RealIn(0, 100, "m/s^2 (>= 0: gravity pulls down)"))
       ->group("terrain");
 
+  app->add_option("--fault", raw->faults,
+                  "t=T,kind=bus_off|silent|drop|corrupt|sensor_nan|sensor_stuck|sensor_clamp,target=BUS_OR_DEVICE"
+                  "[,dur=D][,rate=R]: a device or bus fault from T for D s (default: to the end), through the "
+                  "simulated wire (repeatable; sim_host/fault_spec.h)")
+      ->group("disturbances and model mismatch");
   app->add_option("--push", raw->pushes, "t=T,body=LINK,fx=FX,fy=FY,fz=FZ,dur=D: force in world axes (N) on LINK's body during [T, T+D) s (repeatable)")
       ->group("disturbances and model mismatch");
   app->add_option("--mass-scale", raw->mass_scales, "LINK=F: scale LINK's mass and inertia in the plant by F; the firmware keeps the nominal model (repeatable)")
@@ -364,6 +369,14 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
       return -1;
     }
     opt.pushes.push_back(p);
+  }
+  for (const std::string& v : raw.faults) {
+    FaultSpec f;
+    if (!ParseFaultSpec(v, &f, error)) {
+      *error = "--fault: " + *error;
+      return -1;
+    }
+    opt.faults.push_back(f);
   }
   for (const std::string& v : raw.mass_scales) {
     MassScale m;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "firmware/core/types.h"
+#include "sim_host/fault_spec.h"
 
 namespace fw::sim {
 
@@ -54,6 +55,7 @@ struct SimOptions {
   // Disturbances and model mismatch.
   std::vector<PushSpec> pushes;
   std::vector<MassScale> mass_scales;
+  std::vector<FaultSpec> faults;  // --fault (sim_host/fault_spec.h)
 
   // Timing and solver.
   double rate_Hz = 1000.0;        // control (bus cycle) rate

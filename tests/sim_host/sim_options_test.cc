@@ -158,5 +158,39 @@ TEST(SimOptions, PhysicalInputsAreBoundedToWhatThePlantCanTake) {
   EXPECT_NE(e.find("same file"), std::string::npos) << e;
 }
 
+TEST(SimOptions, FaultsParseWithTheirWindowAndRate) {
+  SimOptions o;
+  std::string e;
+  ASSERT_EQ(Parse({"--fault", "t=2,kind=bus_off,target=left_leg,dur=0.5", "--fault", "t=1.5,kind=drop,target=imu,rate=0.25",
+                   "--fault", "t=0,kind=sensor_clamp,target=r_foot_ft"},
+                  &o, &e),
+            0)
+      << e;
+  ASSERT_EQ(o.faults.size(), 3u);
+  EXPECT_EQ(o.faults[0].kind, FaultKind::kBusOff);
+  EXPECT_EQ(o.faults[0].target, "left_leg");
+  EXPECT_DOUBLE_EQ(o.faults[0].t_s, 2.0);
+  EXPECT_DOUBLE_EQ(o.faults[0].dur_s, 0.5);
+  EXPECT_EQ(o.faults[1].kind, FaultKind::kDrop);
+  EXPECT_DOUBLE_EQ(o.faults[1].rate, 0.25);
+  EXPECT_LT(o.faults[2].dur_s, 0.0) << "no dur: to the end";
+  EXPECT_EQ(o.faults[2].kind, FaultKind::kSensorClamp);
+}
+
+TEST(SimOptions, BadFaultsNameWhatIsWrong) {
+  SimOptions o;
+  std::string e;
+  EXPECT_EQ(Parse({"--fault", "t=1,kind=melt,target=imu"}, &o, &e), -1);
+  EXPECT_NE(e.find("melt"), std::string::npos) << e;
+  EXPECT_EQ(Parse({"--fault", "kind=silent,target=imu"}, &o, &e), -1);
+  EXPECT_NE(e.find("t="), std::string::npos) << e;
+  EXPECT_EQ(Parse({"--fault", "t=1,kind=drop,target=imu,rate=1.5"}, &o, &e), -1);
+  EXPECT_NE(e.find("rate"), std::string::npos) << e;
+  EXPECT_EQ(Parse({"--fault", "t=1,kind=silent,target=imu,rate=0.5"}, &o, &e), -1) << "rate is for drop/corrupt";
+  EXPECT_EQ(Parse({"--fault", "t=nan,kind=silent,target=imu"}, &o, &e), -1);
+  EXPECT_EQ(Parse({"--fault", "t=1,kind=silent,target=imu,dur=0"}, &o, &e), -1);
+  EXPECT_EQ(Parse({"--fault", "t=1,kind=silent,target="}, &o, &e), -1);
+}
+
 }  // namespace
 }  // namespace fw::sim

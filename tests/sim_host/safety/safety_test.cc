@@ -2,11 +2,14 @@
 // bus-off trips the safety monitor in the same cycle and every actuator is damped from then on;
 // a push the standing controller cannot absorb is detected as a fall, the controller stops and
 // the runtime damps; in both cases the robot comes down and the simulation stays finite; the
-// run's verdict says FELL (exit status 1).
+// run's verdict says FELL (exit status 1). Faults given as `sim --fault` reach the firmware only
+// through the simulated wire: a silent actuator trips the monitor as stale within its limit, an
+// IMU sending NaN takes the controller out of whole-body control; neither resumes by itself.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "firmware/app/robot_runtime.h"
 #include "firmware/app/safety_monitor.h"
@@ -100,6 +103,80 @@ TEST(SimSafety, AFallIsDetectedTheControllerStopsAndTheRuntimeDamps) {
   const Verdict v = JudgeRun(o, r.stats());
   EXPECT_EQ(v.outcome, Outcome::kFell) << v.text;
   EXPECT_EQ(v.exit_status, 1);
+}
+
+// Options as the command line gives them.
+SimOptions Parsed(std::vector<const char*> args) {
+  args.insert(args.begin(), "sim");
+  SimOptions o;
+  std::string error, help;
+  EXPECT_EQ(ParseSimArgs(static_cast<int>(args.size()), args.data(), &o, &error, &help), 0) << error;
+  return o;
+}
+
+int FirmwareJoint(const LockstepRunner& r, const char* name) {
+  for (std::size_t i = 0; i < r.num_joints(); ++i) {
+    if (r.robot().joints()[r.plant_joint(i)].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+TEST(SimSafety, FaultOptionSilentActuatorTripsAsStaleWithinItsLimitAndDamps) {
+  const SimOptions o = Parsed({"--scenario", "stand", "--duration", "3.5", "--quiet", "--fault",
+                               "t=2.5,kind=silent,target=l_leg_kny"});
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  while (!r.finished()) r.Tick();
+  const app::TripInfo& trip = r.runtime().safety().trip();
+  ASSERT_EQ(trip.reason, app::TripReason::kStaleActuator) << app::TripReasonName(trip.reason);
+  EXPECT_EQ(trip.index, FirmwareJoint(r, "l_leg_kny"));
+  // Silent from cycle 2500 on; stale_cycles=5 in the configuration: more than 5 missed cycles.
+  const std::uint64_t silent_cycle = 2500;
+  EXPECT_GT(trip.cycle, silent_cycle + 5);
+  EXPECT_LE(trip.cycle, silent_cycle + 8);
+  EXPECT_TRUE(AllDamping(r.last_commands())) << "latched: never resumes by itself";
+  EXPECT_EQ(r.faults().switches(), 1);
+  EXPECT_EQ(r.faults().active(), 1);
+  ExpectFinitePlant(r);
+}
+
+TEST(SimSafety, FaultOptionImuSendingNaNEndsWholeBodyControlAndItDoesNotResume) {
+  const SimOptions o = Parsed({"--scenario", "stand", "--duration", "4", "--quiet", "--fault",
+                               "t=2.5,kind=sensor_nan,target=imu,dur=0.5"});
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  double left_balance_t = -1.0;
+  while (!r.finished()) {
+    r.Tick();
+    if (left_balance_t < 0.0 && r.time_s() > 2.0 && r.controller().mode() != controller::ControllerMode::kBalance) {
+      left_balance_t = r.time_s();
+    }
+  }
+  ASSERT_GT(left_balance_t, 0.0) << "the controller kept balancing on a NaN IMU";
+  EXPECT_GE(left_balance_t, 2.5);
+  EXPECT_LT(left_balance_t, 2.5 + 0.05) << "within 50 ticks";
+  EXPECT_NE(r.controller().mode(), controller::ControllerMode::kBalance) << "the IMU is back, motion is not";
+  EXPECT_EQ(r.faults().switches(), 2);
+  EXPECT_EQ(r.faults().active(), 0);
+  ExpectFinitePlant(r);
+}
+
+TEST(SimSafety, FaultTargetsAreCheckedAgainstTheConfigurationAtStart) {
+  for (const char* spec : {"t=1,kind=bus_off,target=tail", "t=1,kind=silent,target=l_leg_tail",
+                           "t=1,kind=sensor_nan,target=l_leg_kny"}) {
+    const SimOptions o = Parsed({"--scenario", "stand", "--duration", "1", "--quiet", "--fault", spec});
+    LockstepRunner r;
+    std::string error;
+    EXPECT_FALSE(r.Init(o, &error)) << spec;
+    EXPECT_TRUE(r.init_usage_error()) << spec;
+    EXPECT_NE(error.find("--fault"), std::string::npos) << error;
+  }
+  const SimOptions o = Parsed({"--duration", "1", "--quiet", "--fault", "t=1,kind=corrupt,target=r_foot_ft,rate=0.1"});
+  LockstepRunner r;
+  std::string error;
+  EXPECT_TRUE(r.Init(o, &error)) << error;
 }
 
 TEST(SimSafety, QuietStandingNeverStopsOrTrips) {
