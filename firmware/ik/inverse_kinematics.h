@@ -88,6 +88,9 @@ class InverseKinematicsQp {
   Status SolveAssembled();
   void Advance(IkOutput* out);
 
+  // The output of the current state without a tick (e.g. right after Reset).
+  void Describe(IkOutput* out) const { WriteOutput(out); }
+
   // The last assembled QP, its cost terms and result (tests check them against an oracle).
   const IkProblem& problem() const { return problem_; }
   const IkCost& cost() const { return cost_; }

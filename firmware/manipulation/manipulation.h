@@ -1,0 +1,148 @@
+// manipulation.h: the manipulation controller of thesis 4.3: IK solves the desired full state
+// and ID stabilises it (Eq. 4.4 and 4.5 replace the Cartesian and joint targets of Eq. 3.19 and
+// 3.27 by the IK's internal state), driven by interpolated hand targets with nudging (4.3.1),
+// key-frame trajectories timed by a centroidal momentum bound (4.3.2) and hand force servoing
+// (4.3.3), with fall prevention (4.3.4): when the corrected capture point comes near the edge of
+// the support the behaviour stops every trajectory, holds the posture it has and refuses motion
+// commands (kNotReady) until ResetFallPrevention.
+//
+//   static fw::manipulation::ManipulationBehaviour m;   // ~0.4 MB static state
+//   m.Configure(config);  m.Start(estimate, dyn, t);     // at the hand-over to whole-body control
+//   commands: m.MoveHand(...), m.NudgeHand(...), m.PlayKeyframes(...), m.PressHand(...), m.Stop(...)
+//   every tick: m.Step(estimate, dyn, wrist_forces, com_offset, t, &id_targets);
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/core/status.h"
+#include "firmware/core/types.h"
+#include "firmware/estimation/estimator_output.h"
+#include "firmware/ik/inverse_kinematics.h"
+#include "firmware/manipulation/force_servo.h"
+#include "firmware/manipulation/hand_trajectory.h"
+#include "firmware/manipulation/keyframe_trajectory.h"
+#include "firmware/model/robot.h"
+#include "firmware/safety/fall_prevention.h"
+#include "firmware/wbc/id_targets.h"
+
+namespace fw::manipulation {
+
+inline constexpr int kLeftHand = 0;
+inline constexpr int kRightHand = 1;
+
+struct ManipulationConfig {
+  ik::IkParams ik;
+  HandMotionLimits hand_limits;
+  KeyframeLimits keyframe_limits;
+  ForceServoConfig force;
+  safety::FallPreventionConfig fall;
+  bool fall_prevention_enabled = true;
+  // Thesis 4.3.2: during key frames the IK tracks the interpolated configuration but weights the
+  // Cartesian targets (hands, CoM, pelvis, torso) higher: these scale IkWeights.
+  double keyframe_hand_weight_scale = 2.0;
+  double keyframe_joint_weight_scale = 1.0;
+  // Joints of each arm (their references follow the IK while the hand has a target: the posture
+  // pulls only on the other joints).
+  std::array<std::array<bool, kNumJoints>, 2> arm_joint{};
+};
+
+// Defaults for fw::RobotModel: MakeDefaultIkParams, the limits' defaults, arms = joints named
+// l_arm_* / r_arm_*, fall prevention on. kNotFound / kInvalidInput from the IK parameters.
+Status MakeDefaultManipulationConfig(ManipulationConfig* config);
+// kOk when every part is valid.
+Status ValidateManipulationConfig(const ManipulationConfig& config);
+
+enum class ManipulationMode : std::uint8_t { kIdle = 0, kHold, kHands, kKeyframes, kFrozen };
+const char* ManipulationModeName(ManipulationMode mode);
+
+// What happened in the last tick (logs, the simulation summary).
+struct ManipulationStatus {
+  ManipulationMode mode = ManipulationMode::kIdle;
+  Status ik_status = Status::kNotReady;
+  std::array<Vec3, 2> hand_target_pos_m{{Vec3::Zero(), Vec3::Zero()}};  // what the IK was asked
+  std::array<Mat3, 2> hand_target_rot{{Mat3::Identity(), Mat3::Identity()}};
+  std::array<double, 2> hand_ik_error_m{{0.0, 0.0}};  // |IK palm - target| after this tick
+  safety::FallCheck fall;
+  bool frozen = false;
+  double frozen_t_s = -1.0;
+  int keyframe_segment = -1;
+  bool pressing = false;
+  double press_force_N = 0.0;     // filtered measured normal force
+  double press_depth_m = 0.0;
+  std::uint32_t refused_commands = 0;  // commands refused while frozen
+};
+
+class ManipulationBehaviour {
+ public:
+  Status Configure(const ManipulationConfig& config);
+  const ManipulationConfig& config() const { return config_; }
+
+  // Starts at the estimated state: IK state = est.q, every target holds what is there now.
+  // kNotReady (unconfigured), kInvalidInput (a bad estimate).
+  Status Start(const estimation::EstimatorOutput& est, double t_s);
+  bool started() const { return started_; }
+
+  // ---- motion commands (kNotReady while frozen by fall prevention or before Start) ----------
+  // Hand `hand` to the palm pose (pos, rot), world, over duration_s (<= 0: shortest within the
+  // limits). kInvalidInput for a bad hand index, non-finite values or a non-rotation. A target
+  // the robot cannot reach is tracked as closely as the IK's constraints allow (see status()).
+  Status MoveHand(int hand, const Vec3& pos_m, const Mat3& rot, bool track_orientation, double duration_s, double t_s);
+  // Nudging (4.3.1): shifts that hand's goal by dp (m) and a rotation vector drot (rad, world).
+  Status NudgeHand(int hand, const Vec3& dp_m, const Vec3& drot_rad, double t_s);
+  // Key frames (4.3.2): joint configurations in the model's joint order. *bad_frame names the
+  // first rejected frame (-1 when the problem is elsewhere).
+  Status PlayKeyframes(const JointConfig* frames, int n, double t_s, int* bad_frame);
+  // Force servoing (4.3.3): press hand `hand` along -normal (world, unit, out of the surface)
+  // with force_N from its current target.
+  Status PressHand(int hand, const Vec3& normal, double force_N, double t_s);
+  // Ends every motion: the hands hold their current IK poses.
+  Status Stop(double t_s);
+  // The operator's reset after a fall-prevention freeze: commands are accepted again.
+  void ResetFallPrevention();
+
+  // One tick. est: the estimate; dyn: updated at the estimate; wrist_force_world_N: force of the
+  // environment on each hand (world, N; from the wrist F/T sensors, zero without them);
+  // com_offset_m: the CoM offset the controller applies (thesis 3.7, Eq. 3.43; ramped), which
+  // the IK's CoM target leans into. Writes the ID targets of Eq. 4.4-4.5. Returns the IK status
+  // (kOk; its failure statuses, the targets then hold the IK's unchanged state) or kNotReady.
+  Status Step(const estimation::EstimatorOutput& est, const RobotDynamics& dyn,
+              const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m, double t_s,
+              wbc::IdTargets* targets);
+
+  ManipulationMode mode() const { return status_.mode; }
+  bool frozen() const { return status_.frozen; }
+  const ManipulationStatus& status() const { return status_; }
+  const ik::IkOutput& ik_output() const { return ik_out_; }
+  const ik::InverseKinematicsQp& ik() const { return ik_; }
+  const KeyframeTrajectory& keyframes() const { return keyframes_; }
+  const ForceServo& force_servo(int hand) const { return force_[static_cast<std::size_t>(hand)]; }
+
+ private:
+  bool Accepting(double t_s);
+  void Freeze(const estimation::EstimatorOutput& est, double t_s);
+  void HoldHere(double t_s);
+  void FillFallInput(const estimation::EstimatorOutput& est, const RobotDynamics& dyn, double t_s,
+                     safety::FallInput* in) const;
+  void BuildIkTargets(const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m, double t_s);
+  void WriteIdTargets(wbc::IdTargets* t) const;
+
+  ManipulationConfig config_;
+  bool configured_ = false;
+  bool started_ = false;
+  ik::InverseKinematicsQp ik_;
+  ik::IkTargets ik_targets_;
+  ik::IkOutput ik_out_;
+  std::array<HandTrajectory, 2> hand_{};
+  std::array<bool, 2> track_orientation_{{true, true}};
+  std::array<ForceServo, 2> force_{};
+  KeyframeTrajectory keyframes_;
+  safety::FallPrevention fall_;
+  ManipulationStatus status_;
+  // Held references captured at Start (posture of the joints no motion drives, upright frames).
+  JointConfig posture_rad_ = JointConfig::Zero();
+  Mat3 pelvis_rot_ = Mat3::Identity();
+  Mat3 torso_rot_ = Mat3::Identity();
+};
+
+}  // namespace fw::manipulation
