@@ -112,6 +112,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     return false;
   }
   cc.balance_enabled = IsBalanceScenario(options.scenario);
+  cc.manipulation_enabled = IsManipulationScenario(options.scenario);
+  cc.manipulation.fall_prevention_enabled = options.manipulation.fall_prevention;
   cc.force_compensation = cc.offset_com_target = options.force_compensation;
   cc.estimator.gravity_mps2 = options.gravity_mps2 > 0.0 ? options.gravity_mps2 : cc.estimator.gravity_mps2;
   controller_ = std::make_unique<controller::Controller>();
@@ -119,6 +121,12 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);
     return false;
+  }
+
+  manipulation_.reset();
+  if (cc.manipulation_enabled) {
+    manipulation_ = std::make_unique<ManipulationScenario>();
+    if (!manipulation_->Init(options, robot_, world_.get(), error)) return false;
   }
 
   // Initial state: nominal posture, soles on z = 0.
@@ -144,6 +152,19 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   Iso3 base = Iso3::Identity();
   base.translation() = Vec3(0.0, 0.0, -z_min);
   world_->SetRobotState(base, q0);
+  if (manipulation_) {
+    // Manipulation targets are world coordinates: the estimator's world frame is made the
+    // simulation's by starting it at the soles' true midpoint (it otherwise starts at 0, 2.5 cm
+    // behind, since the sole frames sit 4 cm ahead of the ankles).
+    Vec2 mid = Vec2::Zero();
+    for (int f = 0; f < 2; ++f) mid += 0.5 * (base * poses[static_cast<std::size_t>(sole_link_[f])]).translation().head<2>();
+    cc.estimator.initial_soles_xy_m = mid;
+    const Status rs = controller_->Configure(cc);
+    if (rs != Status::kOk) {
+      *error = std::string("controller configuration: ") + StatusName(rs);
+      return false;
+    }
+  }
 
   // Buses, drivers and devices.
   const drivers::Wiring& wiring = drivers::DefaultWiring();
@@ -263,6 +284,7 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("qd_" + j);
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
   AppendControllerColumns(&c);
+  if (manipulation_) manipulation_->AppendColumns(&c);
   return c;
 }
 
@@ -333,6 +355,7 @@ void LockstepRunner::FirmwareStep() {
   // 1. Firmware side: last tick's frames -> SensorFrame -> controller -> commands -> frames.
   const hal::TimeNs t_ns = clock_.Now();
   const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
+  if (manipulation_) manipulation_->Command(controller_.get(), time_s());
   const Status st = controller_->Step(sensors_, t_ns, commands_);
   const hal::HalStatus tx = io_->Send(commands_);
   if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
@@ -390,7 +413,22 @@ void LockstepRunner::PlantStep() {
   }
 
   UpdateStats();
+  if (manipulation_) manipulation_->Observe(*world_, TrueConfiguration(), *controller_, time_s(), duration_s());
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
+}
+
+Vec<RobotModel::kNq> LockstepRunner::TrueConfiguration() const {
+  Vec<RobotModel::kNq> q;
+  const Iso3 base = world_->LinkPose(pelvis_link_);
+  Quat quat(base.linear());
+  quat.normalize();
+  q.head<3>() = base.translation();
+  q(3) = quat.w();
+  q(4) = quat.x();
+  q(5) = quat.y();
+  q(6) = quat.z();
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) q(7 + static_cast<int>(i)) = world_->JointPosition(fw_to_plant_[i]);
+  return q;
 }
 
 void LockstepRunner::UpdateStats() {
@@ -467,6 +505,7 @@ void LockstepRunner::LogRow() {
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
+  if (manipulation_) manipulation_->PutColumns(&row_, &k);
   log_.Row(row_);
 }
 

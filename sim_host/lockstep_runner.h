@@ -17,6 +17,7 @@
 #include "hal/sim/stepped_clock.h"
 #include "sim_host/csv_log.h"
 #include "sim_host/device_models.h"
+#include "sim_host/manipulation_scenario.h"
 #include "sim_host/ode_world.h"
 #include "sim_host/robot_description.h"
 #include "sim_host/sim_options.h"
@@ -77,6 +78,10 @@ class LockstepRunner {
   std::size_t num_joints() const { return joint_names_.size(); }
   const drivers::RobotIo& io() const { return *io_; }
   const std::vector<ActuatorModel>& actuators() const { return actuators_; }
+  // The manipulation scenario's driver (reach, keyframes, wall_press), else null.
+  const ManipulationScenario* manipulation_scenario() const { return manipulation_.get(); }
+  // The plant's configuration in the firmware model's convention (ground truth).
+  Vec<RobotModel::kNq> TrueConfiguration() const;
 
  private:
   void ApplyPushes(double t_start_s, double h);
@@ -120,6 +125,7 @@ class LockstepRunner {
   std::unique_ptr<app::TickWriter> recorder_;  // --record
   std::unique_ptr<app::TickRecord> record_;
   RunStats stats_;
+  std::unique_ptr<ManipulationScenario> manipulation_;
 };
 
 // The robot description the firmware was built for (gen/robot_model.h), as a URDF path.

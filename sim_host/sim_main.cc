@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
                 cs.fallbacks ? (" (first at t = " + std::to_string(cs.fallback_t_s) + " s)").c_str() : "",
                 options.force_compensation ? "on" : "off");
   }
+  if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
   std::printf("  bus load (worst-case frame times, measured):");
   const fw::drivers::Wiring& w = fw::drivers::DefaultWiring();
   for (std::size_t b = 0; b < s.num_buses; ++b) std::printf(" %s %.1f%%", w.buses[b].name, 100.0 * s.bus_load[b]);

@@ -42,13 +42,14 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",  "space",
-                                                 "stand", "shift", "squat",  "one_foot"};
+  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",   "space",     "stand",
+                                                 "shift", "squat", "one_foot", "reach", "keyframes", "wall_press"};
   return names;
 }
 
 bool IsBalanceScenario(const std::string& scenario) {
-  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot";
+  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot" ||
+         IsManipulationScenario(scenario);
 }
 
 std::string SimHelpText() {
@@ -116,7 +117,7 @@ devices:
   --encoder-bits N      encoder counts per revolution = 2^N (default 18)
   --sensor-noise S      scale of IMU/F-T noise and bias (default 1; 0 = ideal)
   --help                this text
-)";
+)" + ManipulationHelpText();
 }
 
 bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error) {
@@ -226,7 +227,8 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
              return true;
            }
          }
-         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot)";
+         *error = "unknown scenario '" + v +
+                  "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot, reach, keyframes, wall_press)";
          return false;
        }},
       {"--duration", real(&opt.duration_s, 1e-3, 1e6, "seconds")},
@@ -345,7 +347,8 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
       continue;
     }
     const auto it = with_value.find(arg);
-    if (it == with_value.end()) {
+    const bool manipulation = IsManipulationOption(arg);
+    if (it == with_value.end() && !manipulation) {
       *error = "unknown option '" + arg + "' (see sim --help)";
       return -1;
     }
@@ -356,12 +359,20 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
       }
       value = argv[++i];
     }
+    if (manipulation) {
+      if (ParseManipulationOption(arg, value, &opt.manipulation, error) != 1) {
+        *error = arg + ": " + *error;
+        return -1;
+      }
+      continue;
+    }
     if (!it->second(value)) {
       *error = arg + ": " + *error;
       return -1;
     }
   }
   if (opt.scenario == "space" && !gravity_given) opt.gravity_mps2 = 0.0;
+  if (!ValidateManipulationOptions(opt.scenario, opt.manipulation, error)) return -1;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;
   *o = opt;
   return 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "firmware/core/types.h"
+#include "sim_host/manipulation_options.h"
 
 namespace fw::sim {
 
@@ -29,7 +30,8 @@ struct MassScale {
 struct SimOptions {
   // Scenario and run.
   std::string scenario = "flat";  // flat | slope | stairs | blocks | space (hold posture);
-                                  // stand | shift | squat | one_foot (whole-body controller)
+                                  // stand | shift | squat | one_foot (whole-body controller);
+                                  // reach | keyframes | wall_press (manipulation, IK -> ID)
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
@@ -64,6 +66,9 @@ struct SimOptions {
   // Whole-body controller (scenarios stand, shift, squat, one_foot).
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
 
+  // Manipulation scenarios (sim_host/manipulation_options.h).
+  ManipulationOptions manipulation;
+
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
   int latency_ticks = 0;          // 0 or 1: command applied in the tick it arrives, or the next
@@ -84,7 +89,7 @@ bool ParseMassScale(const std::string& text, MassScale* scale, std::string* erro
 std::string SimHelpText();
 // The scenario names --scenario accepts.
 const std::vector<std::string>& ScenarioNames();
-// True for the scenarios run by the whole-body controller (flat ground).
+// True for the scenarios run by the whole-body controller (flat ground), manipulation included.
 bool IsBalanceScenario(const std::string& scenario);
 
 }  // namespace fw::sim

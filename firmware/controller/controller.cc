@@ -15,9 +15,12 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = behaviour::MakeStandingHoldConfig(&c.hold);
   if (Ok(s)) s = behaviour::MakeDefaultBalanceConfig(task, &c.balance);
   if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
+  if (Ok(s)) s = manipulation::MakeDefaultManipulationConfig(&c.manipulation);
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
+  c.manipulation.ik.dt_s = c.estimator.dt_s;
+  c.manipulation.force.dt_s = c.estimator.dt_s;
   *config = c;
   return Status::kOk;
 }
@@ -44,10 +47,13 @@ Status Controller::Configure(const ControllerConfig& config) {
       !Ok(ValidateJointStageConfig(config.joint))) {
     return Status::kInvalidInput;
   }
+  wbc::IdParams id_params = config.id;
+  if (config.manipulation_enabled) manipulation::ApplyManipulationIdParams(config.manipulation, &id_params);
   Status s = estimator_.Configure(config.estimator);
-  if (Ok(s)) s = id_.Configure(config.id);
+  if (Ok(s)) s = id_.Configure(id_params);
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
+  if (Ok(s) && config.manipulation_enabled) s = manipulation_.Configure(config.manipulation);
   if (!Ok(s)) return s;
   config_ = config;
   joint_stage_.Configure(config.joint);
@@ -70,6 +76,7 @@ void Controller::Reset() {
   id_out_ = wbc::IdOutput{};
   hold_.Reset();
   (void)balance_.Configure(config_.balance, config_.id);
+  if (config_.manipulation_enabled) (void)manipulation_.Configure(config_.manipulation);
   applied_force_.setZero();
   applied_offset_.setZero();
 }
@@ -93,6 +100,7 @@ void Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   id_.Seed(tau, wrench, {1.0, 1.0});
   joint_stage_.Reset(est_.v.tail<wbc::kNumJoints>());
   balance_.Start(dyn_, t_s);
+  if (config_.manipulation_enabled) (void)manipulation_.Start(est_, t_s);
   stats_.handover_t_s = t_s;
   mode_ = ControllerMode::kHandover;
 }
@@ -108,7 +116,7 @@ void Controller::EnterFallback(FallbackReason reason, double t_s) {
 Status Controller::WholeBodyTick(double t_s) {
   (void)dyn_.Update(est_.q, est_.v);
   Hook(ControllerStage::kModelDone);
-  balance_.Step(dyn_, est_.q, t_s, &targets_);
+  if (!config_.manipulation_enabled) balance_.Step(dyn_, est_.q, t_s, &targets_);
   // Thesis 3.7: treat the CoM offset as a force at the CoM (Eq. 3.45) and lean into it.
   const estimation::ComOffsetOutput& co = est_.com_offset;
   if (co.valid && co.force_world_N.allFinite() && co.offset_world_m.allFinite()) {
@@ -124,8 +132,15 @@ Status Controller::WholeBodyTick(double t_s) {
   applied_offset_ = config_.offset_com_target ? Vec3(ramp * co.offset_world_m) : Vec3::Zero();
   applied_force_.z() = 0.0;
   applied_offset_.z() = 0.0;
+  if (config_.manipulation_enabled) {
+    // Thesis 4.3: the IK's CoM already leans into the offset (its target is the support centre
+    // minus it), so the ID targets are the IK's state as they are (Eq. 4.4-4.5).
+    const std::array<Vec3, 2> no_wrist_force{{Vec3::Zero(), Vec3::Zero()}};
+    (void)manipulation_.Step(est_, dyn_, no_wrist_force, applied_offset_, t_s, &targets_);
+  } else {
+    targets_.com_pos_m -= applied_offset_;
+  }
   targets_.external_force_N = applied_force_;
-  targets_.com_pos_m -= applied_offset_;
 
   (void)id_.Assemble(dyn_, est_.q, est_.v, targets_);
   Hook(ControllerStage::kAssemblyDone);

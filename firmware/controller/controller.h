@@ -26,6 +26,7 @@
 #include "firmware/controller/joint_stage.h"
 #include "firmware/core/status.h"
 #include "firmware/estimation/state_estimator.h"
+#include "firmware/manipulation/manipulation.h"
 #include "firmware/model/robot.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
@@ -41,6 +42,10 @@ struct ControllerConfig {
   behaviour::BalanceConfig balance;
   JointStageConfig joint;
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
+  // true: the manipulation controller (firmware/manipulation/, thesis 4.3: IK -> ID) instead of
+  // the standing balance script; commands through manipulation().
+  bool manipulation_enabled = false;
+  manipulation::ManipulationConfig manipulation;
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
   double handover_s = 0.3;          // command blend from hold posture to whole-body control, s
   int max_qp_failure_ticks = 3;     // consecutive QP failures tolerated (previous torques kept)
@@ -108,6 +113,10 @@ class Controller {
   const wbc::InverseDynamicsQp& id() const { return id_; }
   const behaviour::StandingBalance& balance() const { return balance_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
+  // The manipulation behaviour (manipulation_enabled): its commands are accepted once the
+  // whole-body hand-over has started it (kNotReady before).
+  manipulation::ManipulationBehaviour& manipulation() { return manipulation_; }
+  const manipulation::ManipulationBehaviour& manipulation() const { return manipulation_; }
   const RobotDynamics& dynamics() const { return dyn_; }
   const ControllerConfig& config() const { return config_; }
   // The compensation actually applied in the last whole-body tick (after the ramp).
@@ -135,6 +144,7 @@ class Controller {
   RobotDynamics dyn_;
   behaviour::HoldPosture hold_;
   behaviour::StandingBalance balance_;
+  manipulation::ManipulationBehaviour manipulation_;
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;

@@ -50,10 +50,17 @@ Status ValidateManipulationConfig(const ManipulationConfig& c) {
                    c.keyframe_limits.max_angular_momentum_kgm2ps, c.keyframe_limits.min_segment_s}) {
     if (!std::isfinite(x) || !(x > 0.0)) return Status::kInvalidInput;
   }
-  for (double x : {c.keyframe_hand_weight_scale, c.keyframe_joint_weight_scale}) {
+  for (double x : {c.keyframe_hand_weight_scale, c.keyframe_joint_weight_scale, c.id_joint_kp, c.id_joint_kd,
+                   c.id_joint_weight, c.hand_servo_gain_per_s, c.hand_servo_max_offset_m}) {
     if (!std::isfinite(x) || x < 0.0) return Status::kInvalidInput;
   }
   return Status::kOk;
+}
+
+void ApplyManipulationIdParams(const ManipulationConfig& config, wbc::IdParams* id) {
+  id->gains.joint_kp = config.id_joint_kp;
+  id->gains.joint_kd = config.id_joint_kd;
+  id->weights.qdd = config.id_joint_weight;
 }
 
 Status ManipulationBehaviour::Configure(const ManipulationConfig& config) {
@@ -83,6 +90,7 @@ Status ManipulationBehaviour::Start(const estimation::EstimatorOutput& est, doub
   if (config_.ik.torso_frame >= 0) (void)ik_.dynamics().FramePlacement(config_.ik.torso_frame, &torso_rot_, &p);
   fall_.Reset();
   status_ = ManipulationStatus{};
+  for (Vec3& o : servo_offset_) o.setZero();
   started_ = true;
   HoldHere(t_s);
   status_.mode = ManipulationMode::kHold;
@@ -192,6 +200,7 @@ void ManipulationBehaviour::Freeze(const estimation::EstimatorOutput& est, doubl
   // the measured configuration (so the desired state stops where the robot is, not where the
   // interrupted motion was heading) and every target holds it.
   if (Ok(ik_.Reset(est.q))) ik_.Describe(&ik_out_);
+  for (Vec3& o : servo_offset_) o.setZero();
   HoldHere(t_s);
   status_.frozen = true;
   status_.frozen_t_s = t_s;
@@ -223,8 +232,8 @@ void ManipulationBehaviour::FillFallInput(const estimation::EstimatorOutput& est
                                                           : in->com_m.z() - (feet > 0 ? sole_z / feet : 0.0);
 }
 
-void ManipulationBehaviour::BuildIkTargets(const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m,
-                                           double t_s) {
+void ManipulationBehaviour::BuildIkTargets(const RobotDynamics& dyn, const std::array<Vec3, 2>& wrist_force_world_N,
+                                           const Vec3& com_offset_m, double t_s) {
   ik::IkTargets& t = ik_targets_;
   t = ik::IkTargets{};
   const Vec2 centre = 0.5 * (ik_out_.anchor_pos_m[0] + ik_out_.anchor_pos_m[1]).head<2>();
@@ -275,7 +284,19 @@ void ManipulationBehaviour::BuildIkTargets(const std::array<Vec3, 2>& wrist_forc
       (void)force_[i].Step(wrist_force_world_N[i], &ht.pos_m);
       ht.vel_mps.setZero();
       moving = true;
+    } else if (hand_[i].Finished(t_s) && status_.mode != ManipulationMode::kFrozen) {
+      // Outer palm loop while holding: integrate the goal's error on the estimated state.
+      Mat3 r;
+      Vec3 palm;
+      (void)dyn.FramePlacement(config_.ik.hand_frames[i], &r, &palm);
+      if (palm.allFinite()) {
+        Vec3& o = servo_offset_[i];
+        o += (config_.hand_servo_gain_per_s * config_.ik.dt_s) * (hand_[i].goal_pos() - palm);
+        const double n = o.norm();
+        if (n > config_.hand_servo_max_offset_m) o *= config_.hand_servo_max_offset_m / n;
+      }
     }
+    ht.pos_m += servo_offset_[i];
     moving = moving || !hand_[i].Finished(t_s);
     // The arm's joints follow the IK (qd* = 0: damping, no pull back to the start posture).
     for (int j = 0; j < kNumJoints; ++j) {
@@ -320,7 +341,7 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
     if (status_.fall.triggered && !status_.frozen) Freeze(est, t_s);
   }
   const Vec3 offset = com_offset_m.allFinite() ? com_offset_m : Vec3::Zero();
-  BuildIkTargets(wrist_force_world_N, offset, t_s);
+  BuildIkTargets(dyn, wrist_force_world_N, offset, t_s);
   ik::IkContactMeasurement contacts;
   for (int c = 0; c < 2; ++c) {
     const std::size_t k = static_cast<std::size_t>(c);
@@ -336,6 +357,7 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
     status_.hand_target_pos_m[k] = ik_targets_.hand[k].pos_m;
     status_.hand_target_rot[k] = ik_targets_.hand[k].rot;
     status_.hand_ik_error_m[k] = (ik_out_.hand_pos_m[k] - ik_targets_.hand[k].pos_m).norm();
+    status_.hand_servo_offset_m[k] = servo_offset_[k];
   }
   status_.pressing = force_[0].active() || force_[1].active();
   const std::size_t pk = force_[1].active() ? 1 : 0;

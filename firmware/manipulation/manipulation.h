@@ -24,6 +24,7 @@
 #include "firmware/manipulation/keyframe_trajectory.h"
 #include "firmware/model/robot.h"
 #include "firmware/safety/fall_prevention.h"
+#include "firmware/wbc/id_params.h"
 #include "firmware/wbc/id_targets.h"
 
 namespace fw::manipulation {
@@ -42,6 +43,22 @@ struct ManipulationConfig {
   // Cartesian targets (hands, CoM, pelvis, torso) higher: these scale IkWeights.
   double keyframe_hand_weight_scale = 2.0;
   double keyframe_joint_weight_scale = 1.0;
+  // ID joint tracking of Eq. 4.5 while manipulating (the 3.5.4 values, 5 / 2 with w_qdd 0.1, are
+  // the walking controller's, where the legs' joint targets are loose): the IK's configuration is
+  // consistent with every other ID target, so it can be tracked stiffly; chosen in the ODE
+  // simulation (with 5 / 2 the legs sagged 0.05 rad at the knees and the pelvis yawed 0.02 rad
+  // under a one-arm reach: 1.4 cm at the palm).
+  double id_joint_kp = 30.0;
+  double id_joint_kd = 11.0;
+  double id_joint_weight = 0.3;
+  // Outer loop on the palm position (the thesis's visual servoing nudges the Cartesian targets
+  // the same way, 4.3.1): while a hand holds a goal, its IK target is offset by the integral of
+  // gain * (goal - palm of the estimated state), |offset| <= max; the offset is kept through
+  // later motions and cleared at Start and on a freeze. It removes the steady difference between
+  // the IK's state and the robot's (measured in the ODE simulation: 1.1 cm at the palm from a
+  // 20 mrad pelvis pitch the whole-body controller leaves, present when standing too).
+  double hand_servo_gain_per_s = 1.0;
+  double hand_servo_max_offset_m = 0.05;
   // Joints of each arm (their references follow the IK while the hand has a target: the posture
   // pulls only on the other joints).
   std::array<std::array<bool, kNumJoints>, 2> arm_joint{};
@@ -52,6 +69,8 @@ struct ManipulationConfig {
 Status MakeDefaultManipulationConfig(ManipulationConfig* config);
 // kOk when every part is valid.
 Status ValidateManipulationConfig(const ManipulationConfig& config);
+// The ID parameters while manipulating: *id with the joint tracking of the configuration.
+void ApplyManipulationIdParams(const ManipulationConfig& config, wbc::IdParams* id);
 
 enum class ManipulationMode : std::uint8_t { kIdle = 0, kHold, kHands, kKeyframes, kFrozen };
 const char* ManipulationModeName(ManipulationMode mode);
@@ -63,6 +82,7 @@ struct ManipulationStatus {
   std::array<Vec3, 2> hand_target_pos_m{{Vec3::Zero(), Vec3::Zero()}};  // what the IK was asked
   std::array<Mat3, 2> hand_target_rot{{Mat3::Identity(), Mat3::Identity()}};
   std::array<double, 2> hand_ik_error_m{{0.0, 0.0}};  // |IK palm - target| after this tick
+  std::array<Vec3, 2> hand_servo_offset_m{{Vec3::Zero(), Vec3::Zero()}};  // outer palm loop
   safety::FallCheck fall;
   bool frozen = false;
   double frozen_t_s = -1.0;
@@ -124,7 +144,8 @@ class ManipulationBehaviour {
   void HoldHere(double t_s);
   void FillFallInput(const estimation::EstimatorOutput& est, const RobotDynamics& dyn, double t_s,
                      safety::FallInput* in) const;
-  void BuildIkTargets(const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m, double t_s);
+  void BuildIkTargets(const RobotDynamics& dyn, const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m,
+                      double t_s);
   void WriteIdTargets(wbc::IdTargets* t) const;
 
   ManipulationConfig config_;
@@ -135,6 +156,7 @@ class ManipulationBehaviour {
   ik::IkOutput ik_out_;
   std::array<HandTrajectory, 2> hand_{};
   std::array<bool, 2> track_orientation_{{true, true}};
+  std::array<Vec3, 2> servo_offset_{{Vec3::Zero(), Vec3::Zero()}};  // outer palm loop
   std::array<ForceServo, 2> force_{};
   KeyframeTrajectory keyframes_;
   safety::FallPrevention fall_;
