@@ -143,7 +143,7 @@ void ManipulationScenario::Observe(const OdeWorld& world, const Vec<Model::kNq>&
     stats_.fall_prevention_t_s = ms.frozen_t_s;
   }
   stats_.refused_commands = ms.refused_commands;
-  if (ms.ik_status != Status::kOk) ++stats_.ik_failure_ticks;
+  if (ms.ik_status != Status::kOk && ms.ik_status != Status::kNotReady) ++stats_.ik_failure_ticks;
   const int hand = options_.manipulation.hand;
   stats_.final_hand_error_m = (palm_[static_cast<std::size_t>(hand)] - stats_.goal_m).norm();
   stats_.final_ik_hand_error_m = (ik.hand_pos_m[static_cast<std::size_t>(hand)] - stats_.goal_m).norm();

@@ -24,11 +24,12 @@ inline constexpr int kMaxKeyframes = 32;  // the thesis's plans have 15 to 30
 using JointConfig = Vec<kNumJoints>;
 
 struct KeyframeLimits {
-  // Bounds on the centroidal momentum of the finite-difference velocity (thesis 4.3.2). The
-  // defaults allow a 174 kg robot's CoM 0.1 m/s and about 0.2 rad/s of whole-body rotation
-  // (I_G ~ 20 kg m^2 about a horizontal axis).
-  double max_linear_momentum_kgmps = 17.0;
-  double max_angular_momentum_kgm2ps = 4.0;
+  // Bounds on the centroidal momentum of the finite-difference velocity (thesis 4.3.2; the thesis
+  // gives no values). Chosen for slow manipulation: the 174 kg robot's CoM at 3.4 cm/s, about
+  // 0.1 rad/s of whole-body rotation (I_G ~ 20 kg m^2 about a horizontal axis); an arm of ~10 kg
+  // swinging at 0.6 m/s reaches the linear bound.
+  double max_linear_momentum_kgmps = 6.0;
+  double max_angular_momentum_kgm2ps = 2.0;
   double min_segment_s = 0.2;   // floor per segment (a frame that barely moves)
 };
 

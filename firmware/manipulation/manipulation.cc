@@ -10,6 +10,9 @@ namespace {
 
 using Model = RobotModel;
 
+// The outer palm loop integrates only while the IK palm is this close to its target, m.
+constexpr double kServoIkTolerance_m = 0.005;
+
 bool IsRotation(const Mat3& r) {
   return r.allFinite() && (r * r.transpose() - Mat3::Identity()).norm() < 1e-6 && r.determinant() > 0.0;
 }
@@ -289,7 +292,11 @@ void ManipulationBehaviour::BuildIkTargets(const RobotDynamics& dyn, const std::
       Mat3 r;
       Vec3 palm;
       (void)dyn.FramePlacement(config_.ik.hand_frames[i], &r, &palm);
-      if (palm.allFinite()) {
+      // Anti-windup: only while the IK itself follows its target (a goal the IK cannot reach,
+      // blocked by a limit or a capsule pair, is not integrated).
+      const bool ik_follows = (ik_out_.hand_pos_m[i] - (hand_[i].goal_pos() + servo_offset_[i])).norm() <
+                              kServoIkTolerance_m;
+      if (palm.allFinite() && ik_follows) {
         Vec3& o = servo_offset_[i];
         o += (config_.hand_servo_gain_per_s * config_.ik.dt_s) * (hand_[i].goal_pos() - palm);
         const double n = o.norm();
@@ -334,12 +341,11 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
     status_.ik_status = Status::kNotReady;
     return Status::kNotReady;
   }
-  if (config_.fall_prevention_enabled) {
-    safety::FallInput in;
-    FillFallInput(est, dyn, t_s, &in);
-    (void)fall_.Check(in, &status_.fall);
-    if (status_.fall.triggered && !status_.frozen) Freeze(est, t_s);
-  }
+  // The corrected capture point is monitored always; only an enabled fall prevention acts on it.
+  safety::FallInput in;
+  FillFallInput(est, dyn, t_s, &in);
+  (void)fall_.Check(in, &status_.fall);
+  if (config_.fall_prevention_enabled && status_.fall.triggered && !status_.frozen) Freeze(est, t_s);
   const Vec3 offset = com_offset_m.allFinite() ? com_offset_m : Vec3::Zero();
   BuildIkTargets(dyn, wrist_force_world_N, offset, t_s);
   ik::IkContactMeasurement contacts;

@@ -54,7 +54,8 @@ struct ManipulationConfig {
   // Outer loop on the palm position (the thesis's visual servoing nudges the Cartesian targets
   // the same way, 4.3.1): while a hand holds a goal, its IK target is offset by the integral of
   // gain * (goal - palm of the estimated state), |offset| <= max; the offset is kept through
-  // later motions and cleared at Start and on a freeze. It removes the steady difference between
+  // later motions and cleared at Start and on a freeze; it integrates only while the IK palm is
+  // within 5 mm of its target (no wind-up against a limit or a capsule pair). It removes the steady difference between
   // the IK's state and the robot's (measured in the ODE simulation: 1.1 cm at the palm from a
   // 20 mrad pelvis pitch the whole-body controller leaves, present when standing too).
   double hand_servo_gain_per_s = 1.0;

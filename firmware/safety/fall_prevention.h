@@ -23,7 +23,10 @@ namespace fw::safety {
 
 struct FallPreventionConfig {
   // Trigger distance to the support edge, m: inside the hull but closer than this is a near fall.
-  double margin_m = 0.02;
+  // Chosen in the ODE simulation (a 150 N backward pull on the right hand during a reach to
+  // 1.5 m): at 2 cm the freeze came too late (the CoM offset estimate lags a sudden force, so
+  // the CCP trails the real danger) and the robot fell; 4, 5 and 6 cm all saved it.
+  double margin_m = 0.05;
   // Consecutive near-fall ticks before the latch (rejects single-tick estimate noise).
   int confirm_ticks = 3;
   double gravity_mps2 = 9.81;
