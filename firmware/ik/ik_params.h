@@ -8,7 +8,7 @@
 #include <array>
 
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/ik/capsule_geometry.h"
 #include "firmware/ik/ik_sizes.h"

@@ -28,7 +28,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/ik/capsule_geometry.h"
 #include "firmware/ik/ik_params.h"

@@ -11,7 +11,7 @@
 // with the rate gain * k; the gain default (1.5e-3 m/(N s)) was chosen in the ODE simulation.
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 
 namespace fw::manipulation {

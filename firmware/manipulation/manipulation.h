@@ -15,7 +15,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/estimator_output.h"
 #include "firmware/ik/inverse_kinematics.h"
