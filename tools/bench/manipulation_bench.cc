@@ -1,0 +1,117 @@
+// manipulation_bench.cc: per-tick cost of the manipulation controller (thesis 4.3: estimator ->
+// IK -> ID -> joint law) in the closed loop of the simulation, beside BM_BaselineCholesky48 in
+// the same run. firmware_cpu is the thread CPU time of the firmware half (drivers Receive/Send
+// and Controller::Step), which excludes preemption.
+//
+// Each iteration is one control tick of a lockstep run of `sim --scenario reach` (the right hand
+// to a target in front and up, then holding); only Controller::Step is timed (steady_clock at the
+// controller's stage hooks), the plant and buses run untimed. The start-up hold posture and the
+// hand-over (2 s) run before timing. Counters: tick (the whole Controller::Step), estimator,
+// behaviour_and_assembly (model update excluded: the manipulation behaviour with the IK QP, and
+// the ID assembly), id_solve, medians and worst (wall clock; worst values include preemption on a
+// shared machine).
+#include <benchmark/benchmark.h>
+#include <time.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "firmware/controller/controller.h"
+#include "sim_host/lockstep_runner.h"
+#include "sim_host/sim_options.h"
+#include "tools/bench/baseline_cholesky48.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Stage = fw::controller::ControllerStage;
+
+struct StageTimes {
+  std::array<Clock::time_point, 6> t{};
+  std::array<bool, 6> seen{};
+};
+
+void Record(void* context, Stage s) {
+  StageTimes* st = static_cast<StageTimes*>(context);
+  st->t[static_cast<std::size_t>(s)] = Clock::now();
+  st->seen[static_cast<std::size_t>(s)] = true;
+}
+
+double Us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+
+// CPU time of this thread, us (excludes time the shared machine gave to other processes).
+double ThreadCpuUs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Series {
+  std::vector<double> v;
+  double Median() {
+    if (v.empty()) return 0.0;
+    std::vector<double> c = v;
+    std::nth_element(c.begin(), c.begin() + static_cast<long>(c.size() / 2), c.end());
+    return c[c.size() / 2];
+  }
+  double Worst() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+};
+
+void BM_ManipulationTickReach(benchmark::State& state) {
+  fw::sim::SimOptions o;
+  o.scenario = "reach";
+  o.duration_s = 3600.0;
+  o.quiet = true;
+  o.manipulation.have_target = true;
+  o.manipulation.target_m = fw::Vec3(0.45, -0.25, 1.1);
+  fw::sim::LockstepRunner runner;
+  std::string error;
+  if (!runner.Init(o, &error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  while (runner.time_s() < 2.0) runner.Tick();
+  StageTimes st;
+  runner.SetControllerStageHook(&Record, &st);
+  Series tick, est, behaviour, solve, firmware_cpu;
+  for (auto _ : state) {
+    st.seen.fill(false);
+    const double cpu0 = ThreadCpuUs();
+    runner.FirmwareStep();
+    firmware_cpu.v.push_back(ThreadCpuUs() - cpu0);
+    runner.PlantStep();
+    const auto& t = st.t;
+    const double whole = Us(t[0], t[5]);
+    state.SetIterationTime(whole * 1e-6);
+    tick.v.push_back(whole);
+    est.v.push_back(Us(t[0], t[1]));
+    if (st.seen[static_cast<std::size_t>(Stage::kSolveDone)]) {
+      behaviour.v.push_back(Us(t[2], t[3]));
+      solve.v.push_back(Us(t[3], t[4]));
+    }
+  }
+  runner.SetControllerStageHook(nullptr, nullptr);
+  if (runner.controller().mode() != fw::controller::ControllerMode::kBalance) {
+    state.SkipWithError("the controller left whole-body control");
+  }
+  auto put = [&](const char* name, Series& s) {
+    state.counters[std::string(name) + "_median_us"] = s.Median();
+    state.counters[std::string(name) + "_worst_us"] = s.Worst();
+  };
+  put("tick", tick);
+  put("estimator", est);
+  put("behaviour_and_assembly", behaviour);
+  put("id_solve", solve);
+  put("firmware_cpu", firmware_cpu);
+}
+
+}  // namespace
+
+BENCHMARK(BM_BaselineCholesky48);
+// 6,000 ticks: the reach (about 3 s) and 3 s of holding.
+BENCHMARK(BM_ManipulationTickReach)->UseManualTime()->Iterations(6000)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
