@@ -14,6 +14,7 @@ const char* ComponentName(Component c) {
     case Component::kMiddleLevel: return "middle_level";
     case Component::kJointLaw: return "joint_law";
     case Component::kBehaviour: return "behaviour";
+    case Component::kInverseKinematics: return "inverse_kinematics";
     case Component::kCount: break;
   }
   return "?";
@@ -24,6 +25,7 @@ const char* CounterName(Counter c) {
     case Counter::kQpIterations: return "qp_iterations";
     case Counter::kDdpIterations: return "ddp_iterations";
     case Counter::kMiddleQpIterations: return "middle_qp_iterations";
+    case Counter::kIkQpIterations: return "ik_qp_iterations";
     case Counter::kCount: break;
   }
   return "?";

@@ -24,6 +24,7 @@ enum class Component : std::uint8_t {
   kMiddleLevel,   // middle level QPs (foot placement, flywheel, step timing)
   kJointLaw,      // joint servo law and command conversion
   kBehaviour,     // behaviour / state machine (the hold-posture controller today)
+  kInverseKinematics,  // the QP inverse kinematics of the manipulation controller (thesis 3.6)
   kCount
 };
 inline constexpr int kNumComponents = static_cast<int>(Component::kCount);
@@ -33,6 +34,7 @@ enum class Counter : std::uint8_t {
   kQpIterations = 0,    // active-set changes of the whole-body QP
   kDdpIterations,       // DDP iterations of a replan
   kMiddleQpIterations,  // active-set changes of the middle-level QPs
+  kIkQpIterations,      // active-set changes of the IK QP
   kCount
 };
 inline constexpr int kNumCounters = static_cast<int>(Counter::kCount);

@@ -14,7 +14,8 @@
 #   one_foot  5.9 s of the one_foot scenario (CoM over the left foot, the right foot lifts);
 #             counted 4.60-5.90 s: the unloading of the right foot, the contact switch, single
 #             support
-# --planner adds the high and middle levels per call (tools/timing/planner_cases.h).
+# --planner adds the high and middle levels per call (tools/timing/planner_cases.h), --ik the QP
+# inverse kinematics per step (tools/timing/ik_cases.h).
 # The coverage table of the report counts double/single support and switches from the recorded
 # foot force/torque frames (normal force > 100 N).
 set -euo pipefail
@@ -52,7 +53,7 @@ record one_foot --scenario one_foot --duration 5.9
 
 args=(--callgrind-out "$out/cg/cg.out" --report "$out/report.txt" --per-tick "$out/per_tick.txt"
       --recording "stand=$out/stand.rec@1400" --recording "push=$out/push.rec@1950"
-      --recording "one_foot=$out/one_foot.rec@4600" --planner)
+      --recording "one_foot=$out/one_foot.rec@4600" --planner --ik)
 [[ $ticks != 0 ]] && args+=(--ticks "$ticks")
 [[ -n $budget ]] && args+=(--budget "$budget")
 args+=(${extra[@]+"${extra[@]}"})

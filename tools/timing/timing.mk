@@ -2,7 +2,7 @@
 # and `make size` (static footprint of the controller's state, host and aarch64).
 TIMING_BIN := $(BUILD)/bin/fw-timing
 TIMING_LIB_OBJS := $(call obj_of,tools/timing/callgrind_dump.cc tools/timing/callgrind_sink.cc tools/timing/planner_cases.cc \
-  tools/timing/timing_report.cc)
+  tools/timing/ik_cases.cc tools/timing/timing_report.cc)
 LIB_TIMING := $(BUILD)/lib/libtiming.a
 $(LIB_TIMING): $(TIMING_LIB_OBJS)
 

@@ -5,12 +5,14 @@
 //       fw-timing --callgrind-out CG --recording NAME=FILE[@FROM] [...] [--planner]
 //               [--report FILE] [--per-tick FILE] [--budget FILE] [--ticks N]
 //               [--planner-calls N] [--max-qp-iterations N] [--max-ddp-iterations N]
+//               [--ik] [--ik-calls N]
 // tools/timing/run_timing.sh (make timing) runs it like that. A recording is replayed from its
 // first tick (the controller's state depends on every tick) but counted from tick FROM on (the
 // ticks before run with callgrind's instrumentation off, about 50 times faster); --ticks N
 // counts at most N ticks per recording. --planner adds the per-call cases of
 // tools/timing/planner_cases.h (DDP replans, flywheel QP solves) as pseudo-recordings "ddp" and
-// "flywheel" (--planner-calls N: the first N of each). --max-*-iterations force the iteration caps (tests). Prints the report (also to
+// "flywheel" (--planner-calls N: the first N of each); --ik the open-loop IK steps of
+// tools/timing/ik_cases.h as "ik" (--ik-calls N: the first N steps of each case). --max-*-iterations force the iteration caps (tests). Prints the report (also to
 // --report), then the budget lines. Exit status: 0; 1 when a budget is exceeded (naming the
 // component); 2 for bad usage, unreadable files or when not run under callgrind.
 #include <cstdio>
@@ -23,6 +25,7 @@
 #include "firmware/app/robot_controller.h"
 #include "firmware/app/tick_record.h"
 #include "tools/replay/replay_loop.h"
+#include "tools/timing/ik_cases.h"
 #include "tools/timing/planner_cases.h"
 #include "tools/timing/callgrind_sink.h"
 #include "tools/timing/timing_report.h"
@@ -80,6 +83,8 @@ int main(int argc, char** argv) {
   std::uint64_t max_ticks = 0;
   bool planner = false;
   int planner_calls = 0;
+  bool ik = false;
+  int ik_calls = 0;
   int max_qp_iterations = -1, max_ddp_iterations = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
@@ -105,6 +110,10 @@ int main(int argc, char** argv) {
       planner = true;
     } else if (k == "--planner-calls" && v) {
       planner_calls = std::atoi(argv[++i]);
+    } else if (k == "--ik") {
+      ik = true;
+    } else if (k == "--ik-calls" && v) {
+      ik_calls = std::atoi(argv[++i]);
     } else if (k == "--max-qp-iterations" && v) {
       max_qp_iterations = std::atoi(argv[++i]);
     } else if (k == "--max-ddp-iterations" && v) {
@@ -121,7 +130,7 @@ int main(int argc, char** argv) {
       return Fail("unknown or incomplete option " + k);
     }
   }
-  if (cg_out.empty() || (recordings.empty() && !planner)) return Fail("usage: see tools/timing/timing_main.cc");
+  if (cg_out.empty() || (recordings.empty() && !planner && !ik)) return Fail("usage: see tools/timing/timing_main.cc");
   if (!fw::timing::CallgrindSink::UnderValgrind()) {
     return Fail("not running under valgrind --tool=callgrind (use make timing or tools/timing/run_timing.sh)");
   }
@@ -181,6 +190,17 @@ int main(int argc, char** argv) {
       if (bad > 0) return Fail(c.name + ": " + std::to_string(bad) + " call(s) without a valid result");
       c.coverage.ticks = c.ticks.size();
     }
+  }
+  if (ik) {
+    costs.emplace_back();
+    fw::timing::RecordingCosts& c = costs.back();
+    c.name = "ik";
+    c.source = "per step: QP inverse kinematics, reach / hand into the chest / out of reach (tools/timing/ik_cases.h)";
+    CostHooks hooks(&sink, &c, 0);
+    const int bad = fw::timing::RunIkCases(&hooks, ik_calls);
+    if (sink.failed()) return Fail(sink.error());
+    if (bad > 0) return Fail("ik: " + std::to_string(bad) + " step(s) without kOk");
+    c.coverage.ticks = c.ticks.size();
   }
   fw::probe::SetSink(nullptr);
 

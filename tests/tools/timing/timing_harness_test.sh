@@ -27,7 +27,7 @@ run() {  # run NAME RECORDING_SPEC [fw-timing args...]: report $out/NAME.txt, pe
   mkdir -p "$out/cg_$name"
   valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no --log-file="$out/$name.vg" \
     --callgrind-out-file="$out/cg_$name/cg.out" "$timing" --callgrind-out "$out/cg_$name/cg.out" \
-    --recording "$spec" --ticks 200 --planner --planner-calls 2 \
+    --recording "$spec" --ticks 200 --planner --planner-calls 2 --ik --ik-calls 20 \
     --per-tick "$out/$name.tick" "$@" > "$out/$name.txt" 2>&1
   local rc=$?
   rm -rf "$out/cg_$name"
@@ -38,7 +38,7 @@ run a "push=$out/push.rec@1450" --budget tools/timing/budget.txt; rc_a=$?
 if [[ $rc_a -eq 0 ]] && grep -q '^timing: ok: every component within its budget' "$out/a.txt"; then
   ok "the committed budget passes on the window"
 else bad "committed budget (exit $rc_a)" "$(tail -20 "$out/a.txt")"; fi
-for c in tick estimator model_terms cost_assembly qp_solve joint_law behaviour planner middle_level; do
+for c in tick estimator model_terms cost_assembly qp_solve joint_law behaviour planner middle_level inverse_kinematics; do
   if ! grep -qE "^$c +all +[0-9]+ +[0-9]+ +[0-9]+" "$out/a.txt"; then bad "component $c not measured" "$(cat "$out/a.txt")"; fi
 done
 if grep -qE '^qp_iterations +max [0-9]+' "$out/a.txt" && grep -qE '^ddp_iterations +max [0-9]+' "$out/a.txt" \
