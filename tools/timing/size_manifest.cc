@@ -11,6 +11,8 @@
 #include "firmware/controller/controller.h"
 #include "firmware/controller/joint_stage.h"
 #include "firmware/estimation/state_estimator.h"
+#include "firmware/ik/inverse_kinematics.h"
+#include "firmware/manipulation/manipulation.h"
 #include "firmware/middle/flywheel_qp.h"
 #include "firmware/middle/foot_placement_qp.h"
 #include "firmware/middle/step_timing.h"
@@ -38,9 +40,16 @@ FW_SIZE(controller, whole_body_id, fw::wbc::InverseDynamicsQp)
 FW_SIZE(controller, balance_behaviour, fw::behaviour::StandingBalance)
 FW_SIZE(controller, hold_posture, fw::behaviour::HoldPosture)
 FW_SIZE(controller, joint_stage, fw::controller::JointStage)
+// The manipulation controller (thesis 4.3) inside the top-level controller, and its IK.
+FW_SIZE(controller, manipulation_behaviour, fw::manipulation::ManipulationBehaviour)
+FW_SIZE(controller, inverse_kinematics, fw::ik::InverseKinematicsQp)
+FW_SIZE(controller, keyframe_trajectory, fw::manipulation::KeyframeTrajectory)
 // QP workspaces (inside the whole-body ID above).
 FW_SIZE(qp, id_qp_solver, fw::wbc::IdSolver)
 FW_SIZE(qp, id_qp_problem, fw::wbc::IdProblem)
+// The IK QP's workspaces (inside the inverse kinematics above).
+FW_SIZE(qp, ik_qp_solver, fw::ik::IkSolver)
+FW_SIZE(qp, ik_qp_problem, fw::ik::IkProblem)
 // High and middle levels (not in fw-robot's tick yet: what they will add to .fw_state).
 FW_SIZE(planner, ddp_point_mass_planner, fw::planner::PointMassPlanner)
 FW_SIZE(planner, ddp_point_mass_plan, fw::planner::PointMassPlanner::Plan)
