@@ -26,6 +26,8 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0, do
 
 // The wall of wall_press: its face at x = wall_x, 2 m wide, 1.6 m high, 10 cm thick.
 constexpr double kWallThickness_m = 0.1;
+// A reach whose IK palm ends farther than this from the IK's target is outside the workspace, m.
+constexpr double kWorkspaceTolerance_m = 0.01;
 // The approach stops this far in front of the wall (m); the force servo closes the gap.
 constexpr double kApproachGap_m = 0.02;
 
@@ -147,6 +149,7 @@ void ManipulationScenario::Observe(const OdeWorld& world, const Vec<Model::kNq>&
   const int hand = options_.manipulation.hand;
   stats_.final_hand_error_m = (palm_[static_cast<std::size_t>(hand)] - stats_.goal_m).norm();
   stats_.final_ik_hand_error_m = (ik.hand_pos_m[static_cast<std::size_t>(hand)] - stats_.goal_m).norm();
+  stats_.final_ik_shortfall_m = ms.hand_ik_error_m[static_cast<std::size_t>(hand)];
   if (options_.scenario == "keyframes" && !frames_.empty()) {
     double e = 0.0;
     for (int j = 0; j < Model::kNumJoints; ++j) e = std::fmax(e, std::fabs(q_true(7 + j) - frames_.back()[static_cast<std::size_t>(j)]));
@@ -203,6 +206,13 @@ std::string ManipulationScenario::Summary() const {
   if (options_.scenario == "reach" || options_.scenario == "wall_press") {
     out += Fmt("  manipulation: goal (%.3f, %.3f, %.3f) m", s.goal_m.x(), s.goal_m.y(), s.goal_m.z()) +
            Fmt(", final hand error %.1f mm (IK %.1f mm)\n", 1e3 * s.final_hand_error_m, 1e3 * s.final_ik_hand_error_m);
+    if (options_.scenario == "reach") {
+      out += s.final_ik_shortfall_m > kWorkspaceTolerance_m
+                 ? Fmt("  workspace: OUTSIDE the reachable workspace: the IK stops %.1f mm short of its target (joint "
+                       "limits, self-collision or the CoM support limit)\n",
+                       1e3 * s.final_ik_shortfall_m)
+                 : Fmt("  workspace: reachable (the IK is within %.1f mm of its target)\n", 1e3 * s.final_ik_shortfall_m);
+    }
   }
   if (options_.scenario == "keyframes") {
     out += Fmt("  manipulation: %.0f key frames in %.2f s (momentum bound), final joint error %.4f rad\n", s.keyframes,

@@ -176,6 +176,7 @@ Status ManipulationBehaviour::PressHand(int hand, const Vec3& normal, double for
     return Status::kInvalidInput;
   }
   if (!Accepting(t_s)) return Status::kNotReady;
+  if (!config_.wrist_ft_available) return Status::kUnavailable;
   if (status_.mode == ManipulationMode::kKeyframes) HoldHere(t_s);
   const std::size_t k = static_cast<std::size_t>(hand);
   const Status s = force_[k].Start(config_.force, hand_[k].Sample(t_s).pos_m, normal.normalized(), force_N);

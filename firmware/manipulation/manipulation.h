@@ -37,6 +37,9 @@ struct ManipulationConfig {
   HandMotionLimits hand_limits;
   KeyframeLimits keyframe_limits;
   ForceServoConfig force;
+  // Whether Step receives wrist force/torque measurements; without them PressHand is refused
+  // (kUnavailable): the servo would push blindly.
+  bool wrist_ft_available = false;
   safety::FallPreventionConfig fall;
   bool fall_prevention_enabled = true;
   // Thesis 4.3.2: during key frames the IK tracks the interpolated configuration but weights the
@@ -115,7 +118,7 @@ class ManipulationBehaviour {
   // first rejected frame (-1 when the problem is elsewhere).
   Status PlayKeyframes(const JointConfig* frames, int n, double t_s, int* bad_frame);
   // Force servoing (4.3.3): press hand `hand` along -normal (world, unit, out of the surface)
-  // with force_N from its current target.
+  // with force_N from its current target. kUnavailable without wrist F/T measurements.
   Status PressHand(int hand, const Vec3& normal, double force_N, double t_s);
   // Ends every motion: the hands hold their current IK poses.
   Status Stop(double t_s);

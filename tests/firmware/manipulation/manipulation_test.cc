@@ -1,7 +1,8 @@
 // manipulation_test.cc: the manipulation behaviour on an ideal plant (the estimate is the IK's
 // own state: perfect tracking): hand moves and nudges reach their goals, the ID targets are the
 // IK's state (Eq. 4.4-4.5), key frames play in order, fall prevention freezes the motion and
-// refuses commands until reset, bad commands are rejected.
+// refuses commands until reset, the force servo holds a force against a spring wall, bad commands
+// are rejected.
 #include "firmware/manipulation/manipulation.h"
 
 #include <cmath>
@@ -175,6 +176,37 @@ TEST(Manipulation, FallPreventionFreezesAndRefusesCommandsUntilReset) {
   EXPECT_EQ(m.MoveHand(kRightHand, goal, rig.PalmRot(kRightHand), true, 0.0, rig.t), Status::kOk);
   ASSERT_EQ(rig.Run(5000), Status::kOk);
   EXPECT_LT((rig.Palm(kRightHand) - goal).norm(), 2e-3);
+}
+
+// Force servoing (4.3.3) on the ideal plant against a spring wall 2 cm ahead of the palm
+// (5 kN/m): the wrist force settles at the desired 30 N; without wrist F/T the press is refused.
+TEST(Manipulation, PressHoldsTheDesiredForceAgainstAWall) {
+  static ManipulationBehaviour m;
+  static RobotDynamics dyn;
+  Rig rig(&m, &dyn);
+  ASSERT_EQ(rig.Run(10), Status::kOk);
+  EXPECT_EQ(m.PressHand(kRightHand, Vec3(-1, 0, 0), 30.0, rig.t), Status::kUnavailable);
+  ManipulationConfig cfg = m.config();
+  cfg.wrist_ft_available = true;
+  ASSERT_EQ(m.Configure(cfg), Status::kOk);
+  ASSERT_EQ(m.Start(rig.est, rig.t), Status::kOk);
+  ASSERT_EQ(rig.Run(10), Status::kOk);
+  const double wall_x = rig.Palm(kRightHand).x() + 0.02;
+  ASSERT_EQ(m.PressHand(kRightHand, Vec3(-1, 0, 0), 30.0, rig.t), Status::kOk);
+  std::array<Vec3, 2> wrist{{Vec3::Zero(), Vec3::Zero()}};
+  double f = 0.0;
+  for (int k = 0; k < 6000; ++k) {
+    rig.t += 1e-3;
+    ASSERT_EQ(m.Step(rig.est, dyn, wrist, Vec3::Zero(), rig.t, &rig.targets), Status::kOk);
+    EstimateAt(m.ik_output().q, &dyn, &rig.est);
+    const double pen = rig.Palm(kRightHand).x() - wall_x;
+    f = pen > 0.0 ? 5000.0 * pen : 0.0;
+    wrist[kRightHand] = Vec3(-f, 0.0, 0.0);  // the wall pushes the hand back (-x)
+  }
+  EXPECT_NEAR(f, 30.0, 0.5);
+  EXPECT_TRUE(m.status().pressing);
+  EXPECT_NEAR(m.status().press_force_N, 30.0, 0.5);
+  EXPECT_GT(m.status().press_depth_m, 0.02);
 }
 
 TEST(Manipulation, BadCommandsAreRejected) {
