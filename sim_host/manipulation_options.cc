@@ -1,6 +1,8 @@
 // manipulation_options.cc: parsing the manipulation scenarios' options and key-frame files.
 #include "sim_host/manipulation_options.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -67,12 +69,76 @@ bool IsManipulationScenario(const std::string& scenario) {
   return scenario == "reach" || scenario == "keyframes" || scenario == "wall_press";
 }
 
-bool IsManipulationOption(const std::string& name) {
-  for (const char* n : {"--hand", "--target", "--target-rpy", "--move-time", "--start-after", "--force", "--wall-x",
-                        "--keyframes", "--fall-prevention", "--nudge"}) {
-    if (name == n) return true;
+namespace {
+
+// The single-valued options and where their text goes.
+std::vector<std::pair<const char*, std::string*>> SingleOptions(ManipulationArgs* a) {
+  return {{"--hand", &a->hand},           {"--target", &a->target},     {"--target-rpy", &a->target_rpy},
+          {"--move-time", &a->move_time}, {"--start-after", &a->start_after}, {"--force", &a->force},
+          {"--wall-x", &a->wall_x},       {"--keyframes", &a->keyframes}, {"--fall-prevention", &a->fall_prevention}};
+}
+
+const char* OptionHelp(const std::string& name) {
+  if (name == "--hand") return "left|right: the hand of reach and wall_press (default right)";
+  if (name == "--target") return "X,Y,Z: reach's palm goal, world, m";
+  if (name == "--target-rpy") return "R,P,Y: reach's palm orientation Rz(Y) Ry(P) Rx(R), rad (default: keep it)";
+  if (name == "--move-time") return "S: hand motion duration (default 0: the shortest within the hand limits)";
+  if (name == "--start-after") return "S: commands this long after the hand-over (default 0.5)";
+  if (name == "--force") return "N: wall_press normal force (default 40)";
+  if (name == "--wall-x") return "X: wall_press's wall face, world x, m (default 0.65)";
+  if (name == "--keyframes") return "FILE: keyframes' configurations, one per line, the firmware's joint order (rad)";
+  if (name == "--fall-prevention") return "on|off: corrected capture point check (thesis 4.3.4; default on)";
+  return "t=T,dx=DX,dy=DY,dz=DZ: shift the hand's goal by (dx, dy, dz) m at T s (repeatable)";
+}
+
+// A CLI11 check: "" for a good value, else ParseManipulationOption's message.
+CLI::Validator Checked(const std::string& name) {
+  return CLI::Validator(
+      [name](std::string& v) {
+        ManipulationOptions scratch;
+        std::string error;
+        return ParseManipulationOption(name, v, &scratch, &error) == 1 ? std::string() : error;
+      },
+      "", "");
+}
+
+}  // namespace
+
+void AddManipulationOptions(CLI::App* app, ManipulationArgs* args) {
+  for (const auto& [name, value] : SingleOptions(args)) {
+    app->add_option(name, *value, OptionHelp(name))->check(Checked(name))->group("manipulation");
   }
-  return false;
+  app->add_option("--nudge", args->nudges, OptionHelp("--nudge"))->check(Checked("--nudge"))->group("manipulation");
+}
+
+bool ApplyManipulationOptions(const ManipulationArgs& args, const std::string& scenario, ManipulationOptions* o,
+                              std::string* error) {
+  ManipulationArgs a = args;
+  ManipulationOptions opt = *o;
+  for (const auto& [name, value] : SingleOptions(&a)) {
+    if (value->empty()) continue;
+    if (!IsManipulationScenario(scenario)) {
+      *error = std::string(name) + ": only the manipulation scenarios (reach, keyframes, wall_press) take it";
+      return false;
+    }
+    if (ParseManipulationOption(name, *value, &opt, error) != 1) {
+      *error = std::string(name) + ": " + *error;
+      return false;
+    }
+  }
+  if (!a.nudges.empty() && !IsManipulationScenario(scenario)) {
+    *error = "--nudge: only the manipulation scenarios (reach, keyframes, wall_press) take it";
+    return false;
+  }
+  for (const std::string& n : a.nudges) {
+    if (ParseManipulationOption("--nudge", n, &opt, error) != 1) {
+      *error = "--nudge: " + *error;
+      return false;
+    }
+  }
+  if (!ValidateManipulationOptions(scenario, opt, error)) return false;
+  *o = opt;
+  return true;
 }
 
 int ParseManipulationOption(const std::string& name, const std::string& value, ManipulationOptions* o,

@@ -1,11 +1,16 @@
 // manipulation_options.h: the simulation options of the manipulation scenarios (reach,
-// keyframes, wall_press; thesis 4.3) and their parser, kept apart from sim_options.cc.
+// keyframes, wall_press; thesis 4.3): their options on sim's CLI11 parser (sim_options.cc) with
+// their checks and messages, and the key-frame file reader.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "firmware/core/types.h"
+
+namespace CLI {
+class App;
+}
 
 namespace fw::sim {
 
@@ -31,8 +36,18 @@ struct ManipulationOptions {
   std::vector<NudgeSpec> nudges;      // --nudge (repeatable)
 };
 
-// True when `name` ("--hand", ...) is an option of the manipulation scenarios.
-bool IsManipulationOption(const std::string& name);
+// The manipulation options as given on the command line (CLI11 fills them; empty: not given).
+struct ManipulationArgs {
+  std::string hand, target, target_rpy, move_time, start_after, force, wall_x, keyframes, fall_prevention;
+  std::vector<std::string> nudges;
+};
+// Adds --hand, --target, --target-rpy, --move-time, --start-after, --force, --wall-x,
+// --keyframes, --fall-prevention, --nudge to `app` (group "manipulation"), each value checked by
+// ParseManipulationOption (a bad one fails the parse with its message).
+void AddManipulationOptions(CLI::App* app, ManipulationArgs* args);
+// After the parse: the given values into *o, then ValidateManipulationOptions(scenario).
+bool ApplyManipulationOptions(const ManipulationArgs& args, const std::string& scenario, ManipulationOptions* o,
+                              std::string* error);
 // One option of the manipulation scenarios: returns 1 when `name` is one of them and `value`
 // parsed (into *o), 0 when it is one of them but the value is bad (*error says why), -1 when
 // `name` is not a manipulation option.

@@ -59,7 +59,7 @@ bool ManipulationScenario::Init(const SimOptions& options, const RobotDescriptio
   return true;
 }
 
-void ManipulationScenario::Command(controller::Controller* c, double t_s) {
+void ManipulationScenario::Command(controller::Controller* c, double t_s, double t_sim_s) {
   manipulation::ManipulationBehaviour& b = c->manipulation();
   if (!b.started() || c->mode() != controller::ControllerMode::kBalance) return;
   const ManipulationOptions& m = options_.manipulation;
@@ -69,7 +69,7 @@ void ManipulationScenario::Command(controller::Controller* c, double t_s) {
   const ik::IkOutput& ik = b.ik_output();
   if (!stats_.commanded) {
     stats_.commanded = true;
-    stats_.command_t_s = t_s;
+    stats_.command_t_s = t_sim_s;
     Status s = Status::kOk;
     if (options_.scenario == "reach") {
       const Mat3 rot = m.have_target_rpy ? FromRpy(m.target_rpy_rad) : ik.hand_rot[static_cast<std::size_t>(hand)];
@@ -105,7 +105,7 @@ void ManipulationScenario::Command(controller::Controller* c, double t_s) {
       if (!Ok(s)) std::fprintf(stderr, "sim: the press command was refused: %s\n", StatusName(s));
     }
   }
-  while (next_nudge_ < m.nudges.size() && t_s >= m.nudges[next_nudge_].t_s) {
+  while (next_nudge_ < m.nudges.size() && t_sim_s >= m.nudges[next_nudge_].t_s) {
     (void)b.NudgeHand(hand, m.nudges[next_nudge_].delta_m, Vec3::Zero(), t_s);
     stats_.goal_m += m.nudges[next_nudge_].delta_m;
     ++next_nudge_;
@@ -142,7 +142,7 @@ void ManipulationScenario::Observe(const OdeWorld& world, const Vec<Model::kNq>&
   if (ms.fall.status == Status::kOk) stats_.min_ccp_distance_m = std::fmin(stats_.min_ccp_distance_m, ms.fall.ccp_distance_m);
   if (ms.frozen && !stats_.fall_prevention_triggered) {
     stats_.fall_prevention_triggered = true;
-    stats_.fall_prevention_t_s = ms.frozen_t_s;
+    stats_.fall_prevention_t_s = t_s;  // simulation time of the tick that froze
   }
   stats_.refused_commands = ms.refused_commands;
   if (ms.ik_status != Status::kOk && ms.ik_status != Status::kNotReady) ++stats_.ik_failure_ticks;

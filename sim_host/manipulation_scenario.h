@@ -46,8 +46,10 @@ class ManipulationScenario {
  public:
   // Reads the key-frame file (errors FILE:LINE), adds the wall for wall_press. false with *error.
   bool Init(const SimOptions& options, const RobotDescription& robot, OdeWorld* world, std::string* error);
-  // Before a firmware step at t_s: the scenario's commands, once whole-body control runs.
-  void Command(controller::Controller* controller, double t_s);
+  // Between cycles: the scenario's commands, once whole-body control runs. t_s: the controller
+  // time of the next cycle (what the commands are stamped with); t_sim_s: simulation time (the
+  // --nudge times).
+  void Command(controller::Controller* controller, double t_s, double t_sim_s);
   // After a plant step: ground truth. q_true: the plant's configuration in the firmware model's
   // convention.
   void Observe(const OdeWorld& world, const Vec<RobotModel::kNq>& q_true, const controller::Controller& controller,

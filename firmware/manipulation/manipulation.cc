@@ -13,6 +13,9 @@ using Model = RobotModel;
 // The outer palm loop integrates only while the IK palm is this close to its target, m.
 constexpr double kServoIkTolerance_m = 0.005;
 
+// Where Step marks the IK when it is given no probe: nowhere (no sink).
+const probe::Probe kNoProbe;
+
 bool IsRotation(const Mat3& r) {
   return r.allFinite() && (r * r.transpose() - Mat3::Identity()).norm() < 1e-6 && r.determinant() > 0.0;
 }
@@ -54,7 +57,7 @@ Status ValidateManipulationConfig(const ManipulationConfig& c) {
     if (!std::isfinite(x) || !(x > 0.0)) return Status::kInvalidInput;
   }
   for (double x : {c.keyframe_hand_weight_scale, c.keyframe_joint_weight_scale, c.id_joint_kp, c.id_joint_kd,
-                   c.id_joint_weight, c.hand_servo_gain_per_s, c.hand_servo_max_offset_m}) {
+                   c.id_joint_weight, c.hand_servo_gain_per_s, c.hand_servo_max_offset_m, c.com_offset_ramp_s}) {
     if (!std::isfinite(x) || x < 0.0) return Status::kInvalidInput;
   }
   return Status::kOk;
@@ -94,6 +97,7 @@ Status ManipulationBehaviour::Start(const estimation::EstimatorOutput& est, doub
   fall_.Reset();
   status_ = ManipulationStatus{};
   for (Vec3& o : servo_offset_) o.setZero();
+  offset_valid_since_s_ = -1.0;
   started_ = true;
   HoldHere(t_s);
   status_.mode = ManipulationMode::kHold;
@@ -337,7 +341,7 @@ void ManipulationBehaviour::WriteIdTargets(wbc::IdTargets* t) const {
 
 Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const RobotDynamics& dyn,
                                    const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m, double t_s,
-                                   wbc::IdTargets* targets) {
+                                   wbc::IdTargets* targets, const probe::Probe* probe) {
   if (!started_) {
     status_.ik_status = Status::kNotReady;
     return Status::kNotReady;
@@ -356,7 +360,13 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
     contacts.sole_pos_m[k] = est.sole_pos_world_m[k];
     contacts.sole_rot[k] = est.sole_rot_world[k];
   }
-  const Status s = ik_.Step(ik_targets_, contacts, &ik_out_);
+  const probe::Probe& mark_on = probe != nullptr ? *probe : kNoProbe;
+  Status s;
+  {
+    const probe::Scope mark(mark_on, probe::Component::kInverseKinematics);
+    s = ik_.Step(ik_targets_, contacts, &ik_out_);
+  }
+  mark_on.Count(probe::Counter::kIkQpIterations, ik_out_.qp_iterations);
   status_.ik_status = s;
   WriteIdTargets(targets);
   for (int h = 0; h < 2; ++h) {
@@ -371,6 +381,31 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
   status_.press_force_N = force_[pk].normal_force_N();
   status_.press_depth_m = force_[pk].depth_m();
   return s;
+}
+
+Status ManipulationBehaviour::Start(const behaviour::BehaviourContext& ctx) { return Start(ctx.est, ctx.t_s); }
+
+Status ManipulationBehaviour::Step(const behaviour::BehaviourContext& ctx, wbc::IdTargets* targets) {
+  const std::array<Vec3, 2> no_wrist_force{{Vec3::Zero(), Vec3::Zero()}};
+  const Vec3 offset = RampedComOffset(ctx.est, ctx.t_s);
+  return Step(ctx.est, ctx.dyn, no_wrist_force, offset, ctx.t_s, targets, &ctx.probe);
+}
+
+// The controller's ramp of the thesis 3.7 compensation (controller.cc, ApplyCompensation),
+// applied to the IK's CoM target instead of the ID's.
+Vec3 ManipulationBehaviour::RampedComOffset(const estimation::EstimatorOutput& est, double t_s) {
+  const estimation::ComOffsetOutput& co = est.com_offset;
+  if (co.valid && co.force_world_N.allFinite() && co.offset_world_m.allFinite()) {
+    if (offset_valid_since_s_ < 0.0) offset_valid_since_s_ = t_s;
+  } else {
+    offset_valid_since_s_ = -1.0;
+  }
+  if (!config_.lean_into_com_offset || offset_valid_since_s_ < 0.0) return Vec3::Zero();
+  const double ramp =
+      config_.com_offset_ramp_s > 0.0 ? std::fmin(1.0, (t_s - offset_valid_since_s_) / config_.com_offset_ramp_s) : 1.0;
+  Vec3 offset = ramp * co.offset_world_m;
+  offset.z() = 0.0;
+  return offset;
 }
 
 }  // namespace fw::manipulation

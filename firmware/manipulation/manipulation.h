@@ -6,16 +6,21 @@
 // the support the behaviour stops every trajectory, holds the posture it has and refuses motion
 // commands (kNotReady) until ResetFallPrevention.
 //
+// It is the controller's behaviour BehaviourKind::kManipulate (behaviour::WholeBodyBehaviour):
+// the controller configures it, starts it at the hand-over and steps it every whole-body tick;
+// hand targets reach it through Controller::manipulation().
+//
 //   static fw::manipulation::ManipulationBehaviour m;   // ~0.4 MB static state
-//   m.Configure(config);  m.Start(estimate, dyn, t);     // at the hand-over to whole-body control
+//   m.Configure(config);  m.Start(ctx);                  // at the hand-over to whole-body control
 //   commands: m.MoveHand(...), m.NudgeHand(...), m.PlayKeyframes(...), m.PressHand(...), m.Stop(...)
-//   every tick: m.Step(estimate, dyn, wrist_forces, com_offset, t, &id_targets);
+//   every tick: m.Step(ctx, &id_targets);  // or the explicit form (tests): m.Step(est, dyn, wrist, offset, t, &t)
 #pragma once
 
 #include <array>
 #include <cstdint>
 
 #include "hal/status.h"
+#include "firmware/behaviour/behaviour.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/estimator_output.h"
 #include "firmware/ik/inverse_kinematics.h"
@@ -23,6 +28,7 @@
 #include "firmware/manipulation/hand_trajectory.h"
 #include "firmware/manipulation/keyframe_trajectory.h"
 #include "firmware/model/robot.h"
+#include "firmware/probe/tick_probe.h"
 #include "firmware/safety/fall_prevention.h"
 #include "firmware/wbc/id_params.h"
 #include "firmware/wbc/id_targets.h"
@@ -42,6 +48,12 @@ struct ManipulationConfig {
   bool wrist_ft_available = false;
   safety::FallPreventionConfig fall;
   bool fall_prevention_enabled = true;
+  // CoM offset compensation (thesis 3.7) through the IK: the IK's CoM target leans into the
+  // estimated offset x_err (Eq. 3.43), ramped in over com_offset_ramp_s (s) once the estimate is
+  // valid, as the controller ramps its own. The controller's ID-level CoM offset is off for this
+  // behaviour (MakeControllerConfig), since the ID's CoM target is the IK's CoM (Eq. 4.4).
+  bool lean_into_com_offset = true;
+  double com_offset_ramp_s = 1.0;
   // Thesis 4.3.2: during key frames the IK tracks the interpolated configuration but weights the
   // Cartesian targets (hands, CoM, pelvis, torso) higher: these scale IkWeights.
   double keyframe_hand_weight_scale = 2.0;
@@ -97,8 +109,17 @@ struct ManipulationStatus {
   std::uint32_t refused_commands = 0;  // commands refused while frozen
 };
 
-class ManipulationBehaviour {
+class ManipulationBehaviour final : public behaviour::WholeBodyBehaviour {
  public:
+  // ---- the behaviour slot (behaviour::WholeBodyBehaviour) -----------------------------------
+  const char* name() const override { return "manipulate"; }
+  // Start(ctx.est, ctx.t_s).
+  Status Start(const behaviour::BehaviourContext& ctx) override;
+  // The explicit Step with no wrist forces (the robot's wrist F/T sensors are not wired:
+  // wrist_ft_available is false), the ramped CoM offset of lean_into_com_offset, and the IK
+  // marked on ctx.probe (component inverse_kinematics, counter ik_qp_iterations).
+  Status Step(const behaviour::BehaviourContext& ctx, wbc::IdTargets* targets) override;
+
   Status Configure(const ManipulationConfig& config);
   const ManipulationConfig& config() const { return config_; }
 
@@ -127,12 +148,13 @@ class ManipulationBehaviour {
 
   // One tick. est: the estimate; dyn: updated at the estimate; wrist_force_world_N: force of the
   // environment on each hand (world, N; from the wrist F/T sensors, zero without them);
-  // com_offset_m: the CoM offset the controller applies (thesis 3.7, Eq. 3.43; ramped), which
-  // the IK's CoM target leans into. Writes the ID targets of Eq. 4.4-4.5. Returns the IK status
-  // (kOk; its failure statuses, the targets then hold the IK's unchanged state) or kNotReady.
+  // com_offset_m: the CoM offset (thesis 3.7, Eq. 3.43; ramped) the IK's CoM target leans
+  // into. Writes the ID targets of Eq. 4.4-4.5. Returns the IK status (kOk; its failure
+  // statuses, the targets then hold the IK's unchanged state) or kNotReady. probe: where the IK
+  // step is marked (null: nowhere).
   Status Step(const estimation::EstimatorOutput& est, const RobotDynamics& dyn,
               const std::array<Vec3, 2>& wrist_force_world_N, const Vec3& com_offset_m, double t_s,
-              wbc::IdTargets* targets);
+              wbc::IdTargets* targets, const probe::Probe* probe = nullptr);
 
   ManipulationMode mode() const { return status_.mode; }
   bool frozen() const { return status_.frozen; }
@@ -144,6 +166,8 @@ class ManipulationBehaviour {
 
  private:
   bool Accepting(double t_s);
+  // The CoM offset the IK leans into this tick (lean_into_com_offset, ramped).
+  Vec3 RampedComOffset(const estimation::EstimatorOutput& est, double t_s);
   void Freeze(const estimation::EstimatorOutput& est, double t_s);
   void HoldHere(double t_s);
   void FillFallInput(const estimation::EstimatorOutput& est, const RobotDynamics& dyn, double t_s,
@@ -169,6 +193,7 @@ class ManipulationBehaviour {
   JointConfig posture_rad_ = JointConfig::Zero();
   Mat3 pelvis_rot_ = Mat3::Identity();
   Mat3 torso_rot_ = Mat3::Identity();
+  double offset_valid_since_s_ = -1.0;  // first tick of the current valid CoM offset estimate, s
 };
 
 }  // namespace fw::manipulation

@@ -1,15 +1,15 @@
 // manipulation_bench.cc: per-tick cost of the manipulation controller (thesis 4.3: estimator ->
 // IK -> ID -> joint law) in the closed loop of the simulation, beside BM_BaselineCholesky48 in
-// the same run. firmware_cpu is the thread CPU time of the firmware half (drivers Receive/Send
-// and Controller::Step), which excludes preemption.
+// the same run. firmware_cpu is the thread CPU time of the firmware half (the runtime cycle:
+// receive, safety, Controller::Step, send), which excludes preemption.
 //
 // Each iteration is one control tick of a lockstep run of `sim --scenario reach` (the right hand
 // to a target in front and up, then holding); only Controller::Step is timed (steady_clock at the
-// controller's stage hooks), the plant and buses run untimed. The start-up hold posture and the
-// hand-over (2 s) run before timing. Counters: tick (the whole Controller::Step), estimator,
-// behaviour_and_assembly (model update excluded: the manipulation behaviour with the IK QP, and
-// the ID assembly), id_solve, medians and worst (wall clock; worst values include preemption on a
-// shared machine).
+// marks of the controller's probe), the plant and buses run untimed. The start-up hold posture
+// and the hand-over (2 s) run before timing. Counters: tick (the whole Controller::Step),
+// estimator, behaviour (the manipulation behaviour, IK QP included), ik (the IK QP step alone),
+// assembly (the ID cost assembly), id_solve, medians and worst (wall clock; worst values include
+// preemption on a shared machine).
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "firmware/controller/controller.h"
+#include "firmware/probe/tick_probe.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/sim_options.h"
 #include "tools/bench/baseline_cholesky48.h"
@@ -27,20 +28,32 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Stage = fw::controller::ControllerStage;
+using Component = fw::probe::Component;
 
-struct StageTimes {
-  std::array<Clock::time_point, 6> t{};
-  std::array<bool, 6> seen{};
+double Us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+// Wall time of each component in the current tick (inclusive of the marks nested in it).
+class StageTimes final : public fw::probe::Sink {
+ public:
+  void BeginTick() {
+    total_.fill(Clock::duration::zero());
+    seen_.fill(false);
+  }
+  void Enter(Component c) override { start_[static_cast<std::size_t>(c)] = Clock::now(); }
+  void Leave(Component c) override {
+    const std::size_t k = static_cast<std::size_t>(c);
+    total_[k] += Clock::now() - start_[k];
+    seen_[k] = true;
+  }
+  void Count(fw::probe::Counter, int) override {}
+  bool seen(Component c) const { return seen_[static_cast<std::size_t>(c)]; }
+  double us(Component c) const { return Us(total_[static_cast<std::size_t>(c)]); }
+
+ private:
+  std::array<Clock::time_point, fw::probe::kNumComponents> start_{};
+  std::array<Clock::duration, fw::probe::kNumComponents> total_{};
+  std::array<bool, fw::probe::kNumComponents> seen_{};
 };
-
-void Record(void* context, Stage s) {
-  StageTimes* st = static_cast<StageTimes*>(context);
-  st->t[static_cast<std::size_t>(s)] = Clock::now();
-  st->seen[static_cast<std::size_t>(s)] = true;
-}
-
-double Us(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
 
 // CPU time of this thread, us (excludes time the shared machine gave to other processes).
 double ThreadCpuUs() {
@@ -75,25 +88,26 @@ void BM_ManipulationTickReach(benchmark::State& state) {
   }
   while (runner.time_s() < 2.0) runner.Tick();
   StageTimes st;
-  runner.SetControllerStageHook(&Record, &st);
-  Series tick, est, behaviour, solve, firmware_cpu;
+  runner.controller_probe().set_sink(&st);
+  Series tick, est, behaviour, ik, assembly, solve, firmware_cpu;
   for (auto _ : state) {
-    st.seen.fill(false);
+    st.BeginTick();
     const double cpu0 = ThreadCpuUs();
     runner.FirmwareStep();
     firmware_cpu.v.push_back(ThreadCpuUs() - cpu0);
     runner.PlantStep();
-    const auto& t = st.t;
-    const double whole = Us(t[0], t[5]);
+    const double whole = st.us(Component::kTick);
     state.SetIterationTime(whole * 1e-6);
     tick.v.push_back(whole);
-    est.v.push_back(Us(t[0], t[1]));
-    if (st.seen[static_cast<std::size_t>(Stage::kSolveDone)]) {
-      behaviour.v.push_back(Us(t[2], t[3]));
-      solve.v.push_back(Us(t[3], t[4]));
+    est.v.push_back(st.us(Component::kEstimator));
+    if (st.seen(Component::kQpSolve)) {
+      behaviour.v.push_back(st.us(Component::kBehaviour));
+      ik.v.push_back(st.us(Component::kInverseKinematics));
+      assembly.v.push_back(st.us(Component::kCostAssembly));
+      solve.v.push_back(st.us(Component::kQpSolve));
     }
   }
-  runner.SetControllerStageHook(nullptr, nullptr);
+  runner.controller_probe().set_sink(nullptr);
   if (runner.controller().mode() != fw::controller::ControllerMode::kBalance) {
     state.SkipWithError("the controller left whole-body control");
   }
@@ -103,7 +117,9 @@ void BM_ManipulationTickReach(benchmark::State& state) {
   };
   put("tick", tick);
   put("estimator", est);
-  put("behaviour_and_assembly", behaviour);
+  put("behaviour", behaviour);
+  put("ik", ik);
+  put("assembly", assembly);
   put("id_solve", solve);
   put("firmware_cpu", firmware_cpu);
 }

@@ -58,7 +58,7 @@ Status Setup(int c, ik::IkTargets* t) {
 
 }  // namespace
 
-int RunIkCases(CaseHooks* hooks, int calls) {
+int RunIkCases(const probe::Probe& probe, CaseHooks* hooks, int calls) {
   ik::IkParams params;
   if (!Ok(ik::MakeDefaultIkParams(&params)) || !Ok(g_ik.Configure(params))) return 1;
   const int n = calls > 0 && calls < kIkCaseTicks ? calls : kIkCaseTicks;
@@ -73,10 +73,10 @@ int RunIkCases(CaseHooks* hooks, int calls) {
       hooks->Before(index);
       Status st;
       {
-        const probe::Scope mark(probe::Component::kInverseKinematics);
+        const probe::Scope mark(probe, probe::Component::kInverseKinematics);
         st = g_ik.Step(t, contacts, &out);
       }
-      probe::Count(probe::Counter::kIkQpIterations, out.qp_iterations);
+      probe.Count(probe::Counter::kIkQpIterations, out.qp_iterations);
       hooks->After(index, st);
       ++index;
       if (!Ok(st)) ++bad;

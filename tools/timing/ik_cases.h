@@ -15,8 +15,8 @@ namespace fw::timing {
 // the scenarios of tools/bench/ik_bench.cc.
 inline constexpr int kIkCaseTicks = 300;
 
-// calls: the first `calls` steps of each case (<= 0: all). Returns the number of steps whose
-// status was not kOk.
-int RunIkCases(CaseHooks* hooks, int calls = 0);
+// Marks each step on `probe`; calls: the first `calls` steps of each case (<= 0: all). Returns
+// the number of steps whose status was not kOk.
+int RunIkCases(const probe::Probe& probe, CaseHooks* hooks, int calls = 0);
 
 }  // namespace fw::timing

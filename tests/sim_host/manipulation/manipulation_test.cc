@@ -87,10 +87,10 @@ TEST(Manipulation, SelfCollisionKeepsTheHandsOutOfTheTorsoAndApart) {
     bool sent = false;
     ASSERT_TRUE(RunManipulation(o, &rec, &error, [&](LockstepRunner* r) {
       manipulation::ManipulationBehaviour& b = r->mutable_controller()->manipulation();
-      if (!sent && b.started() && r->time_s() > r->controller().stats().handover_t_s + 0.5) {
+      if (!sent && b.started() && r->next_controller_time_s() > r->controller().stats().handover_t_s + 0.5) {
         // The left hand across to the right, the same height: the hands meet in front.
         sent = Ok(b.MoveHand(manipulation::kLeftHand, Vec3(0.45, -0.15, 1.05), b.ik_output().hand_rot[0], false, 0.0,
-                             r->time_s()));
+                             r->next_controller_time_s()));
       }
     })) << error;
     ASSERT_TRUE(sent);
@@ -175,7 +175,7 @@ TEST(Manipulation, FallPreventionFreezesAPulledReachThatOtherwiseFalls) {
       // Once frozen, a new motion command is refused.
       manipulation::ManipulationBehaviour& b = r->mutable_controller()->manipulation();
       if (b.frozen() && !refused_ok) {
-        refused_ok = b.MoveHand(1, Vec3(0.4, -0.3, 1.0), b.ik_output().hand_rot[1], false, 0.0, r->time_s()) ==
+        refused_ok = b.MoveHand(1, Vec3(0.4, -0.3, 1.0), b.ik_output().hand_rot[1], false, 0.0, r->next_controller_time_s()) ==
                      Status::kNotReady;
       }
     })) << error;
