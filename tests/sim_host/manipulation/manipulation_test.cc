@@ -214,6 +214,10 @@ TEST(Manipulation, BadScenarioInputIsRejectedWithAMessage) {
   EXPECT_EQ(parse({"--scenario", "keyframes"}), -1);
   EXPECT_NE(error.find("--keyframes"), std::string::npos) << error;
   EXPECT_EQ(parse({"--scenario", "reach", "--target", "0.4,-0.2,1", "--nudge", "dx=0.1"}), -1);
+  EXPECT_NE(error.find("--nudge"), std::string::npos) << error;
+  EXPECT_EQ(parse({"--scenario", "stand", "--hand", "left"}), -1);  // not silently ignored
+  EXPECT_NE(error.find("--hand: only the manipulation scenarios"), std::string::npos) << error;
+  EXPECT_EQ(parse({"--scenario", "reach", "--target", "0.4,-0.2,1", "--record", "x.rec"}), 0);  // refused at Init
   EXPECT_EQ(parse({"--scenario", "reach", "--target", "0.4,-0.2,1", "--target-rpy", "0,0,0", "--hand", "left",
                    "--nudge", "t=3,dy=0.02", "--fall-prevention", "off"}),
             0);
@@ -257,6 +261,11 @@ TEST(Manipulation, BadScenarioInputIsRejectedWithAMessage) {
   EXPECT_NE(error.find(":33: more than 32 key frames"), std::string::npos) << error;
   // A frame outside the joint limits is refused by the firmware (the run reports it and stays
   // standing); LockstepRunner::Init refuses an unreadable file.
+  SimOptions rec = o;
+  rec.record_path = dir + "/reach.rec";
+  LockstepRunner rr;
+  EXPECT_FALSE(rr.Init(rec, &error));
+  EXPECT_NE(error.find("not recordable"), std::string::npos) << error;
   SimOptions bad;
   bad.scenario = "keyframes";
   bad.manipulation.keyframes_path = dir + "/missing.txt";
