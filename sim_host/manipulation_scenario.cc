@@ -26,8 +26,11 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0, do
 
 // The wall of wall_press: its face at x = wall_x, 2 m wide, 1.6 m high, 10 cm thick.
 constexpr double kWallThickness_m = 0.1;
-// A reach whose IK palm ends farther than this from the IK's target is outside the workspace, m.
-constexpr double kWorkspaceTolerance_m = 0.01;
+// A reach whose IK palm ends farther than this from the IK's target is outside the workspace
+// (a joint limit, capsule pair or the CoM limit binds), m. Evidence: make reach-grid (120
+// targets): where nothing binds the IK ends within 0.1-2.1 mm of its target (the IK's damped
+// convergence in 10 s); where a constraint binds, 3.9-16.7 mm short.
+constexpr double kWorkspaceTolerance_m = 0.003;
 // The approach stops this far in front of the wall (m); the force servo closes the gap.
 constexpr double kApproachGap_m = 0.02;
 

@@ -24,7 +24,7 @@ struct ManipulationRunStats {
   Vec3 goal_m = Vec3::Zero();                 // the commanded palm goal (reach, wall_press approach)
   double final_hand_error_m = 0.0;            // ground-truth palm to goal at the end (reach)
   double final_ik_hand_error_m = 0.0;         // IK palm to goal at the end
-  double final_ik_shortfall_m = 0.0;          // IK palm to the IK's own target at the end: > 1 cm
+  double final_ik_shortfall_m = 0.0;          // IK palm to the IK's own target at the end: > 3 mm
                                               // means the goal is outside the IK's workspace
   double min_pair_distance_plant_m = 1e9;     // smallest checked capsule pair, plant configuration
   double min_pair_distance_ik_m = 1e9;        // the same on the IK's state
