@@ -41,6 +41,7 @@ controller::ControllerVariant VariantOf(const SimOptions& o) {
   v.balance_enabled = IsBalanceScenario(o.scenario);
   v.force_compensation = o.force_compensation;
   v.gravity_mps2 = o.gravity_mps2 > 0.0 ? o.gravity_mps2 : 0.0;
+  if (IsManipulationScenario(o.scenario)) v.behaviour = controller::BehaviourKind::kManipulate;
   return v;
 }
 
@@ -147,6 +148,24 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
 
   if (!FindSoles(urdf, error)) return false;
   PlaceRobot(hold);
+  manipulation_.reset();
+  if (IsManipulationScenario(options.scenario)) {
+    manipulation_ = std::make_unique<ManipulationScenario>();
+    if (!manipulation_->Init(options, robot_, world_.get(), error)) return false;
+    // Two settings of the simulation only (a manipulation run is not recordable, so no replay
+    // needs them from the variant): --fall-prevention, and the estimator's world frame made the
+    // simulation's by starting it at the soles' true midpoint (it otherwise starts at 0, 2.5 cm
+    // behind, since the sole frames sit 4 cm ahead of the ankles): targets are world coordinates.
+    controller_config_->manipulation.fall_prevention_enabled = options.manipulation.fall_prevention;
+    Vec2 mid = Vec2::Zero();
+    for (int f = 0; f < 2; ++f) mid += 0.5 * world_->LinkPose(sole_link_[static_cast<std::size_t>(f)]).translation().head<2>();
+    controller_config_->estimator.initial_soles_xy_m = mid;
+    const Status ms = controller_->Configure(*controller_config_);
+    if (ms != Status::kOk) {
+      *error = std::string("controller configuration: ") + StatusName(ms);
+      return false;
+    }
+  }
   if (!BuildDevices(error)) return false;
   if (!faults_.Init(options.faults, config_->wiring(), &devices(), network_.get(), error)) {
     usage_error_ = true;
@@ -289,6 +308,7 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("qd_" + j);
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
   AppendControllerColumns(&c);
+  if (manipulation_) manipulation_->AppendColumns(&c);
   return c;
 }
 
@@ -364,12 +384,17 @@ void LockstepRunner::FirmwareStep() {
 void LockstepRunner::PlantStep() {
   if (finished()) return;
   if (runtime_->Wait() != Status::kOk) ++stats_.clock_errors;
+  // The operator's commands between cycles, stamped with the next cycle's controller time.
+  if (manipulation_ && runtime_->stats().started) {
+    manipulation_->Command(controller_.get(), next_controller_time_s(), time_s());
+  }
 }
 
 // The controller's inputs and outputs of every cycle since the start-up gate opened (when the
 // runtime Reset the controller): what a replay through the controller alone reproduces.
 void LockstepRunner::AfterController(std::uint64_t cycle, hal::TimeNs t_ns, const hal::SensorFrame& sensors,
                                      Status status, const hal::CommandFrame& command) {
+  controller_t_ns_ = t_ns;
   if (!recorder_ || !runtime_->stats().started) return;
   record_->tick = cycle;
   record_->t_ns = t_ns;
@@ -403,7 +428,22 @@ void LockstepRunner::StepTick() {
   devices().SendTo(clock_.Now(), dt_s_, device_ports_);
 
   UpdateStats();
+  if (manipulation_) manipulation_->Observe(*world_, TrueConfiguration(), *controller_, time_s(), duration_s());
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
+}
+
+Vec<RobotModel::kNq> LockstepRunner::TrueConfiguration() const {
+  Vec<RobotModel::kNq> q;
+  const Iso3 base = world_->LinkPose(pelvis_link_);
+  Quat quat(base.linear());
+  quat.normalize();
+  q.head<3>() = base.translation();
+  q(3) = quat.w();
+  q(4) = quat.x();
+  q(5) = quat.y();
+  q(6) = quat.z();
+  for (std::size_t i = 0; i < fw_to_plant_.size(); ++i) q(7 + static_cast<int>(i)) = world_->JointPosition(fw_to_plant_[i]);
+  return q;
 }
 
 void LockstepRunner::UpdateStats() {
@@ -483,6 +523,7 @@ void LockstepRunner::LogRow() {
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices().actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
+  if (manipulation_) manipulation_->PutColumns(&row_, &k);
   log_.Row(row_);
 }
 

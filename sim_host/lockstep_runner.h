@@ -21,6 +21,7 @@
 #include "sim_host/csv_log.h"
 #include "sim_host/fault_schedule.h"
 #include "sim_host/ode_devices.h"
+#include "sim_host/manipulation_scenario.h"
 #include "sim_host/ode_world.h"
 #include "sim_host/plant_clock.h"
 #include "sim_host/robot_description.h"
@@ -84,6 +85,14 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   const behaviour::HoldPosture& behaviour() const { return controller_->hold(); }
   // The firmware's controller and the variant it was configured with.
   const controller::Controller& controller() const { return *controller_; }
+  // The same for sending commands between ticks (tests: the manipulation behaviour's commands).
+  controller::Controller* mutable_controller() { return controller_.get(); }
+  // The manipulation scenario's driver (reach, keyframes, wall_press), else null.
+  const ManipulationScenario* manipulation_scenario() const { return manipulation_.get(); }
+  // The plant's configuration in the firmware model's convention (ground truth).
+  Vec<RobotModel::kNq> TrueConfiguration() const;
+  // The controller time of the next cycle (the runtime's clock since the start-up gate), s.
+  double next_controller_time_s() const { return hal::NsToSeconds(controller_t_ns_ + dt_ns_); }
   const controller::ControllerVariant& variant() const { return variant_; }
   // The controller's probe (benchmarks give it a sink to time the stages of a tick).
   probe::Probe& controller_probe() { return controller_->probe(); }
@@ -149,6 +158,8 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   std::unique_ptr<app::TickWriter> recorder_;  // --record
   std::unique_ptr<app::TickRecord> record_;
   RunStats stats_;
+  std::unique_ptr<ManipulationScenario> manipulation_;
+  hal::TimeNs controller_t_ns_ = 0;  // controller time of the last cycle (AfterController)
 };
 
 // The robot description and the robot configuration the firmware was built for.

@@ -122,6 +122,7 @@ Exit status: 0 the scenario's outcome was reached ("result: standing", or floati
 )";
 
 struct RawOptions {
+  ManipulationArgs manipulation;
   std::vector<std::string> pushes, mass_scales, faults;
   std::string force_comp = "on";
   std::string seed = "1";
@@ -134,7 +135,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
       "frames through drivers/ and the in-memory bus (hal/sim), simulated actuators and sensors\n"
       "answer with the ODE plant behind them, in deterministic lockstep.",
       "sim");
-  app->footer(kScenarioHelp);
+  app->footer(kScenarioHelp + ManipulationHelpText());
   app->get_formatter()->column_width(30);
   std::vector<std::string> scenarios = ScenarioNames();
   for (const std::string& n : OldTerrainScenarios()) scenarios.push_back(n);
@@ -245,6 +246,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
   app->add_option("--sensor-noise", o->sensor_noise, "scale of IMU/F-T noise and bias (default 1; 0 = ideal)")
       ->check(RealIn(0, 1000, "a scale"))
       ->group("devices");
+  AddManipulationOptions(app.get(), &raw->manipulation);
   return app;
 }
 
@@ -259,7 +261,8 @@ std::string Message(const CLI::ParseError& e) {
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"hold", "stand", "shift", "squat", "one_foot"};
+  static const std::vector<std::string> names = {"hold",  "stand",     "shift",     "squat",
+                                                 "one_foot", "reach", "keyframes", "wall_press"};
   return names;
 }
 
@@ -269,7 +272,8 @@ const std::vector<std::string>& TerrainNames() {
 }
 
 bool IsBalanceScenario(const std::string& scenario) {
-  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot";
+  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot" ||
+         IsManipulationScenario(scenario);
 }
 
 std::string SimHelpText() {
@@ -400,6 +404,7 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
     *error = "--log and --record name the same file '" + opt.log_path + "'";
     return -1;
   }
+  if (!ApplyManipulationOptions(raw.manipulation, opt.scenario, &opt.manipulation, error)) return -1;
   if (opt.terrain == "space" && app->count("--gravity") == 0) opt.gravity_mps2 = 0.0;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;
   *o = opt;

@@ -8,6 +8,7 @@
 
 #include "firmware/core/types.h"
 #include "sim_host/fault_spec.h"
+#include "sim_host/manipulation_options.h"
 
 namespace fw::sim {
 
@@ -30,7 +31,8 @@ struct MassScale {
 struct SimOptions {
   // Scenario and run.
   std::string scenario = "hold";  // the behaviour: hold (hold posture); stand | shift | squat |
-                                  // one_foot (whole-body controller)
+                                  // one_foot (whole-body controller); reach | keyframes |
+                                  // wall_press (manipulation, IK -> ID)
   std::string terrain = "flat";   // the world: flat | slope | stairs | blocks | space
   double duration_s = 10.0;
   std::uint64_t seed = 1;
@@ -68,6 +70,9 @@ struct SimOptions {
   // Whole-body controller (scenarios stand, shift, squat, one_foot).
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
 
+  // Manipulation scenarios (sim_host/manipulation_options.h).
+  ManipulationOptions manipulation;
+
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
   int latency_ticks = 0;          // 0 or 1: command applied in the tick it arrives, or the next
@@ -92,7 +97,7 @@ std::string SimHelpText();
 // The behaviours --scenario names, and the worlds --terrain names.
 const std::vector<std::string>& ScenarioNames();
 const std::vector<std::string>& TerrainNames();
-// True for the scenarios run by the whole-body controller.
+// True for the scenarios run by the whole-body controller, manipulation included.
 bool IsBalanceScenario(const std::string& scenario);
 
 }  // namespace fw::sim

@@ -15,9 +15,13 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = behaviour::MakeStandingHoldConfig(&c.hold);
   if (Ok(s)) s = behaviour::MakeDefaultBalanceConfig(task, &c.balance);
   if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
+  if (Ok(s)) s = manipulation::MakeDefaultManipulationConfig(&c.manipulation);
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
+  c.manipulation.ik.dt_s = c.estimator.dt_s;
+  c.manipulation.force.dt_s = c.estimator.dt_s;
+  c.manipulation.com_offset_ramp_s = c.comp_ramp_s;
   c.fall.gravity_mps2 = c.estimator.gravity_mps2;
   *config = c;
   return Status::kOk;
@@ -26,6 +30,7 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
 const char* BehaviourKindName(BehaviourKind kind) {
   switch (kind) {
     case BehaviourKind::kStand: return "stand";
+    case BehaviourKind::kManipulate: return "manipulate";
   }
   return "unknown";
 }
@@ -55,12 +60,18 @@ Status Controller::Configure(const ControllerConfig& config) {
   }
   switch (config.behaviour) {
     case BehaviourKind::kStand: active_ = &balance_; break;
+    case BehaviourKind::kManipulate: active_ = &manipulate_; break;
     default: return Status::kInvalidInput;
   }
+  // Manipulating, the ID tracks the IK's configuration stiffly (Eq. 4.5, ManipulationConfig).
+  wbc::IdParams id_params = config.id;
+  const bool manipulate = config.behaviour == BehaviourKind::kManipulate;
+  if (manipulate) manipulation::ApplyManipulationIdParams(config.manipulation, &id_params);
   Status s = estimator_.Configure(config.estimator);
-  if (Ok(s)) s = id_.Configure(config.id);
+  if (Ok(s)) s = id_.Configure(id_params);
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
+  if (Ok(s) && manipulate) s = manipulate_.Configure(config.manipulation);
   if (Ok(s)) s = fall_.Configure(config.fall, config.id);
   if (!Ok(s)) return s;
   config_ = config;
@@ -85,6 +96,9 @@ void Controller::Reset() {
   hold_.Reset();
   fall_.Reset();
   IgnoreStatus(balance_.Configure(config_.balance, config_.id), "the same configuration was accepted in Configure");
+  if (config_.behaviour == BehaviourKind::kManipulate) {
+    IgnoreStatus(manipulate_.Configure(config_.manipulation), "the same configuration was accepted in Configure");
+  }
   applied_force_.setZero();
   applied_offset_.setZero();
 }

@@ -9,9 +9,10 @@
 //   controller.Configure(config);
 //   every tick: status = controller.Step(sensors, t_ns, &commands);
 //
-// Whole-body behaviours (stand today; walk and manipulate plug in at the same place) implement
+// Whole-body behaviours (stand, manipulate; walk plugs in at the same place) implement
 // behaviour::WholeBodyBehaviour; the controller holds one instance of each and runs the active
-// one (ControllerConfig::behaviour). Its probe (probe()) marks every stage of the tick when a
+// one (ControllerConfig::behaviour). The manipulation behaviour's commands (hand targets, key
+// frames) go to manipulation() between ticks. Its probe (probe()) marks every stage of the tick when a
 // sink is set: tick, estimator, then model_terms, behaviour, cost_assembly, qp_solve, joint_law in
 // whole-body ticks or behaviour (the hold posture) in start-up and fallback ticks.
 //
@@ -36,6 +37,7 @@
 #include "firmware/controller/fall_detector.h"
 #include "firmware/controller/joint_stage.h"
 #include "firmware/estimation/state_estimator.h"
+#include "firmware/manipulation/manipulation.h"
 #include "firmware/model/robot.h"
 #include "firmware/probe/tick_probe.h"
 #include "firmware/wbc/inverse_dynamics.h"
@@ -47,7 +49,8 @@
 namespace fw::controller {
 
 // The whole-body behaviours the controller holds (the behaviour slot).
-enum class BehaviourKind : std::uint8_t { kStand = 0 };
+// kManipulate: the manipulation controller of thesis 4.3 (firmware/manipulation: IK -> ID).
+enum class BehaviourKind : std::uint8_t { kStand = 0, kManipulate };
 const char* BehaviourKindName(BehaviourKind kind);
 
 struct ControllerConfig {
@@ -57,6 +60,7 @@ struct ControllerConfig {
   behaviour::BalanceConfig balance;
   JointStageConfig joint;
   FallDetectorConfig fall;
+  manipulation::ManipulationConfig manipulation;  // BehaviourKind::kManipulate
   BehaviourKind behaviour = BehaviourKind::kStand;  // active after the hand-over
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
@@ -120,6 +124,10 @@ class Controller {
   const wbc::IdTargets& targets() const { return targets_; }
   const wbc::InverseDynamicsQp& id() const { return id_; }
   const behaviour::StandingBalance& balance() const { return balance_; }
+  // The manipulation behaviour (BehaviourKind::kManipulate): its commands are accepted once the
+  // hand-over has started it (kNotReady before).
+  manipulation::ManipulationBehaviour& manipulation() { return manipulate_; }
+  const manipulation::ManipulationBehaviour& manipulation() const { return manipulate_; }
   // The whole-body behaviour that runs after the hand-over.
   const behaviour::WholeBodyBehaviour& active_behaviour() const { return *active_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
@@ -151,6 +159,7 @@ class Controller {
   RobotDynamics dyn_;
   behaviour::HoldPosture hold_;
   behaviour::StandingBalance balance_;
+  manipulation::ManipulationBehaviour manipulate_;
   behaviour::WholeBodyBehaviour* active_ = &balance_;
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;

@@ -62,6 +62,15 @@ Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
         return Status::kParseError;
       }
       v.gravity_mps2 = g;
+    } else if (Is(key, key_n, "behaviour")) {
+      bool found = false;
+      for (BehaviourKind b : {BehaviourKind::kStand, BehaviourKind::kManipulate}) {
+        if (Is(val, val_n, BehaviourKindName(b))) {
+          v.behaviour = b;
+          found = true;
+        }
+      }
+      if (!found) return Status::kParseError;
     } else {
       return Status::kParseError;
     }
@@ -75,8 +84,10 @@ bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t 
   char g[32] = {};
   const std::to_chars_result r = std::to_chars(g, g + sizeof(g) - 1, v.gravity_mps2);
   if (r.ec != std::errc()) return false;
-  const char* parts[] = {"task=", behaviour::BalanceTaskName(v.task), " balance=", v.balance_enabled ? "on" : "off",
-                         " fcomp=", v.force_compensation ? "on" : "off", " gravity=", g};
+  const bool stand = v.behaviour == BehaviourKind::kStand;
+  const char* parts[] = {"task=",   behaviour::BalanceTaskName(v.task), " balance=", v.balance_enabled ? "on" : "off",
+                         " fcomp=", v.force_compensation ? "on" : "off", " gravity=", g,
+                         stand ? "" : " behaviour=", stand ? "" : BehaviourKindName(v.behaviour)};
   std::size_t len = 0;
   bool fits = true;
   for (const char* part : parts) {
@@ -99,6 +110,13 @@ Status MakeControllerConfig(const ControllerVariant& variant, ControllerConfig* 
   c.balance_enabled = variant.balance_enabled;
   c.force_compensation = c.offset_com_target = variant.force_compensation;
   if (variant.gravity_mps2 > 0.0) c.estimator.gravity_mps2 = c.fall.gravity_mps2 = variant.gravity_mps2;
+  c.behaviour = variant.behaviour;
+  if (variant.behaviour == BehaviourKind::kManipulate) {
+    // The IK's CoM target leans into the CoM offset (the ID's CoM target is the IK's CoM, Eq. 4.4),
+    // so the ID-level offset is off; the external-force term F_err stays the controller's.
+    c.manipulation.lean_into_com_offset = variant.force_compensation;
+    c.offset_com_target = false;
+  }
   *config = c;
   return Status::kOk;
 }

@@ -6,8 +6,9 @@
 // did. Text form: space-separated key=value, any subset, e.g.
 //   "task=stand balance=on fcomp=on gravity=9.81"
 // keys: task (stand | shift_left | squat | stand_on_left), balance (on | off), fcomp (on | off),
-// gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double).
-// "" gives the defaults.
+// gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double),
+// behaviour (stand | manipulate: the whole-body behaviour after the hand-over; written only when
+// it is not stand, so stand recordings keep their header). "" gives the defaults.
 #pragma once
 
 #include <cstddef>
@@ -25,6 +26,7 @@ struct ControllerVariant {
   bool balance_enabled = false;
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
   double gravity_mps2 = 0.0;       // > 0: the estimator's gravity; 0: the default (9.81)
+  BehaviourKind behaviour = BehaviourKind::kStand;  // ControllerConfig::behaviour
 };
 
 // kOk; kParseError for an unknown key, a malformed value or more than 64 fields (then *variant

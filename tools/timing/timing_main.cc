@@ -5,12 +5,14 @@
 //       fw-timing --callgrind-out CG --recording NAME=FILE[@FROM] [...] [--planner]
 //               [--report FILE] [--per-tick FILE] [--budget FILE] [--ticks N]
 //               [--planner-calls N] [--max-qp-iterations N] [--max-ddp-iterations N]
+//               [--ik] [--ik-calls N]
 // tools/timing/run_timing.sh (make timing) runs it like that. A recording is replayed from its
 // first tick (the controller's state depends on every tick) but counted from tick FROM on (the
 // ticks before run with callgrind's instrumentation off, about 50 times faster); --ticks N
 // counts at most N ticks per recording. --planner adds the per-call cases of
 // tools/timing/planner_cases.h (DDP replans, flywheel QP solves) as pseudo-recordings "ddp" and
-// "flywheel" (--planner-calls N: the first N of each). --max-*-iterations force the iteration caps (tests). Prints the report (also to
+// "flywheel" (--planner-calls N: the first N of each); --ik the open-loop IK steps of
+// tools/timing/ik_cases.h as "ik" (--ik-calls N: the first N steps of each case). --max-*-iterations force the iteration caps (tests). Prints the report (also to
 // --report), then the budget lines. Exit status: 0; 1 when a budget is exceeded (naming the
 // component); 2 for bad usage, unreadable files or when not run under callgrind.
 #include <cstdio>
@@ -26,6 +28,7 @@
 #include "firmware/controller/controller_variant.h"
 #include "firmware/core/number_parse.h"
 #include "tools/cli/cli_options.h"
+#include "tools/timing/ik_cases.h"
 #include "tools/timing/planner_cases.h"
 #include "tools/timing/callgrind_sink.h"
 #include "tools/timing/timing_report.h"
@@ -90,6 +93,8 @@ int main(int argc, char** argv) {
   std::uint64_t max_ticks = 0;
   bool planner = false;
   int planner_calls = 0;
+  bool ik = false;
+  int ik_calls = 0;
   int max_qp_iterations = -1, max_ddp_iterations = 0;
   CLI::App app{"Per-tick instruction counts of the robot's controller replaying recordings under callgrind, per "
                "component, with a budget check (run it through tools/timing/run_timing.sh or make timing).",
@@ -101,6 +106,8 @@ int main(int argc, char** argv) {
   app.add_flag("--planner", planner, "add the per-call DDP and flywheel cases (tools/timing/planner_cases.h)");
   app.add_option("--planner-calls", planner_calls, "--planner: the first N calls of each (0: all)")
       ->check(tools_cli::Integer(0, 1000000));
+  app.add_flag("--ik", ik, "add the per-step IK QP cases (tools/timing/ik_cases.h)");
+  app.add_option("--ik-calls", ik_calls, "--ik: the first N steps (0: all)")->check(tools_cli::Integer(0, 1000000));
   app.add_option("--max-qp-iterations", max_qp_iterations, "force the QP iteration cap (tests)")
       ->check(tools_cli::Integer(0, 1000000));
   app.add_option("--max-ddp-iterations", max_ddp_iterations, "force the DDP iteration cap (tests; 0: the default)")
@@ -127,7 +134,7 @@ int main(int argc, char** argv) {
     recordings.emplace_back(spec.substr(0, eq), file);
     from.push_back(static_cast<std::uint64_t>(f));
   }
-  if (recordings.empty() && !planner) return Fail("give at least one --recording, or --planner (see fw-timing --help)");
+  if (recordings.empty() && !planner && !ik) return Fail("give at least one --recording, --planner or --ik (see fw-timing --help)");
   if (!fw::timing::CallgrindSink::UnderValgrind()) {
     return Fail("not running under valgrind --tool=callgrind (use make timing or tools/timing/run_timing.sh)");
   }
@@ -193,6 +200,18 @@ int main(int argc, char** argv) {
       if (bad > 0) return Fail(c.name + ": " + std::to_string(bad) + " call(s) without a valid result");
       c.coverage.ticks = c.ticks.size();
     }
+  }
+  if (ik) {
+    costs.emplace_back();
+    fw::timing::RecordingCosts& c = costs.back();
+    c.name = "ik";
+    c.source = "per step: QP inverse kinematics, reach / hand into the chest / out of reach (tools/timing/ik_cases.h)";
+    fw::probe::Probe probe;
+    CostHooks hooks(&probe, &sink, &c, 0);
+    const int bad = fw::timing::RunIkCases(probe, &hooks, ik_calls);
+    if (sink.failed()) return Fail(sink.error());
+    if (bad > 0) return Fail("ik: " + std::to_string(bad) + " step(s) without kOk");
+    c.coverage.ticks = c.ticks.size();
   }
   char title[256];
   std::snprintf(title, sizeof(title),

@@ -77,4 +77,38 @@ TEST(ControllerVariant, MakeControllerConfigAppliesEveryField) {
   EXPECT_EQ(c.estimator.gravity_mps2, d.estimator.gravity_mps2);
 }
 
+// The behaviour key: written only when it is not stand (stand headers unchanged), read back;
+// the manipulation variant makes the IK lean into the CoM offset instead of the ID.
+TEST(ControllerVariant, BehaviourKeyRoundTripsAndConfiguresManipulation) {
+  ControllerVariant v;
+  v.balance_enabled = true;
+  char text[64];
+  ASSERT_TRUE(fw::controller::FormatControllerVariant(v, text, sizeof(text)));
+  EXPECT_EQ(std::strstr(text, "behaviour"), nullptr) << text;
+  v.behaviour = fw::controller::BehaviourKind::kManipulate;
+  ASSERT_TRUE(fw::controller::FormatControllerVariant(v, text, sizeof(text)));
+  EXPECT_NE(std::strstr(text, " behaviour=manipulate"), nullptr) << text;
+  ControllerVariant back;
+  ASSERT_EQ(fw::controller::ParseControllerVariant(text, &back), Status::kOk) << text;
+  EXPECT_EQ(back.behaviour, fw::controller::BehaviourKind::kManipulate);
+  ASSERT_EQ(fw::controller::ParseControllerVariant("behaviour=stand", &back), Status::kOk);
+  EXPECT_EQ(back.behaviour, fw::controller::BehaviourKind::kStand);
+  for (const char* bad : {"behaviour=walk_fast", "behaviour=", "behaviour=Manipulate"}) {
+    ControllerVariant w;
+    EXPECT_EQ(fw::controller::ParseControllerVariant(bad, &w), Status::kParseError) << bad;
+  }
+  fw::controller::ControllerConfig c;
+  ASSERT_EQ(fw::controller::MakeControllerConfig(v, &c), Status::kOk);
+  EXPECT_EQ(c.behaviour, fw::controller::BehaviourKind::kManipulate);
+  EXPECT_TRUE(c.force_compensation);
+  EXPECT_FALSE(c.offset_com_target);
+  EXPECT_TRUE(c.manipulation.lean_into_com_offset);
+  v.force_compensation = false;
+  ASSERT_EQ(fw::controller::MakeControllerConfig(v, &c), Status::kOk);
+  EXPECT_FALSE(c.manipulation.lean_into_com_offset);
+  static fw::controller::Controller controller;
+  EXPECT_EQ(controller.Configure(c), Status::kOk);
+  EXPECT_STREQ(controller.active_behaviour().name(), "manipulate");
+}
+
 }  // namespace
