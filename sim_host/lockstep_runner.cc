@@ -114,6 +114,11 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   cc.balance_enabled = IsBalanceScenario(options.scenario);
   cc.force_compensation = cc.offset_com_target = options.force_compensation;
   cc.estimator.gravity_mps2 = options.gravity_mps2 > 0.0 ? options.gravity_mps2 : cc.estimator.gravity_mps2;
+  walk_.reset();
+  if (options.scenario == "walk") {
+    walk_ = std::make_unique<WalkScenario>();
+    if (!walk_->Init(options.walk, error) || !walk_->Configure(&cc, error)) return false;
+  }
   controller_ = std::make_unique<controller::Controller>();
   const Status cs = controller_->Configure(cc);
   if (cs != Status::kOk) {
@@ -144,6 +149,10 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   Iso3 base = Iso3::Identity();
   base.translation() = Vec3(0.0, 0.0, -z_min);
   world_->SetRobotState(base, q0);
+  if (walk_) {
+    walk_->SetWorldOffset(0.5 * (world_->LinkPose(sole_link_[0]).translation().head<2>() +
+                                 world_->LinkPose(sole_link_[1]).translation().head<2>()));
+  }
 
   // Buses, drivers and devices.
   const drivers::Wiring& wiring = drivers::DefaultWiring();
@@ -263,6 +272,9 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("qd_" + j);
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
   AppendControllerColumns(&c);
+  if (walk_) {
+    for (const std::string& n : WalkScenario::LogColumns()) c.push_back(n);
+  }
   return c;
 }
 
@@ -333,6 +345,7 @@ void LockstepRunner::FirmwareStep() {
   // 1. Firmware side: last tick's frames -> SensorFrame -> controller -> commands -> frames.
   const hal::TimeNs t_ns = clock_.Now();
   const hal::HalStatus rx = io_->Receive(t_ns, &sensors_);
+  if (walk_) walk_->BeforeTick(controller_.get(), static_cast<double>(t_ns) * 1e-9);
   const Status st = controller_->Step(sensors_, t_ns, commands_);
   const hal::HalStatus tx = io_->Send(commands_);
   if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
@@ -390,6 +403,7 @@ void LockstepRunner::PlantStep() {
   }
 
   UpdateStats();
+  if (walk_) walk_->AfterTick(*controller_, *world_, pelvis_link_, sole_link_.data(), time_s());
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
 }
 
@@ -467,6 +481,7 @@ void LockstepRunner::LogRow() {
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? actuators_[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
+  if (walk_) WalkScenario::PutLogValues(*controller_, &row_, &k);
   log_.Row(row_);
 }
 

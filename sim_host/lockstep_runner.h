@@ -20,6 +20,7 @@
 #include "sim_host/ode_world.h"
 #include "sim_host/robot_description.h"
 #include "sim_host/sim_options.h"
+#include "sim_host/walk_scenario.h"
 
 namespace fw::sim {
 
@@ -77,6 +78,8 @@ class LockstepRunner {
   std::size_t num_joints() const { return joint_names_.size(); }
   const drivers::RobotIo& io() const { return *io_; }
   const std::vector<ActuatorModel>& actuators() const { return actuators_; }
+  // The walking run (scenario walk), else nullptr.
+  const WalkScenario* walk() const { return walk_.get(); }
 
  private:
   void ApplyPushes(double t_start_s, double h);
@@ -94,6 +97,7 @@ class LockstepRunner {
   std::unique_ptr<hal::sim::SimCanNetwork> network_;
   std::unique_ptr<drivers::RobotIo> io_;
   std::unique_ptr<controller::Controller> controller_;  // large: on the heap (host side)
+  std::unique_ptr<WalkScenario> walk_;                   // scenario walk
   hal::SensorFrame sensors_;
   hal::CommandFrame commands_;
   std::vector<std::string> joint_names_;   // firmware order

@@ -113,6 +113,30 @@ int main(int argc, char** argv) {
                 s.push_impulse_Ns.z());
   }
   const bool stood = s.pelvis_z_min_m > 0.5 * s.pelvis_z_start_m || options.scenario == "space";
+  if (const fw::sim::WalkScenario* walk = runner.walk()) {
+    // Walking summary (issue 14): ground truth from the plant in the controller's world frame.
+    const fw::sim::WalkFigures& f = walk->figures();
+    const fw::walking::WalkingBehaviour& wb = runner.controller().walking();
+    std::printf("  walking: %s; mode %s, planner %s (%llu plans, %llu deadline misses, %llu failed)\n",
+                f.command_message.empty() ? "no command sent" : f.command_message.c_str(),
+                fw::walking::WalkModeName(wb.mode()), fw::walking::PlannerModelName(wb.config().planner_model),
+                static_cast<unsigned long long>(wb.planner().stats().published),
+                static_cast<unsigned long long>(wb.planner().stats().missed),
+                static_cast<unsigned long long>(wb.planner().stats().failed));
+    std::printf("  distance %.3f m, average speed %.3f m/s (%.2f s from first liftoff to last touchdown), %u steps\n",
+                f.distance_m, f.average_speed_mps, f.walk_end_t_s - f.walk_start_t_s, f.steps);
+    std::printf("  touchdowns: %u early, %u late, %u missed; safety pauses %u; largest footstep placement error %.1f mm\n",
+                f.early, f.late, f.missed, f.pauses, 1e3 * f.max_placement_error_m);
+    std::printf("  CoM tracking (estimate vs target, walking): RMS %.1f mm, max %.1f mm; estimator drift %.1f mm (%.2f %% of the distance)\n",
+                1e3 * f.com_tracking_rms_m, 1e3 * f.com_tracking_max_m, 1e3 * f.estimator_drift_m,
+                f.distance_m > 0.0 ? 100.0 * f.estimator_drift_m / f.distance_m : 0.0);
+    std::printf("  QP failures %llu, falls %d, commands rejected %u, values saturated %u\n",
+                static_cast<unsigned long long>(f.qp_failures), f.fell ? 1 : 0, f.commands_rejected, f.saturated_values);
+    const bool fell = f.fell || !stood;
+    std::printf("  result: %s\n", fell ? "fell" : (f.steps > 0 ? "walked" : "standing"));
+    if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
+    return 0;
+  }
   std::printf("  result: %s\n", options.scenario == "space" ? "floating (no ground)" : (stood ? "standing" : "FELL"));
   if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
   return 0;

@@ -42,13 +42,19 @@ std::vector<std::string> Split(const std::string& s, char sep) {
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",  "space",
-                                                 "stand", "shift", "squat",  "one_foot"};
+  static const std::vector<std::string> names = {"flat",  "slope", "stairs", "blocks",   "space",
+                                                 "stand", "shift", "squat",  "one_foot", "walk"};
   return names;
 }
 
 bool IsBalanceScenario(const std::string& scenario) {
-  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot";
+  return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot" ||
+         scenario == "walk";
+}
+
+std::string TerrainOf(const SimOptions& o) {
+  if (!o.terrain.empty()) return o.terrain;
+  return IsBalanceScenario(o.scenario) ? "flat" : o.scenario;
 }
 
 std::string SimHelpText() {
@@ -74,6 +80,9 @@ scenarios (--scenario, default flat):
   squat    CoM 10 cm down and back up (about 8 s)
   one_foot CoM over the left foot, right foot lifted 5 cm, 5 s on one foot, down and back
            (about 15 s)
+  walk     walking (firmware/walking/): a velocity command or a footstep list, see below
+  --terrain flat|slope|stairs|blocks   the world under any scenario (default: the scenario's
+           own, flat for the whole-body ones)
 
 run:
   --duration S          simulated time, s (default 10)
@@ -100,7 +109,7 @@ disturbances and model mismatch (repeatable):
                         the nominal model)
   --force-comp on|off   whole-body controller: CoM offset / external force compensation
                         (thesis 3.7, Eq. 3.45; default on)
-timing and solver:
+)" + std::string(WalkHelpText()) + R"(timing and solver:
   --rate HZ             control and bus-cycle rate (default 1000)
   --substeps N          physics steps per control tick (default 1)
   --ode-iterations N    QuickStep iterations (default 20)
@@ -226,8 +235,17 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
              return true;
            }
          }
-         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot)";
+         *error = "unknown scenario '" + v + "' (flat, slope, stairs, blocks, space, stand, shift, squat, one_foot, walk)";
          return false;
+       }},
+      {"--terrain",
+       [&](const std::string& v) {
+         if (v != "flat" && v != "slope" && v != "stairs" && v != "blocks") {
+           *error = "unknown terrain '" + v + "' (flat, slope, stairs, blocks)";
+           return false;
+         }
+         opt.terrain = v;
+         return true;
        }},
       {"--duration", real(&opt.duration_s, 1e-3, 1e6, "seconds")},
       {"--seed",
@@ -320,6 +338,7 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
       {"--encoder-bits", integer(&opt.encoder_bits, 8, 32, "bits")},
       {"--sensor-noise", real(&opt.sensor_noise, 0, 1000, "a scale")},
   };
+  AddWalkOptions(&with_value, &opt.walk, error);
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     std::string value;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "firmware/core/types.h"
+#include "sim_host/walk_options.h"
 
 namespace fw::sim {
 
@@ -29,7 +30,8 @@ struct MassScale {
 struct SimOptions {
   // Scenario and run.
   std::string scenario = "flat";  // flat | slope | stairs | blocks | space (hold posture);
-                                  // stand | shift | squat | one_foot (whole-body controller)
+                                  // stand | shift | squat | one_foot | walk (whole-body controller)
+  std::string terrain;            // --terrain flat|slope|stairs|blocks; empty: from the scenario
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
@@ -61,8 +63,9 @@ struct SimOptions {
   double min_inertia_kgm2 = 0.01;
   bool exact_solver = false;
 
-  // Whole-body controller (scenarios stand, shift, squat, one_foot).
+  // Whole-body controller (scenarios stand, shift, squat, one_foot, walk).
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
+  WalkOptions walk;                // scenario walk
 
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
@@ -84,7 +87,9 @@ bool ParseMassScale(const std::string& text, MassScale* scale, std::string* erro
 std::string SimHelpText();
 // The scenario names --scenario accepts.
 const std::vector<std::string>& ScenarioNames();
-// True for the scenarios run by the whole-body controller (flat ground).
+// True for the scenarios run by the whole-body controller.
 bool IsBalanceScenario(const std::string& scenario);
+// The terrain of a run: --terrain, else the scenario's (flat for the whole-body scenarios).
+std::string TerrainOf(const SimOptions& options);
 
 }  // namespace fw::sim

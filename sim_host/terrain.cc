@@ -10,9 +10,10 @@
 namespace fw::sim {
 
 void BuildTerrain(const SimOptions& o, std::uint64_t seed, OdeWorld* world) {
-  if (o.scenario == "space") return;
+  const std::string terrain = TerrainOf(o);
+  if (terrain == "space") return;
   world->AddGroundPlane();
-  if (o.scenario == "slope") {
+  if (terrain == "slope") {
     const double a = o.slope_deg * M_PI / 180.0;
     const double thickness = 0.5;
     const Vec3 dir(std::cos(a), 0.0, std::sin(a));    // along the ramp surface
@@ -27,14 +28,14 @@ void BuildTerrain(const SimOptions& o, std::uint64_t seed, OdeWorld* world) {
       world->AddStaticBox(Vec3(top_end.x() + 0.5 * plateau, 0.0, 0.5 * top_end.z()), Mat3::Identity(),
                           Vec3(plateau, 4.0, top_end.z()));
     }
-  } else if (o.scenario == "stairs") {
+  } else if (terrain == "stairs") {
     for (int i = 0; i < o.stair_count; ++i) {
       const double height = (i + 1) * o.stair_height_m;
       const double depth = i + 1 == o.stair_count ? 1.0 : o.stair_depth_m;
       const double x0 = o.stair_start_m + i * o.stair_depth_m;
       world->AddStaticBox(Vec3(x0 + 0.5 * depth, 0.0, 0.5 * height), Mat3::Identity(), Vec3(depth, 2.0, height));
     }
-  } else if (o.scenario == "blocks") {
+  } else if (terrain == "blocks") {
     // Cells 1.8 block sizes apart with +-0.15 jitter, so no two blocks of a layer overlap even
     // rotated (diagonal 1.41); cells are shuffled, and further layers are dropped from above.
     Rng rng(seed ^ 0xB10C5ull);

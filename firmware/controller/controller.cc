@@ -15,6 +15,7 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = behaviour::MakeStandingHoldConfig(&c.hold);
   if (Ok(s)) s = behaviour::MakeDefaultBalanceConfig(task, &c.balance);
   if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
+  if (Ok(s)) s = walking::MakeDefaultWalkingConfig(&c.walking);
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
@@ -48,6 +49,7 @@ Status Controller::Configure(const ControllerConfig& config) {
   if (Ok(s)) s = id_.Configure(config.id);
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
+  if (Ok(s) && config.walking_enabled) s = walking_.Configure(config.walking, config.id);
   if (!Ok(s)) return s;
   config_ = config;
   joint_stage_.Configure(config.joint);
@@ -70,6 +72,7 @@ void Controller::Reset() {
   id_out_ = wbc::IdOutput{};
   hold_.Reset();
   (void)balance_.Configure(config_.balance, config_.id);
+  if (config_.walking_enabled) (void)walking_.Configure(config_.walking, config_.id);
   applied_force_.setZero();
   applied_offset_.setZero();
 }
@@ -92,7 +95,11 @@ void Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   id_.Reset();
   id_.Seed(tau, wrench, {1.0, 1.0});
   joint_stage_.Reset(est_.v.tail<wbc::kNumJoints>());
-  balance_.Start(dyn_, t_s);
+  if (config_.walking_enabled) {
+    walking_.Start(dyn_, t_s);
+  } else {
+    balance_.Start(dyn_, t_s);
+  }
   stats_.handover_t_s = t_s;
   mode_ = ControllerMode::kHandover;
 }
@@ -108,7 +115,16 @@ void Controller::EnterFallback(FallbackReason reason, double t_s) {
 Status Controller::WholeBodyTick(double t_s) {
   (void)dyn_.Update(est_.q, est_.v);
   Hook(ControllerStage::kModelDone);
-  balance_.Step(dyn_, est_.q, t_s, &targets_);
+  if (config_.walking_enabled) {
+    walking::WalkingInput in;
+    in.foot_fz_N = est_.foot_fz_N;
+    in.external_force_N = est_.com_offset.force_world_N;
+    in.com_offset_m = est_.com_offset.offset_world_m;
+    in.estimate_valid = est_.com_offset.valid;
+    walking_.Step(dyn_, est_.q, in, t_s, &targets_);
+  } else {
+    balance_.Step(dyn_, est_.q, t_s, &targets_);
+  }
   // Thesis 3.7: treat the CoM offset as a force at the CoM (Eq. 3.45) and lean into it.
   const estimation::ComOffsetOutput& co = est_.com_offset;
   if (co.valid && co.force_world_N.allFinite() && co.offset_world_m.allFinite()) {
@@ -141,6 +157,15 @@ Status Controller::WholeBodyTick(double t_s) {
                                       est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),
                                       est_.joint_tau_Nm, targets_.joint_q_ref_rad, &wbc_cmd_);
   return Ok(s) ? js : s;
+}
+
+Status Controller::SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check) {
+  if (!configured_ || !config_.walking_enabled) {
+    *check = walking::CommandCheck{};
+    check->status = Status::kNotReady;
+    return Status::kNotReady;
+  }
+  return walking_.SetCommand(command, check);
 }
 
 Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out) {

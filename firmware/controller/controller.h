@@ -27,6 +27,7 @@
 #include "firmware/core/status.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/model/robot.h"
+#include "firmware/walking/walking_behaviour.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
 #include "hal/sensor_frame.h"
@@ -41,6 +42,10 @@ struct ControllerConfig {
   behaviour::BalanceConfig balance;
   JointStageConfig joint;
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
+  // true: the walking behaviour (firmware/walking/) instead of the standing balance script;
+  // motion commands arrive through SetMotionCommand.
+  bool walking_enabled = false;
+  walking::WalkingConfig walking;
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
   double handover_s = 0.3;          // command blend from hold posture to whole-body control, s
   int max_qp_failure_ticks = 3;     // consecutive QP failures tolerated (previous torques kept)
@@ -95,6 +100,10 @@ class Controller {
   // ok (hold posture status in kStartup/kFallback, the QP status in kHandover/kBalance).
   Status Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out);
 
+  // Motion command for the walking behaviour (walking_enabled): validated at once; statuses of
+  // WalkingBehaviour::SetCommand, kNotReady before the whole-body hand-over or without walking.
+  Status SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check);
+
   void SetStageHook(StageHook hook, void* context) {
     hook_ = hook;
     hook_context_ = context;
@@ -108,6 +117,7 @@ class Controller {
   const wbc::InverseDynamicsQp& id() const { return id_; }
   const behaviour::StandingBalance& balance() const { return balance_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
+  const walking::WalkingBehaviour& walking() const { return walking_; }
   const RobotDynamics& dynamics() const { return dyn_; }
   const ControllerConfig& config() const { return config_; }
   // The compensation actually applied in the last whole-body tick (after the ramp).
@@ -135,6 +145,7 @@ class Controller {
   RobotDynamics dyn_;
   behaviour::HoldPosture hold_;
   behaviour::StandingBalance balance_;
+  walking::WalkingBehaviour walking_;
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;

@@ -46,6 +46,7 @@ Status GenerateFootsteps(const GeneratorInput& in, const WalkLimits& limits, Gen
   bool closing = in.remaining_distance_m >= 0.0 && in.remaining_distance_m <= 0.0;
   for (int k = 0; k < in.count; ++k) {
     const bool last = k == in.count - 1;
+    out->step_distance_m[static_cast<std::size_t>(k)] = 0.0;
     closing = closing || (last && in.close_after);
     if (!closing) {
       VelocityCommand vk = v;
@@ -60,6 +61,7 @@ Status GenerateFootsteps(const GeneratorInput& in, const WalkLimits& limits, Gen
       centre = AdvanceFrame(centre, vk);
       const double d = std::hypot(vk.vx_mps, vk.vy_mps) * vk.step_time_s;
       out->distance_m += d;
+      out->step_distance_m[static_cast<std::size_t>(k)] = d;
       if (remaining >= 0.0) remaining = std::fmax(0.0, remaining - d);
       if (remaining == 0.0 && in.remaining_distance_m >= 0.0) closing = true;
     } else {

@@ -15,6 +15,8 @@
 // width.
 #pragma once
 
+#include <array>
+
 #include "firmware/core/status.h"
 #include "firmware/walking/motion_command.h"
 
@@ -36,6 +38,7 @@ struct GeneratorOutput {
   FootstepList steps;
   bool closes = false;                 // the list ends with a closing step: the walk ends
   double distance_m = 0.0;             // translation of the walking frame over the steps
+  std::array<double, kMaxCommandFootsteps> step_distance_m{};  // ... per step
 };
 
 // kOk; kInvalidInput (non-finite input, count out of range, width not positive, invalid limits;

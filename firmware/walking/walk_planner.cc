@@ -1,0 +1,122 @@
+// walk_planner.cc: the two CoM planners behind one hand-off face, and plan sampling.
+#include "firmware/walking/walk_planner.h"
+
+#include <cmath>
+
+#include "firmware/planner/reference_trajectory.h"
+
+namespace fw::walking {
+
+Status WalkPlanner::Configure(PlannerModel model, const HandoffConfig& handoff, const planner::DdpConfig& ddp,
+                              double mass_kg, double gravity_mps2, double lipm_height_m) {
+  if (!(mass_kg > 0.0) || !(gravity_mps2 > 0.0) || !(lipm_height_m > 0.0) || !std::isfinite(mass_kg) ||
+      !std::isfinite(gravity_mps2) || !std::isfinite(lipm_height_m) ||
+      (model != PlannerModel::kPointMass && model != PlannerModel::kLipm)) {
+    return Status::kInvalidInput;
+  }
+  Status s = point_mass_.Configure(handoff);
+  if (Ok(s)) s = lipm_.Configure(handoff);
+  if (!Ok(s)) return s;
+  model_ = model;
+  WalkPointMassPlanner& pm = point_mass_.planner();
+  pm.model.mass_kg = mass_kg;
+  pm.model.gravity_mps2 = gravity_mps2;
+  pm.model.dt_s = kKnot_s;
+  pm.config = ddp;
+  WalkLipmPlanner& lp = lipm_.planner();
+  lp.model.com_height_m = lipm_height_m;
+  lp.model.gravity_mps2 = gravity_mps2;
+  lp.model.dt_s = kKnot_s;
+  lp.config = ddp;
+  published_ = 0;
+  return Status::kOk;
+}
+
+void WalkPlanner::Reset() {
+  point_mass_.Reset();
+  lipm_.Reset();
+  published_ = 0;
+}
+
+Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0) {
+  if (model_ == PlannerModel::kPointMass) return point_mass_.Request(tick, request, x0);
+  Vec4 x;
+  x << x0(0), x0(1), x0(3), x0(4);
+  return lipm_.Request(tick, request, x);
+}
+
+bool WalkPlanner::Update(std::uint64_t tick) {
+  if (model_ == PlannerModel::kPointMass) {
+    (void)point_mass_.Update(tick);
+  } else {
+    (void)lipm_.Update(tick);
+  }
+  const std::uint64_t n = stats().published;
+  const bool fresh = n != published_;
+  published_ = n;
+  return fresh;
+}
+
+bool WalkPlanner::has_plan() const {
+  return model_ == PlannerModel::kPointMass ? point_mass_.active() != nullptr : lipm_.active() != nullptr;
+}
+
+bool WalkPlanner::in_flight() const {
+  return model_ == PlannerModel::kPointMass ? point_mass_.in_flight() : lipm_.in_flight();
+}
+
+const HandoffStats& WalkPlanner::stats() const {
+  return model_ == PlannerModel::kPointMass ? point_mass_.stats() : lipm_.stats();
+}
+
+const planner::PlanRequest* WalkPlanner::active_request() const {
+  if (model_ == PlannerModel::kPointMass) {
+    return point_mass_.active() != nullptr ? &point_mass_.active()->request : nullptr;
+  }
+  return lipm_.active() != nullptr ? &lipm_.active()->request : nullptr;
+}
+
+Status WalkPlanner::Sample(double t_s, ComPlanPoint* out) const {
+  if (model_ == PlannerModel::kPointMass) {
+    const auto* plan = point_mass_.active();
+    if (plan == nullptr) return Status::kNotReady;
+    planner::PlanSample<planner::PointMassModel> s;
+    const Status st = plan->Sample(t_s, s);
+    if (!Ok(st)) return st;
+    const planner::PointMassModel& m = point_mass_.planner().model;
+    const double fz_over_mz = s.u(2) / (m.mass_kg * s.x(2));
+    out->com_m = s.x.head<3>();
+    out->com_vel_mps = s.x.tail<3>();
+    out->com_acc_mps2 = Vec3((s.x(0) - s.u(0)) * fz_over_mz, (s.x(1) - s.u(1)) * fz_over_mz,
+                             s.u(2) / m.mass_kg - m.gravity_mps2);
+    out->cop_m = s.u.head<2>();
+    out->x_nom = s.x;
+    out->vx = s.vx;
+    out->vxx = s.vxx;
+    return Status::kOk;
+  }
+  const auto* plan = lipm_.active();
+  if (plan == nullptr) return Status::kNotReady;
+  planner::PlanSample<planner::LipmModel> s;
+  const Status st = plan->Sample(t_s, s);
+  if (!Ok(st)) return st;
+  const planner::LipmModel& m = lipm_.planner().model;
+  const double w2 = m.OmegaSquared();
+  const double z = planner::ReferenceAt(plan->request, t_s).com_z_m;
+  out->com_m = Vec3(s.x(0), s.x(1), z);
+  out->com_vel_mps = Vec3(s.x(2), s.x(3), 0.0);
+  out->com_acc_mps2 = Vec3(w2 * (s.x(0) - s.u(0)), w2 * (s.x(1) - s.u(1)), 0.0);
+  out->cop_m = s.u;
+  out->x_nom << out->com_m, out->com_vel_mps;
+  // LIPM state (x, y, xd, yd) -> X rows (0, 1, 3, 4).
+  static constexpr int kRow[4] = {0, 1, 3, 4};
+  out->vx.setZero();
+  out->vxx.setZero();
+  for (int i = 0; i < 4; ++i) {
+    out->vx(kRow[i]) = s.vx(i);
+    for (int j = 0; j < 4; ++j) out->vxx(kRow[i], kRow[j]) = s.vxx(i, j);
+  }
+  return Status::kOk;
+}
+
+}  // namespace fw::walking

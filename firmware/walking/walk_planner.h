@@ -1,0 +1,69 @@
+// walk_planner.h: the walking behaviour's CoM planner (thesis Ch. 2, DDP on the 3D point mass of
+// Eq. 2.1, or the LIPM) behind the deterministic hand-off, and the plan sampled into what the
+// whole-body QP needs: CoM position, velocity and acceleration, the planned CoP, and the value
+// function (V_x, V_xx of Eq. 2.2) in the 6-D CoM state of Eq. 3.21.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/core/status.h"
+#include "firmware/planner/com_planner.h"
+#include "firmware/walking/plan_handoff.h"
+#include "firmware/walking/walking_config.h"
+
+namespace fw::walking {
+
+// Knot capacity of a walking plan: 4 s at 10 ms, enough for three 0.8 s steps and 1 s of
+// settling (3.4 s); longer requests are shortened by the caller (WalkPlanner::MaxHorizon).
+inline constexpr int kWalkPlanKnots = 400;
+using WalkPointMassPlanner = planner::ComPlanner<planner::PointMassModel, kWalkPlanKnots>;
+using WalkLipmPlanner = planner::ComPlanner<planner::LipmModel, kWalkPlanKnots>;
+
+// The plan at one instant, in the CoM state X = [x; xdot] (world, m, m/s) of Eq. 3.21.
+struct ComPlanPoint {
+  Vec3 com_m = Vec3::Zero();
+  Vec3 com_vel_mps = Vec3::Zero();
+  Vec3 com_acc_mps2 = Vec3::Zero();  // the model's acceleration at the nominal state and control
+  Vec2 cop_m = Vec2::Zero();         // planned CoP (world xy)
+  Vec6 x_nom = Vec6::Zero();         // nominal X (LIPM: z from the reference, z velocity 0)
+  Vec6 vx = Vec6::Zero();            // dV/dX at the nominal (zero rows for LIPM's z)
+  Mat6 vxx = Mat6::Zero();           // d2V/dX2
+};
+
+class WalkPlanner {
+ public:
+  // kOk; kInvalidInput (bad hand-off or DDP settings, non-positive mass, gravity or height).
+  Status Configure(PlannerModel model, const HandoffConfig& handoff, const planner::DdpConfig& ddp, double mass_kg,
+                   double gravity_mps2, double lipm_height_m);
+  void Reset();
+  PlannerModel model() const { return model_; }
+  // Knot spacing of every request, s.
+  static constexpr double kKnot_s = 0.01;
+  // Longest horizon a request may have, s.
+  static constexpr double MaxHorizon() { return kKnot_s * kWalkPlanKnots; }
+
+  // Requests a plan at tick k from the CoM state x0 = [pos; vel] (world). Hand-off statuses.
+  Status Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0);
+  // Once per tick; true when a new plan became active in this tick.
+  bool Update(std::uint64_t tick);
+  bool has_plan() const;
+  bool in_flight() const;
+  // The plan at t_s (clamped to it). kNotReady without a plan.
+  Status Sample(double t_s, ComPlanPoint* out) const;
+  // The request of the active plan (nullptr without one).
+  const planner::PlanRequest* active_request() const;
+  const HandoffStats& stats() const;
+  // The point-mass planner's workspace and the LIPM planner's (benchmarks, tests).
+  PlanHandoff<WalkPointMassPlanner>& point_mass() { return point_mass_; }
+  PlanHandoff<WalkLipmPlanner>& lipm() { return lipm_; }
+  const PlanHandoff<WalkPointMassPlanner>& point_mass() const { return point_mass_; }
+  const PlanHandoff<WalkLipmPlanner>& lipm() const { return lipm_; }
+
+ private:
+  PlannerModel model_ = PlannerModel::kPointMass;
+  PlanHandoff<WalkPointMassPlanner> point_mass_;
+  PlanHandoff<WalkLipmPlanner> lipm_;
+  std::uint64_t published_ = 0;
+};
+
+}  // namespace fw::walking

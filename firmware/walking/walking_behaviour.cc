@@ -1,0 +1,568 @@
+// walking_behaviour.cc: the walking behaviour's modes, steps, plans and targets (see the header).
+#include "firmware/walking/walking_behaviour.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "firmware/behaviour/min_jerk.h"
+
+namespace fw::walking {
+namespace {
+
+double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+// Mean of two headings (the shorter way round).
+double MeanYaw(double a, double b) { return WrapAngle(b + 0.5 * WrapAngle(a - b)); }
+
+void PopFront(StepQueue* q) {
+  for (std::size_t i = 1; i < q->size(); ++i) (*q)[i - 1] = (*q)[i];
+  q->PopBack();
+}
+
+}  // namespace
+
+const char* WalkModeName(WalkMode m) {
+  switch (m) {
+    case WalkMode::kStanding: return "standing";
+    case WalkMode::kStarting: return "starting";
+    case WalkMode::kWalking: return "walking";
+    case WalkMode::kPaused: return "paused";
+  }
+  return "unknown";
+}
+
+Status WalkingBehaviour::Configure(const WalkingConfig& config, const wbc::IdParams& id_params) {
+  configured_ = false;
+  started_ = false;
+  if (!Ok(ValidateWalkingConfig(config)) || !Ok(wbc::ValidateIdParams(id_params))) return Status::kInvalidInput;
+  if (!Ok(gait_.Configure(config.gait))) return Status::kInvalidInput;
+  config_ = config;
+  id_params_ = id_params;
+  dt_s_ = id_params.dt_s;
+  const Status s = planner_.Configure(config.planner_model, config.handoff, config.ddp, RobotModel::kTotalMass_kg,
+                                      9.81, com_height_m_);
+  if (!Ok(s)) return s;
+  mode_ = WalkMode::kStanding;
+  command_ = MotionCommand{};
+  stats_ = WalkingStats{};
+  configured_ = true;
+  return Status::kOk;
+}
+
+void WalkingBehaviour::MeasureFeet(const RobotDynamics& dyn) {
+  for (int c = 0; c < 2; ++c) {
+    const std::size_t i = static_cast<std::size_t>(c);
+    Vec3 p;
+    Mat3 r;
+    (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+    feet_[i] = FootPose{p, YawOf(r)};
+    feet_rot_[i] = r;
+  }
+}
+
+void WalkingBehaviour::Start(const RobotDynamics& dyn, double t_s) {
+  if (!configured_) return;
+  MeasureFeet(dyn);
+  const Vec3 com = dyn.CoM();
+  com_height_m_ = com.z() - 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z());
+  const FootPose mid{0.5 * (feet_[0].pos_m + feet_[1].pos_m), MeanYaw(feet_[0].yaw_rad, feet_[1].yaw_rad)};
+  width_m_ = config_.stance_width_m > 0.0 ? config_.stance_width_m : std::fabs(Relative(mid, feet_[0]).pos_m.y()) * 2.0;
+  Vec3 p;
+  (void)dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot0_, &p);
+  if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &torso_rot0_, &p);
+  feet_yaw0_ = mid.yaw_rad;
+  (void)planner_.Configure(config_.planner_model, config_.handoff, config_.ddp, RobotModel::kTotalMass_kg,
+                           -dyn.gravity().z(), com_height_m_);
+  gait_.Reset();
+  steps_.Clear();
+  pending_steps_.Clear();
+  awaiting_plan_ = false;
+  stop_requested_ = false;
+  walked_distance_m_ = 0.0;
+  offset_.setZero();
+  alpha_ = 0.0;
+  tick_ = 0;
+  for (int c = 0; c < 2; ++c) {
+    wbc::FrameTarget& f = foot_target_[static_cast<std::size_t>(c)];
+    f = wbc::FrameTarget{};
+    f.pos_m = feet_[static_cast<std::size_t>(c)].pos_m;
+    f.rot = feet_rot_[static_cast<std::size_t>(c)];
+  }
+  step_target_ = feet_[0];
+  com_target_ = com;
+  com_vel_target_.setZero();
+  mode_ = WalkMode::kStanding;
+  BeginStanding(t_s, com, Vec3::Zero());
+  started_ = true;
+}
+
+Status WalkingBehaviour::SetCommand(const MotionCommand& cmd, CommandCheck* check) {
+  *check = CommandCheck{};
+  if (!started_) {
+    check->status = Status::kNotReady;
+    ++stats_.commands_rejected;
+    return Status::kNotReady;
+  }
+  Status s = Status::kOk;
+  MotionCommand accepted = cmd;
+  switch (cmd.kind) {
+    case MotionKind::kNone:
+    case MotionKind::kStand:
+    case MotionKind::kStop:
+      check->status = Status::kOk;
+      if (mode_ == WalkMode::kWalking || mode_ == WalkMode::kStarting) stop_requested_ = true;
+      break;
+    case MotionKind::kWalkVelocity:
+      s = CheckVelocityCommand(cmd.velocity, config_.limits, config_.default_step_time_s, &accepted.velocity, check);
+      if (Ok(s) && (!std::isfinite(cmd.distance_m) || cmd.distance_m < 0.0)) {
+        s = check->status = Status::kInvalidInput;
+        check->error = std::isfinite(cmd.distance_m) ? CommandError::kNegativeTime : CommandError::kNonFinite;
+      }
+      if (Ok(s)) {
+        stop_requested_ = false;
+        walked_distance_m_ = 0.0;
+      }
+      break;
+    case MotionKind::kWalkFootsteps:
+      if (mode_ != WalkMode::kStanding) {
+        check->status = s = Status::kNotReady;
+        break;
+      }
+      s = CheckFootstepList(cmd.footsteps, feet_[0], feet_[1], config_.limits, config_.default_step_time_s,
+                            &accepted.footsteps, check);
+      break;
+  }
+  if (!Ok(s)) {
+    ++stats_.commands_rejected;
+    return s;
+  }
+  ++stats_.commands_accepted;
+  if (check->saturated_values > 0) {
+    ++stats_.saturated_commands;
+    stats_.saturated_values += static_cast<std::uint32_t>(check->saturated_values);
+  }
+  command_ = accepted;
+  return Status::kOk;
+}
+
+double WalkingBehaviour::DoubleSupportOf(double step_time_s) const {
+  return std::fmin(config_.double_support_s, 0.4 * step_time_s);
+}
+
+bool WalkingBehaviour::Stable(const RobotDynamics& dyn, const WalkingInput& in) const {
+  const Vec3 offset = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
+  const double com_error = (dyn.CoM() + offset - com_target_).head<2>().norm();
+  const bool force_ok = !in.estimate_valid || !in.external_force_N.allFinite() ||
+                        in.external_force_N.head<2>().norm() <= config_.pause_force_N;
+  return force_ok && com_error <= config_.pause_com_error_m;
+}
+
+void WalkingBehaviour::BeginStanding(double t_s, const Vec3& from_pos, const Vec3& from_vel) {
+  (void)from_vel;  // the blend starts at rest; the plans end at rest (settled), so it is small
+  stand_t0_s_ = t_s;
+  stand_from_ = from_pos;
+}
+
+void WalkingBehaviour::StandingTarget(double t_s, wbc::IdTargets* t) {
+  const Vec3 to(0.5 * (feet_[0].pos_m.x() + feet_[1].pos_m.x()), 0.5 * (feet_[0].pos_m.y() + feet_[1].pos_m.y()),
+                0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z()) + com_height_m_);
+  const behaviour::MinJerk m = behaviour::MinJerkAt(t_s - stand_t0_s_, config_.stand_blend_s);
+  const Vec3 d = to - stand_from_;
+  t->com_pos_m = stand_from_ + m.s * d;
+  t->com_vel_mps = m.ds * d;
+  t->com_acc_mps2 = m.dds * d;
+  t->weight_left = -1.0;
+  cop_target_ = t->com_pos_m.head<2>();
+}
+
+Status WalkingBehaviour::BuildSteps(double t0_s, StepQueue* out) {
+  const bool start = out->empty();
+  if (command_.kind == MotionKind::kWalkFootsteps) {
+    if (start) {
+      for (const FootstepTarget& f : command_.footsteps) {
+        ScheduledStep s;
+        s.target = f;
+        (void)out->PushBack(s);
+      }
+      if (!out->empty()) (*out)[out->size() - 1].closing = true;
+    } else {
+      // A replan keeps the list: the queue as it stands.
+      for (std::size_t i = 1; i < steps_.size(); ++i) (void)out->PushBack(steps_[i]);
+    }
+  } else {
+    GeneratorInput g;
+    g.velocity = command_.velocity;
+    g.left = feet_[0];
+    g.right = feet_[1];
+    g.width_m = width_m_;
+    double done = walked_distance_m_;
+    if (start) {
+      g.first_swing = PreferredFirstSwing(command_.velocity);
+      g.count = config_.plan_steps;
+    } else {
+      const ScheduledStep& cur = (*out)[0];
+      if (cur.closing) return Status::kOk;  // the walk ends with the current step
+      (cur.target.side == FootSide::kLeft ? g.left : g.right) = cur.target.pose;
+      g.first_swing = OtherSide(cur.target.side);
+      g.count = config_.plan_steps > 1 ? config_.plan_steps - 1 : 1;
+      done += cur.frame_distance_m;
+    }
+    g.remaining_distance_m = command_.distance_m > 0.0 ? std::fmax(0.0, command_.distance_m - done) : -1.0;
+    g.close_after = stop_requested_;
+    if (stop_requested_) g.count = 1;
+    GeneratorOutput gen;
+    CommandCheck check;
+    const Status s = GenerateFootsteps(g, config_.limits, &gen, &check);
+    if (!Ok(s)) return s;
+    stats_.saturated_values += static_cast<std::uint32_t>(check.saturated_values);
+    for (std::size_t i = 0; i < gen.steps.size(); ++i) {
+      ScheduledStep st;
+      st.target = gen.steps[i];
+      st.frame_distance_m = gen.step_distance_m[i];
+      st.closing = gen.closes && i + 1 == gen.steps.size();
+      (void)out->PushBack(st);
+    }
+  }
+  // Times: each step's touchdown one step time after the previous one; liftoff after the
+  // double support. The first step of a walk lifts off first_transfer_s after the plan starts.
+  for (std::size_t i = start ? 0 : 1; i < out->size(); ++i) {
+    ScheduledStep& s = (*out)[i];
+    const double step_s = s.target.duration_s > 0.0 ? s.target.duration_s : config_.default_step_time_s;
+    const double ds = DoubleSupportOf(step_s);
+    if (i == 0) {
+      s.liftoff_s = t0_s + config_.first_transfer_s;
+      s.touchdown_s = s.liftoff_s + step_s - ds;
+    } else {
+      const double prev_td = (*out)[i - 1].touchdown_s;
+      s.liftoff_s = prev_td + ds;
+      s.touchdown_s = prev_td + step_s;
+    }
+  }
+  return out->empty() ? Status::kNotFound : Status::kOk;
+}
+
+Status WalkingBehaviour::BuildRequest(double t0_s, bool start, const StepQueue& steps,
+                                      planner::PlanRequest* r) const {
+  r->t0_s = t0_s;
+  r->dt_s = WalkPlanner::kKnot_s;
+  r->com_height_m = com_height_m_;
+  r->footsteps.Clear();
+  auto anchor = [&](const Vec3& p, double yaw, double t, FootSide side) {
+    planner::Footstep f;
+    f.pos_m = p;
+    f.yaw_rad = yaw;
+    f.touchdown_s = t;
+    f.side = side;
+    return r->footsteps.PushBack(f);
+  };
+  double ds = config_.double_support_s;
+  for (const ScheduledStep& s : steps) {
+    ds = std::fmin(ds, DoubleSupportOf(s.target.duration_s > 0.0 ? s.target.duration_s : config_.default_step_time_s));
+  }
+  r->double_support_s = ds;
+  // The other feet: the current ones; the stance foot is the one that does not step first.
+  std::array<FootPose, 2> feet = feet_;
+  const FootSide first = steps[0].target.side;
+  const FootPose& stance = feet[static_cast<std::size_t>(SideIndex(OtherSide(first)))];
+  Status st = Status::kOk;
+  if (start) {
+    // CoP from the support centre to the first stance foot, done by the first liftoff.
+    const Vec3 mid = 0.5 * (feet[0].pos_m + feet[1].pos_m);
+    st = anchor(mid, MeanYaw(feet[0].yaw_rad, feet[1].yaw_rad), t0_s, first);
+    if (Ok(st)) st = anchor(stance.pos_m, stance.yaw_rad, steps[0].liftoff_s - ds, OtherSide(first));
+  } else {
+    st = anchor(stance.pos_m, stance.yaw_rad, t0_s, OtherSide(first));
+  }
+  double horizon_end = t0_s;
+  const int max_steps = config_.plan_steps;
+  for (int i = 0; Ok(st) && i < static_cast<int>(steps.size()) && i < max_steps; ++i) {
+    const ScheduledStep& s = steps[static_cast<std::size_t>(i)];
+    const bool last_of_walk = s.closing && i + 1 == static_cast<int>(steps.size());
+    const double end = s.touchdown_s + (last_of_walk ? ds + config_.plan_settle_s : config_.plan_settle_s);
+    if (end - t0_s > WalkPlanner::MaxHorizon() - WalkPlanner::kKnot_s && i > 0) break;
+    feet[static_cast<std::size_t>(SideIndex(s.target.side))] = s.target.pose;
+    if (last_of_walk) {
+      // The walk ends: the CoP goes to the centre of the final feet, not onto the last foot.
+      st = anchor(0.5 * (feet[0].pos_m + feet[1].pos_m), MeanYaw(feet[0].yaw_rad, feet[1].yaw_rad), s.touchdown_s,
+                  s.target.side);
+    } else {
+      st = anchor(s.target.pose.pos_m, s.target.pose.yaw_rad, s.touchdown_s, s.target.side);
+    }
+    horizon_end = end;
+  }
+  if (!Ok(st)) return st;
+  r->horizon_s = std::fmin(horizon_end - t0_s, WalkPlanner::MaxHorizon() - WalkPlanner::kKnot_s);
+  return planner::ValidatePlanRequest(*r);
+}
+
+void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
+  (void)dyn;
+  const bool walk = command_.kind == MotionKind::kWalkVelocity || command_.kind == MotionKind::kWalkFootsteps;
+  if (!walk || stop_requested_ || t_s < stand_t0_s_ + config_.stand_blend_s || planner_.in_flight()) return;
+  const double t0 = t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
+  pending_steps_.Clear();
+  if (!Ok(BuildSteps(t0, &pending_steps_))) {
+    command_.kind = MotionKind::kStand;
+    return;
+  }
+  planner::PlanRequest req;
+  if (!Ok(BuildRequest(t0, true, pending_steps_, &req))) {
+    command_.kind = MotionKind::kStand;
+    return;
+  }
+  Vec6 x0;
+  x0 << com_target_, Vec3::Zero();
+  if (Ok(planner_.Request(tick_, req, x0))) {
+    ++stats_.plan_requests;
+    awaiting_plan_ = true;
+    mode_ = WalkMode::kStarting;
+    if (command_.kind == MotionKind::kWalkFootsteps) command_.kind = MotionKind::kStand;  // a list is walked once
+  }
+}
+
+void WalkingBehaviour::Replan(double t_s) {
+  replanned_this_step_ = true;
+  if (planner_.in_flight() || steps_.empty()) return;
+  const double t0 = t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
+  pending_steps_.Clear();
+  (void)pending_steps_.PushBack(steps_[0]);
+  if (!Ok(BuildSteps(t0, &pending_steps_))) return;
+  planner::PlanRequest req;
+  if (!Ok(BuildRequest(t0, false, pending_steps_, &req))) return;
+  ComPlanPoint p;
+  if (!Ok(planner_.Sample(t0, &p))) return;
+  // From the last plan's state where it will be replaced, moved by the touchdown offset it was
+  // being followed with (Eq. 4.3, alpha is 1 by now): the target stays continuous.
+  const double a = config_.offset_ramp_s > 0.0 ? Clamp((t0 - offset_t0_s_) / config_.offset_ramp_s, 0.0, 1.0) : 1.0;
+  Vec6 x0;
+  x0 << p.com_m + a * offset_, p.com_vel_mps;
+  if (Ok(planner_.Request(tick_, req, x0))) {
+    ++stats_.plan_requests;
+    awaiting_plan_ = true;
+  }
+}
+
+void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
+  if (steps_.empty()) return;
+  const ScheduledStep& s = steps_[0];
+  const std::size_t i = static_cast<std::size_t>(SideIndex(s.target.side));
+  Vec3 p0;
+  Mat3 r0;
+  (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r0, &p0);
+  Vec3 p1 = s.target.pose.pos_m;
+  p1.z() -= config_.touchdown_depth_m;
+  const Mat3 r1 = YawRotation(s.target.pose.yaw_rad);
+  (void)swing_.Plan(p0, r0, p1, r1, t_s, std::fmax(s.touchdown_s - t_s, 2.0 * dt_s_), config_.swing);
+  step_target_ = s.target.pose;
+  replanned_this_step_ = false;
+}
+
+void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed) {
+  (void)missed;
+  if (steps_.empty()) return;
+  const ScheduledStep s = steps_[0];
+  const std::size_t i = static_cast<std::size_t>(SideIndex(s.target.side));
+  Vec3 p;
+  Mat3 r;
+  (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+  feet_[i] = FootPose{p, YawOf(r)};
+  feet_rot_[i] = r;
+  last_step_side_ = s.target.side;
+  const double err = (p - s.target.pose.pos_m).head<2>().norm();
+  stats_.last_placement_error_m = err;
+  stats_.max_placement_error_m = std::fmax(stats_.max_placement_error_m, err);
+  offset_ = p - s.target.pose.pos_m;
+  offset_t0_s_ = t_s;
+  walked_distance_m_ += s.frame_distance_m;
+  PopFront(&steps_);
+  if (!steps_.empty()) {
+    const ScheduledStep& n = steps_[0];
+    (void)gait_.Schedule(n.target.side, std::fmax(n.liftoff_s, t_s + dt_s_), n.touchdown_s);
+  } else {
+    end_touchdown_s_ = t_s;
+  }
+}
+
+void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t) {
+  (void)dyn;
+  ComPlanPoint p;
+  if (!Ok(planner_.Sample(t_s, &p))) {
+    StandingTarget(t_s, t);
+    return;
+  }
+  double alpha_rate = 0.0;
+  if (config_.offset_ramp_s > 0.0) {
+    const double u = (t_s - offset_t0_s_) / config_.offset_ramp_s;
+    alpha_ = Clamp(u, 0.0, 1.0);
+    if (u > 0.0 && u < 1.0) alpha_rate = 1.0 / config_.offset_ramp_s;
+  } else {
+    alpha_ = 1.0;
+  }
+  t->com_pos_m = p.com_m + alpha_ * offset_;
+  t->com_vel_mps = p.com_vel_mps + alpha_rate * offset_;
+  t->com_acc_mps2 = p.com_acc_mps2;
+  cop_target_ = p.cop_m + alpha_ * offset_.head<2>();
+  // Value function (Eq. 3.22): V ~ 0.5 (X' - X*)' Vxx (X' - X*) with X* = x_nom - Vxx^-1 V_x, the
+  // minimum of the local model of Eq. 2.2, at the next tick; V' = L' (Vxx = L L').
+  ComPlanPoint next;
+  if (Ok(planner_.Sample(t_s + dt_s_, &next))) {
+    const Eigen::LDLT<Mat6> ldlt(next.vxx);
+    Eigen::LLT<Mat6> llt(next.vxx);
+    if (llt.info() == Eigen::Success && ldlt.info() == Eigen::Success) {
+      Vec6 xs = next.x_nom - ldlt.solve(next.vx);
+      xs.head<3>() += alpha_ * offset_;
+      t->value_sqrt = llt.matrixU();
+      t->value_setpoint = xs;
+    } else {
+      // LIPM (z rows zero) or not positive definite: only the rows that are (LDLT of the
+      // positive block would do; the term is simply left out).
+      t->value_sqrt.setZero();
+      t->value_setpoint << t->com_pos_m, t->com_vel_mps;
+    }
+  }
+  // Weight split and CoP per foot from the planned CoP.
+  const std::array<bool, 2> plan = gait_.contact_plan();
+  if (plan[0] && plan[1]) {
+    const Vec2 pl = feet_[0].pos_m.head<2>(), pr = feet_[1].pos_m.head<2>();
+    const Vec2 d = pl - pr;
+    t->weight_left = d.squaredNorm() > 1e-9 ? Clamp((cop_target_ - pr).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.5;
+  } else {
+    t->weight_left = -1.0;
+    const std::size_t k = plan[0] ? 0 : 1;
+    const wbc::ContactParams& cp = id_params_.contacts[k];
+    const Vec3 rel = feet_rot_[k].transpose() * (Vec3(cop_target_.x(), cop_target_.y(), feet_[k].pos_m.z()) - feet_[k].pos_m);
+    t->cop_sole_m[k] = Vec2(Clamp(rel.x(), cp.x_min_m, cp.x_max_m), Clamp(rel.y(), cp.y_min_m, cp.y_max_m));
+  }
+}
+
+void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t) {
+  const std::array<bool, 2> plan = gait_.contact_plan();
+  t->in_contact = plan;
+  for (int c = 0; c < 2; ++c) {
+    const std::size_t i = static_cast<std::size_t>(c);
+    wbc::FrameTarget f;
+    const bool swinging = gait_.swinging() && SideIndex(gait_.swing_side()) == c;
+    if (swinging && gait_.phase() == GaitPhase::kSwing) {
+      (void)swing_.Sample(t_s, &f);
+    } else if (swinging) {
+      // 4.2.1 late touchdown: straight down, fast.
+      Vec3 p;
+      Mat3 r;
+      (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+      f.pos_m = Vec3(swing_.end_pos().x(), swing_.end_pos().y(), p.z());
+      f.rot = swing_.end_rot();
+      f.vel_mps = Vec3(0.0, 0.0, -config_.late_speed_mps);
+      f.acc_mps2 = Vec3(0.0, 0.0, -config_.late_acc_mps2);
+    } else {
+      f.pos_m = feet_[i].pos_m;
+      f.rot = feet_rot_[i];
+    }
+    t->foot[i] = f;
+    foot_target_[i] = f;
+  }
+  // Pelvis and torso: level as at Start, heading turned with the mean heading of the feet.
+  const double turn = WrapAngle(MeanYaw(YawOf(foot_target_[0].rot), YawOf(foot_target_[1].rot)) - feet_yaw0_);
+  t->pelvis.rot = YawRotation(turn) * pelvis_rot0_;
+  t->torso.rot = YawRotation(turn) * torso_rot0_;
+}
+
+void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
+                            wbc::IdTargets* t) {
+  *t = wbc::IdTargets{};
+  if (!started_) {
+    t->com_pos_m = dyn.CoM();
+    for (int c = 0; c < 2; ++c) {
+      wbc::FrameTarget& f = t->foot[static_cast<std::size_t>(c)];
+      (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &f.rot, &f.pos_m);
+    }
+    Vec3 p;
+    (void)dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p);
+    if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p);
+    t->joint_q_ref_rad = q.tail<wbc::kNumJoints>();
+    t->value_sqrt.setZero();
+    t->value_setpoint << t->com_pos_m, Vec3::Zero();
+    return;
+  }
+  ++tick_;
+  // A plan of ours published this tick brings its steps.
+  if (planner_.Update(tick_) && awaiting_plan_) {
+    awaiting_plan_ = false;
+    steps_ = pending_steps_;
+    if (mode_ == WalkMode::kStarting) {
+      mode_ = WalkMode::kWalking;
+      ++stats_.walks;
+      offset_.setZero();
+      end_touchdown_s_ = -1.0;
+      if (!steps_.empty()) (void)gait_.Schedule(steps_[0].target.side, steps_[0].liftoff_s, steps_[0].touchdown_s);
+    } else {
+      offset_.setZero();  // the new plan starts from the actual stance foot
+    }
+  } else if (awaiting_plan_ && !planner_.in_flight()) {
+    awaiting_plan_ = false;  // dropped (missed or failed): the previous plan and steps stay
+    if (mode_ == WalkMode::kStarting) {
+      mode_ = WalkMode::kStanding;
+      ++stats_.plan_start_retries;
+    }
+  }
+
+  const bool stable = Stable(dyn, in);
+  GaitInput gi;
+  gi.t_s = t_s;
+  gi.foot_fz_N = in.foot_fz_N;
+  gi.stable = stable;
+  const std::uint32_t ev = gait_.Update(gi);
+  if (ev & kEventLiftoff) OnLiftoff(t_s, dyn);
+  if (ev & kEventTouchdown) OnTouchdown(t_s, dyn, (ev & kEventMissed) != 0);
+  if (ev & kEventPause) {
+    mode_ = WalkMode::kPaused;
+    steps_.Clear();
+    awaiting_plan_ = false;
+    stable_since_s_ = -1.0;
+    BeginStanding(t_s, com_target_, com_vel_target_);
+  }
+  if (mode_ == WalkMode::kWalking && gait_.swinging() && !replanned_this_step_ &&
+      t_s >= gait_.actual_liftoff_s() + config_.replan_fraction * (gait_.touchdown_s() - gait_.liftoff_s())) {
+    Replan(t_s);
+  }
+  if (mode_ == WalkMode::kWalking && steps_.empty() && gait_.phase() == GaitPhase::kStand &&
+      end_touchdown_s_ >= 0.0 && t_s >= end_touchdown_s_ + config_.double_support_s + config_.settle_after_s) {
+    mode_ = WalkMode::kStanding;
+    stop_requested_ = false;
+    if (command_.kind == MotionKind::kWalkVelocity && command_.distance_m > 0.0) command_.kind = MotionKind::kStand;
+    BeginStanding(t_s, com_target_, com_vel_target_);
+  }
+  if (mode_ == WalkMode::kPaused) {
+    if (stable) {
+      if (stable_since_s_ < 0.0) stable_since_s_ = t_s;
+    } else {
+      stable_since_s_ = -1.0;
+    }
+    if (stable_since_s_ >= 0.0 && t_s - stable_since_s_ >= config_.resume_stable_s) {
+      gait_.Resume();
+      mode_ = WalkMode::kStanding;
+    }
+  }
+  if (mode_ == WalkMode::kStanding) {
+    if (stop_requested_) {
+      stop_requested_ = false;
+      command_.kind = MotionKind::kStand;
+    }
+    TryStart(t_s, dyn);
+  }
+
+  if (mode_ == WalkMode::kWalking) {
+    PlanTargets(t_s, dyn, t);
+  } else {
+    StandingTarget(t_s, t);
+    t->value_sqrt.setZero();
+    t->value_setpoint << t->com_pos_m, t->com_vel_mps;
+  }
+  com_target_ = t->com_pos_m;
+  com_vel_target_ = t->com_vel_mps;
+  FootTargets(t_s, dyn, t);
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    t->joint_q_ref_rad[j] = config_.posture_joint[static_cast<std::size_t>(j)] ? config_.joint_posture_rad[j] : q(7 + j);
+  }
+}
+
+}  // namespace fw::walking

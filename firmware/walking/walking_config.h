@@ -1,0 +1,70 @@
+// walking_config.h: every parameter of the walking behaviour (thesis 4.1, 4.2), with the
+// evidence for the defaults.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/core/status.h"
+#include "firmware/planner/ddp_config.h"
+#include "firmware/walking/gait_state_machine.h"
+#include "firmware/walking/motion_command.h"
+#include "firmware/walking/plan_handoff.h"
+#include "firmware/walking/swing_trajectory.h"
+#include "firmware/wbc/id_sizes.h"
+
+namespace fw::walking {
+
+// The CoM model of the planner (thesis Ch. 2; 5.2.3 uses the LIPM on level ground).
+enum class PlannerModel : std::uint8_t { kPointMass = 0, kLipm };
+const char* PlannerModelName(PlannerModel m);
+
+struct WalkingConfig {
+  WalkLimits limits;
+  GaitConfig gait;
+  SwingShape swing;
+  HandoffConfig handoff;           // latency L of the planner hand-off, synchronous or threaded
+  PlannerModel planner_model = PlannerModel::kPointMass;
+  planner::DdpConfig ddp;          // iteration cap and tolerances of the replans
+
+  // Timing (thesis 4.2.5: 0.8 s per step at 0.4 m/s on the robot).
+  double default_step_time_s = 0.8;   // touchdown to touchdown
+  double double_support_s = 0.2;      // per step, capped at 40 % of the step time
+  double first_transfer_s = 0.8;      // from the walk command to the first liftoff
+  // Geometry.
+  double stance_width_m = 0.0;        // nominal lateral distance of the soles; 0: measured at Start
+  double touchdown_depth_m = 0.005;   // the swing aims this far below the footstep (lands surely)
+
+  // Planner in the loop (4.2.3): each plan covers the current stance and the next plan_steps
+  // footsteps, then plan_settle_s of standing on the last; replanned once per single support at
+  // replan_fraction of it, from the last plan's state.
+  int plan_steps = 3;
+  double plan_settle_s = 1.0;
+  double replan_fraction = 0.3;
+  // Eq. 4.3: alpha ramps from 0 to 1 over this after each touchdown.
+  double offset_ramp_s = 0.1;
+  // 4.2.1 late touchdown: the swing foot is driven down at this speed and acceleration.
+  double late_speed_mps = 0.3;
+  double late_acc_mps2 = 3.0;
+
+  // Stability for liftoff (4.2.1 / 4.2.4): the estimated external force and the CoM tracking
+  // error below these; after a pause, stable this long before walking resumes.
+  double pause_force_N = 150.0;
+  double pause_com_error_m = 0.06;
+  double resume_stable_s = 1.0;
+  // Standing: the CoM moves to the support centre with minimum jerk over this.
+  double stand_blend_s = 1.0;
+  // After the last touchdown and its weight transfer, this long until the walk counts as over.
+  double settle_after_s = 0.5;
+
+  // Joint posture held by the Eq. 3.27 term (back, neck, arms); legs get their measured angles.
+  wbc::JointVec joint_posture_rad = wbc::JointVec::Zero();
+  std::array<bool, wbc::kNumJoints> posture_joint{};
+};
+
+// The defaults above, the standing posture for the posture joints (standing_posture.h).
+Status MakeDefaultWalkingConfig(WalkingConfig* config);
+// kOk when every field is finite and in range.
+Status ValidateWalkingConfig(const WalkingConfig& config);
+
+}  // namespace fw::walking

@@ -1,0 +1,139 @@
+// walk_options.cc: parsing of the walking options and of footstep files.
+#include "sim_host/walk_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace fw::sim {
+namespace {
+
+bool ParseReal(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (errno != 0 || end != s.c_str() + s.size()) return false;
+  *out = v;  // non-finite values pass: the firmware's command check is what rejects them
+  return true;
+}
+
+OptionHandler Real(double* dst, double lo, double hi, const char* what, std::string* error) {
+  return [=](const std::string& v) {
+    double x = 0.0;
+    if (!ParseReal(v, &x) || !std::isfinite(x) || x < lo || x > hi) {
+      std::ostringstream s;
+      s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
+      *error = s.str();
+      return false;
+    }
+    *dst = x;
+    return true;
+  };
+}
+
+}  // namespace
+
+void AddWalkOptions(std::map<std::string, OptionHandler>* t, WalkOptions* w, std::string* error) {
+  // Wide ranges on purpose: values beyond the robot's limits reach the firmware, which saturates
+  // and counts them (the issue's bad-input behaviour); only nonsense is refused here.
+  (*t)["--walk-speed"] = Real(&w->speed_mps, -100, 100, "m/s", error);
+  (*t)["--walk-lateral"] = Real(&w->lateral_mps, -100, 100, "m/s", error);
+  (*t)["--walk-turn"] = Real(&w->turn_radps, -100, 100, "rad/s", error);
+  (*t)["--step-time"] = Real(&w->step_time_s, 0, 100, "seconds", error);
+  (*t)["--walk-distance"] = Real(&w->distance_m, 0, 1e6, "metres", error);
+  (*t)["--walk-start"] = Real(&w->command_t_s, 0, 1e6, "seconds", error);
+  (*t)["--value-function"] = Real(&w->value_weight, 0, 1e6, "a weight", error);
+  (*t)["--footsteps"] = [=](const std::string& v) {
+    w->footsteps_path = v;
+    return !v.empty() || (*error = "needs a file name", false);
+  };
+  (*t)["--planner"] = [=](const std::string& v) {
+    if (v != "point_mass" && v != "lipm") {
+      *error = "needs point_mass or lipm, got '" + v + "'";
+      return false;
+    }
+    w->planner = v;
+    return true;
+  };
+}
+
+const char* WalkHelpText() {
+  return R"(walking (scenario walk):
+  --walk-speed VX       forward speed, m/s (default 0.4)
+  --walk-lateral VY     sideways speed, m/s, left positive (default 0)
+  --walk-turn WZ        turn rate, rad/s, left positive (default 0)
+  --step-time S         touchdown-to-touchdown time of a step, s (default 0.8)
+  --walk-distance M     stop and stand after M metres of walking (default: walk to the end)
+  --walk-start T        send the command at T s (default: as soon as the controller balances)
+  --footsteps FILE      walk a footstep list instead: one per line `x y z yaw side [duration]`
+                        (m, rad, left|right, s; `#` comments; the controller's world frame:
+                        origin at the midpoint of the soles at start-up, x forward)
+  --planner P           CoM planner: point_mass (DDP on Eq. 2.1, default) or lipm
+  --value-function W    weight of the ID QP's value-function term (Eq. 3.22; default 0: off)
+)";
+}
+
+bool LoadFootstepFile(const std::string& path, walking::FootstepList* list, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  list->Clear();
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    std::string word;
+    while (fields >> word) f.push_back(word);
+    if (f.empty()) continue;
+    if (f.size() != 5 && f.size() != 6) {
+      *error = where + "expected `x y z yaw side [duration]`, got " + std::to_string(f.size()) + " fields";
+      return false;
+    }
+    walking::FootstepTarget s;
+    double v[4] = {0, 0, 0, 0};
+    const char* names[4] = {"x", "y", "z", "yaw"};
+    for (int i = 0; i < 4; ++i) {
+      if (!ParseReal(f[static_cast<std::size_t>(i)], &v[i])) {
+        *error = where + names[i] + " is not a number: '" + f[static_cast<std::size_t>(i)] + "'";
+        return false;
+      }
+    }
+    s.pose.pos_m = Vec3(v[0], v[1], v[2]);
+    s.pose.yaw_rad = v[3];
+    const std::string& side = f[4];
+    if (side == "left" || side == "l" || side == "L") {
+      s.side = walking::FootSide::kLeft;
+    } else if (side == "right" || side == "r" || side == "R") {
+      s.side = walking::FootSide::kRight;
+    } else {
+      *error = where + "side must be left or right, got '" + side + "'";
+      return false;
+    }
+    if (f.size() == 6 && !ParseReal(f[5], &s.duration_s)) {
+      *error = where + "duration is not a number: '" + f[5] + "'";
+      return false;
+    }
+    if (list->PushBack(s) != Status::kOk) {
+      *error = where + "more than " + std::to_string(walking::kMaxCommandFootsteps) + " footsteps";
+      return false;
+    }
+  }
+  if (list->empty()) {
+    *error = path + ": no footsteps";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fw::sim

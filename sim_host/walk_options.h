@@ -1,0 +1,37 @@
+// walk_options.h: the walking options of `sim` (--walk-speed, --footsteps, ...) and the
+// footstep file reader.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "firmware/walking/motion_command.h"
+
+namespace fw::sim {
+
+struct WalkOptions {
+  double speed_mps = 0.4;      // --walk-speed
+  double lateral_mps = 0.0;    // --walk-lateral
+  double turn_radps = 0.0;     // --walk-turn
+  double step_time_s = 0.0;    // --step-time (0: the controller's default, 0.8 s)
+  double distance_m = 0.0;     // --walk-distance (0: walk until the end of the run)
+  std::string footsteps_path;  // --footsteps FILE
+  std::string planner = "point_mass";  // --planner point_mass|lipm
+  double value_weight = -1.0;  // --value-function W (ID weight w_V of Eq. 3.22; < 0: default)
+  double command_t_s = 0.0;    // --walk-start T: command time (0: as soon as the controller balances)
+};
+
+using OptionHandler = std::function<bool(const std::string&)>;
+// Adds the walking options to a parser table; handlers write into *w and errors into *error.
+void AddWalkOptions(std::map<std::string, OptionHandler>* table, WalkOptions* w, std::string* error);
+// Help lines of the walking options.
+const char* WalkHelpText();
+
+// Reads a footstep file: one footstep per line, `x y z yaw side [duration]` (m, rad, side `left`
+// / `right` or `l` / `r`, s), `#` starts a comment, blank lines ignored. Coordinates are the
+// controller's world frame: origin at the midpoint of the soles at start-up, x forward, z the
+// ground at start. false with *error naming file:line and what is wrong.
+bool LoadFootstepFile(const std::string& path, walking::FootstepList* list, std::string* error);
+
+}  // namespace fw::sim
