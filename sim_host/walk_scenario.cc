@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace fw::sim {
@@ -18,6 +19,18 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
   c->walking.planner_model =
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
+  if (const char* e = std::getenv("WALK_FOOT_W")) {
+    c->id.weights.foot = std::atof(e);
+    c->id.weights.stance_foot_factor = 100.0 / c->id.weights.foot;
+  }
+  if (const char* e = std::getenv("WALK_QDD_W")) c->id.weights.qdd = std::atof(e);
+  if (const char* e = std::getenv("WALK_CLEAR")) c->walking.swing.clearance_m = std::atof(e);
+  if (const char* e = std::getenv("WALK_DROP")) c->walking.com_height_drop_m = std::atof(e);
+  if (const char* e = std::getenv("WALK_XY0")) c->walking.swing.xy_start_fraction = std::atof(e);
+  if (const char* e = std::getenv("WALK_DS")) c->walking.double_support_s = std::atof(e);
+  if (const char* e = std::getenv("WALK_W_ANG")) c->id.weights.angular_momentum = std::atof(e);
+  if (const char* e = std::getenv("WALK_W_COM")) c->id.weights.com = std::atof(e);
+  if (const char* e = std::getenv("WALK_KP_SW")) c->id.gains.swing_kp_lin *= std::atof(e);
   if (!Ok(walking::ValidateWalkingConfig(c->walking))) {
     *error = "the walking configuration is invalid";
     return false;

@@ -64,7 +64,7 @@ void WalkingBehaviour::Start(const RobotDynamics& dyn, double t_s) {
   if (!configured_) return;
   MeasureFeet(dyn);
   const Vec3 com = dyn.CoM();
-  com_height_m_ = com.z() - 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z());
+  com_height_m_ = com.z() - 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z()) - config_.com_height_drop_m;
   const FootPose mid{0.5 * (feet_[0].pos_m + feet_[1].pos_m), MeanYaw(feet_[0].yaw_rad, feet_[1].yaw_rad)};
   width_m_ = config_.stance_width_m > 0.0 ? config_.stance_width_m : std::fabs(Relative(mid, feet_[0]).pos_m.y()) * 2.0;
   Vec3 p;

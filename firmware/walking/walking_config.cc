@@ -44,7 +44,7 @@ Status ValidateWalkingConfig(const WalkingConfig& c) {
   for (double x : positive) {
     if (!std::isfinite(x) || !(x > 0.0)) return Status::kInvalidInput;
   }
-  const double non_negative[] = {c.double_support_s, c.stance_width_m, c.touchdown_depth_m, c.offset_ramp_s,
+  const double non_negative[] = {c.double_support_s, c.stance_width_m, c.touchdown_depth_m, c.com_height_drop_m, c.offset_ramp_s,
                                  c.late_speed_mps,   c.late_acc_mps2,  c.settle_after_s};
   for (double x : non_negative) {
     if (!std::isfinite(x) || x < 0.0) return Status::kInvalidInput;

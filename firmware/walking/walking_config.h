@@ -34,6 +34,9 @@ struct WalkingConfig {
   // Geometry.
   double stance_width_m = 0.0;        // nominal lateral distance of the soles; 0: measured at Start
   double touchdown_depth_m = 0.005;   // the swing aims this far below the footstep (lands surely)
+  // The CoM is held this much lower than at Start while the behaviour runs (knees more bent, so
+  // the trailing leg is not straight at liftoff).
+  double com_height_drop_m = 0.0;
 
   // Planner in the loop (4.2.3): each plan covers the current stance and the next plan_steps
   // footsteps, then plan_settle_s of standing on the last; replanned once per single support at
