@@ -18,6 +18,8 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
   c->walking_enabled = true;
   c->walking.planner_model =
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
+  walking::ApplyWalkingIdWeights(&c->id);
+  c->joint.alpha = walking::kWalkingVelocityAlpha;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
   if (const char* e = std::getenv("WALK_FOOT_W")) {
     c->id.weights.foot = std::atof(e);
@@ -31,6 +33,20 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
   if (const char* e = std::getenv("WALK_W_ANG")) c->id.weights.angular_momentum = std::atof(e);
   if (const char* e = std::getenv("WALK_W_COM")) c->id.weights.com = std::atof(e);
   if (const char* e = std::getenv("WALK_KP_SW")) c->id.gains.swing_kp_lin *= std::atof(e);
+  if (const char* e = std::getenv("WALK_W_PELVIS")) c->id.weights.pelvis = std::atof(e);
+  if (const char* e = std::getenv("WALK_W_TORSO")) c->id.weights.torso = std::atof(e);
+  if (const char* e = std::getenv("WALK_COM_KP")) c->id.gains.com_kp.head<2>() *= std::atof(e);
+  if (const char* e = std::getenv("WALK_COM_KD")) c->id.gains.com_kd.head<2>() *= std::atof(e);
+  if (const char* e = std::getenv("WALK_PAUSE_E")) c->walking.pause_com_error_m = std::atof(e);
+  if (const char* e = std::getenv("WALK_KQD")) {
+    for (std::size_t j = 0; j < c->joint.gains.size(); ++j) {
+      if (c->joint.integrate_velocity[j]) c->joint.gains[j].kqd_Nms_per_rad *= std::atof(e);
+    }
+  }
+  if (const char* e = std::getenv("WALK_ALPHA")) c->joint.alpha = std::atof(e);
+  if (std::getenv("WALK_FROM_EST")) c->walking.replan_from_estimate = true;
+  if (std::getenv("WALK_POLICY")) c->walking.com_feedback = walking::ComFeedback::kPolicy;
+  if (const char* e = std::getenv("WALK_XY1")) c->walking.swing.xy_end_fraction = std::atof(e);
   if (!Ok(walking::ValidateWalkingConfig(c->walking))) {
     *error = "the walking configuration is invalid";
     return false;

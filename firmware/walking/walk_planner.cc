@@ -76,6 +76,35 @@ const planner::PlanRequest* WalkPlanner::active_request() const {
   return lipm_.active() != nullptr ? &lipm_.active()->request : nullptr;
 }
 
+Status WalkPlanner::Policy(double t_s, const Vec6& x, Vec3* acc, Vec2* cop) const {
+  if (!x.allFinite()) return Status::kInvalidInput;
+  if (model_ == PlannerModel::kPointMass) {
+    const auto* plan = point_mass_.active();
+    if (plan == nullptr) return Status::kNotReady;
+    const planner::PointMassModel& m = point_mass_.planner().model;
+    if (!m.StateAdmissible(x)) return Status::kInvalidInput;
+    planner::PointMassModel::Control u;
+    const Status st = plan->Policy(t_s, x, u);
+    if (!Ok(st)) return st;
+    const double fz = u(2) > 0.0 ? u(2) : 0.0;  // the ground only pushes
+    const double fz_over_mz = fz / (m.mass_kg * x(2));
+    *acc = Vec3((x(0) - u(0)) * fz_over_mz, (x(1) - u(1)) * fz_over_mz, fz / m.mass_kg - m.gravity_mps2);
+    *cop = u.head<2>();
+    return Status::kOk;
+  }
+  const auto* plan = lipm_.active();
+  if (plan == nullptr) return Status::kNotReady;
+  planner::LipmModel::State xl;
+  xl << x(0), x(1), x(3), x(4);
+  planner::LipmModel::Control u;
+  const Status st = plan->Policy(t_s, xl, u);
+  if (!Ok(st)) return st;
+  const double w2 = lipm_.planner().model.OmegaSquared();
+  *acc = Vec3(w2 * (x(0) - u(0)), w2 * (x(1) - u(1)), 0.0);
+  *cop = u;
+  return Status::kOk;
+}
+
 Status WalkPlanner::Sample(double t_s, ComPlanPoint* out) const {
   if (model_ == PlannerModel::kPointMass) {
     const auto* plan = point_mass_.active();

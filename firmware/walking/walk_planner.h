@@ -50,6 +50,11 @@ class WalkPlanner {
   bool in_flight() const;
   // The plan at t_s (clamped to it). kNotReady without a plan.
   Status Sample(double t_s, ComPlanPoint* out) const;
+  // The plan's linear policy (Eq. 2.3) at t_s for the CoM state x = [pos; vel] (world), and the
+  // CoM acceleration the model gives under it (thesis 3.5.2: Pdot* from the DDP policy through
+  // the point-mass model): *cop the policy's CoP (world xy), *acc the acceleration. kNotReady
+  // without a plan, kInvalidInput for a non-finite state or a point-mass state below 0.2 m.
+  Status Policy(double t_s, const Vec6& x, Vec3* acc, Vec2* cop) const;
   // The request of the active plan (nullptr without one).
   const planner::PlanRequest* active_request() const;
   const HandoffStats& stats() const;

@@ -320,22 +320,30 @@ void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
   }
 }
 
-void WalkingBehaviour::Replan(double t_s) {
+void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {
   replanned_this_step_ = true;
   if (planner_.in_flight() || steps_.empty()) return;
-  const double t0 = t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
+  const bool from_estimate = config_.replan_from_estimate;
+  const double t0 = from_estimate ? t_s : t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
   pending_steps_.Clear();
   (void)pending_steps_.PushBack(steps_[0]);
   if (!Ok(BuildSteps(t0, &pending_steps_))) return;
   planner::PlanRequest req;
   if (!Ok(BuildRequest(t0, false, pending_steps_, &req))) return;
-  ComPlanPoint p;
-  if (!Ok(planner_.Sample(t0, &p))) return;
-  // From the last plan's state where it will be replaced, moved by the touchdown offset it was
-  // being followed with (Eq. 4.3, alpha is 1 by now): the target stays continuous.
-  const double a = config_.offset_ramp_s > 0.0 ? Clamp((t0 - offset_t0_s_) / config_.offset_ramp_s, 0.0, 1.0) : 1.0;
   Vec6 x0;
-  x0 << p.com_m + a * offset_, p.com_vel_mps;
+  if (from_estimate) {
+    // The estimated CoM in the plan's frame (model CoM plus the estimated offset).
+    const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
+    x0 << dyn.CoM() + off, dyn.CoMVelocity();
+  } else {
+    ComPlanPoint p;
+    if (!Ok(planner_.Sample(t0, &p))) return;
+    // From the last plan's state where it will be replaced, moved by the touchdown offset it
+    // was being followed with (Eq. 4.3, alpha is 1 by now): the target stays continuous.
+    const double a =
+        config_.offset_ramp_s > 0.0 ? Clamp((t0 - offset_t0_s_) / config_.offset_ramp_s, 0.0, 1.0) : 1.0;
+    x0 << p.com_m + a * offset_, p.com_vel_mps;
+  }
   if (Ok(planner_.Request(tick_, req, x0))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
@@ -383,8 +391,8 @@ void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool mi
   }
 }
 
-void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t) {
-  (void)dyn;
+void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, const WalkingInput& in,
+                                   wbc::IdTargets* t) {
   ComPlanPoint p;
   if (!Ok(planner_.Sample(t_s, &p))) {
     StandingTarget(t_s, t);
@@ -401,7 +409,39 @@ void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, wbc::Id
   t->com_pos_m = p.com_m + alpha_ * offset_;
   t->com_vel_mps = p.com_vel_mps + alpha_rate * offset_;
   t->com_acc_mps2 = p.com_acc_mps2;
+  if (switch_t0_s_ >= 0.0) {
+    const behaviour::MinJerk m = behaviour::MinJerkAt(t_s - switch_t0_s_, config_.switch_blend_s);
+    if (m.s >= 1.0) {
+      switch_t0_s_ = -1.0;
+    } else {
+      // (1 - s) of the position step and of the velocity step, with the blend's own rates.
+      t->com_pos_m += (1.0 - m.s) * switch_pos_;
+      t->com_vel_mps += (1.0 - m.s) * switch_vel_ - m.ds * switch_pos_;
+      t->com_acc_mps2 += -m.ds * switch_vel_ - m.dds * switch_pos_;
+    }
+  }
   cop_target_ = p.cop_m + alpha_ * offset_.head<2>();
+  if (config_.com_feedback == ComFeedback::kPolicy) {
+    // The estimated CoM (model CoM plus the estimated offset, the frame the plan lives in),
+    // moved into the plan's frame by the touchdown offset.
+    const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
+    Vec6 x;
+    x << dyn.CoM() + off - alpha_ * offset_, dyn.CoMVelocity() - alpha_rate * offset_;
+    Vec3 acc;
+    Vec2 cop;
+    if (Ok(planner_.Policy(t_s, x, &acc, &cop))) {
+      // Position and velocity targets at the estimate: the PD is silent in x, y (and in z for
+      // the point mass, whose policy includes the height).
+      t->com_acc_mps2 = acc;
+      t->com_pos_m.head<2>() = dyn.CoM().head<2>() + off.head<2>();
+      t->com_vel_mps.head<2>() = dyn.CoMVelocity().head<2>();
+      if (config_.planner_model == PlannerModel::kPointMass) {
+        t->com_pos_m.z() = dyn.CoM().z() + off.z();
+        t->com_vel_mps.z() = dyn.CoMVelocity().z();
+      }
+      cop_target_ = cop + alpha_ * offset_.head<2>();
+    }
+  }
   // Value function (Eq. 3.22): V ~ 0.5 (X' - X*)' Vxx (X' - X*) with X* = x_nom - Vxx^-1 V_x, the
   // minimum of the local model of Eq. 2.2, at the next tick; V' = L' (Vxx = L L').
   ComPlanPoint next;
@@ -496,6 +536,15 @@ void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
       if (!steps_.empty()) (void)gait_.Schedule(steps_[0].target.side, steps_[0].liftoff_s, steps_[0].touchdown_s);
     } else {
       offset_.setZero();  // the new plan starts from the actual stance foot
+      if (config_.replan_from_estimate) {
+        // Blend from the target of the last tick (old plan) to the new plan.
+        ComPlanPoint p;
+        if (Ok(planner_.Sample(t_s, &p))) {
+          switch_pos_ = com_target_ - p.com_m;
+          switch_vel_ = com_vel_target_ - p.com_vel_mps;
+          switch_t0_s_ = t_s;
+        }
+      }
     }
   } else if (awaiting_plan_ && !planner_.in_flight()) {
     awaiting_plan_ = false;  // dropped (missed or failed): the previous plan and steps stay
@@ -522,7 +571,7 @@ void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
   }
   if (mode_ == WalkMode::kWalking && gait_.swinging() && !replanned_this_step_ &&
       t_s >= gait_.actual_liftoff_s() + config_.replan_fraction * (gait_.touchdown_s() - gait_.liftoff_s())) {
-    Replan(t_s);
+    Replan(t_s, dyn, in);
   }
   if (mode_ == WalkMode::kWalking && steps_.empty() && gait_.phase() == GaitPhase::kStand &&
       end_touchdown_s_ >= 0.0 && t_s >= end_touchdown_s_ + config_.double_support_s + config_.settle_after_s) {
@@ -551,7 +600,7 @@ void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
   }
 
   if (mode_ == WalkMode::kWalking) {
-    PlanTargets(t_s, dyn, t);
+    PlanTargets(t_s, dyn, in, t);
   } else {
     StandingTarget(t_s, t);
     t->value_sqrt.setZero();

@@ -120,10 +120,10 @@ class WalkingBehaviour {
   Status BuildSteps(double t0_s, StepQueue* out);
   Status BuildRequest(double t0_s, bool start, const StepQueue& steps, planner::PlanRequest* request) const;
   void TryStart(double t_s, const RobotDynamics& dyn);
-  void Replan(double t_s);
+  void Replan(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
   void OnLiftoff(double t_s, const RobotDynamics& dyn);
   void OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed);
-  void PlanTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t);
+  void PlanTargets(double t_s, const RobotDynamics& dyn, const WalkingInput& in, wbc::IdTargets* t);
   void FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t);
   double DoubleSupportOf(double step_time_s) const;
 
@@ -160,6 +160,9 @@ class WalkingBehaviour {
   Vec3 stand_from_ = Vec3::Zero();
   double stable_since_s_ = -1.0;
 
+  // Blend of the CoM target from the old plan to a new one (replan_from_estimate).
+  Vec3 switch_pos_ = Vec3::Zero(), switch_vel_ = Vec3::Zero();
+  double switch_t0_s_ = -1.0;
   // Eq. 4.3.
   Vec3 offset_ = Vec3::Zero();
   double offset_t0_s_ = 0.0;

@@ -31,6 +31,11 @@ Status MakeDefaultWalkingConfig(WalkingConfig* config) {
   return Status::kOk;
 }
 
+void ApplyWalkingIdWeights(wbc::IdParams* params) {
+  params->weights.com = 3.0;
+  params->weights.angular_momentum = 0.003;
+}
+
 Status ValidateWalkingConfig(const WalkingConfig& c) {
   if (!Ok(ValidateWalkLimits(c.limits)) || !Ok(ValidateGaitConfig(c.gait)) || !Ok(ValidateSwingShape(c.swing)) ||
       c.handoff.latency_ticks < 1 || c.ddp.max_iterations < 1 || c.ddp.max_iterations > planner::kMaxDdpIterations) {
@@ -45,7 +50,7 @@ Status ValidateWalkingConfig(const WalkingConfig& c) {
     if (!std::isfinite(x) || !(x > 0.0)) return Status::kInvalidInput;
   }
   const double non_negative[] = {c.double_support_s, c.stance_width_m, c.touchdown_depth_m, c.com_height_drop_m, c.offset_ramp_s,
-                                 c.late_speed_mps,   c.late_acc_mps2,  c.settle_after_s};
+                                 c.late_speed_mps,   c.late_acc_mps2,  c.settle_after_s, c.switch_blend_s};
   for (double x : non_negative) {
     if (!std::isfinite(x) || x < 0.0) return Status::kInvalidInput;
   }
