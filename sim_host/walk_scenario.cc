@@ -44,6 +44,7 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
     }
   }
   if (const char* e = std::getenv("WALK_ALPHA")) c->joint.alpha = std::atof(e);
+  if (const char* e = std::getenv("WALK_PLACE")) c->walking.placement_gain = std::atof(e);
   if (std::getenv("WALK_FROM_EST")) c->walking.replan_from_estimate = true;
   if (std::getenv("WALK_POLICY")) c->walking.com_feedback = walking::ComFeedback::kPolicy;
   if (const char* e = std::getenv("WALK_XY1")) c->walking.swing.xy_end_fraction = std::atof(e);

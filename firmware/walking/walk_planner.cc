@@ -38,11 +38,25 @@ void WalkPlanner::Reset() {
   published_ = 0;
 }
 
-Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0) {
-  if (model_ == PlannerModel::kPointMass) return point_mass_.Request(tick, request, x0);
-  Vec4 x;
-  x << x0(0), x0(1), x0(3), x0(4);
-  return lipm_.Request(tick, request, x);
+Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0,
+                            double ground_z_m) {
+  if (!std::isfinite(ground_z_m)) return Status::kInvalidInput;
+  if (in_flight()) return model_ == PlannerModel::kPointMass ? point_mass_.Request(tick, request, x0)
+                                                             : lipm_.Request(tick, request, Vec4::Zero());
+  shifted_ = request;
+  for (planner::Footstep& f : shifted_.footsteps) f.pos_m.z() -= ground_z_m;
+  Vec6 x = x0;
+  x(2) -= ground_z_m;
+  Status s;
+  if (model_ == PlannerModel::kPointMass) {
+    s = point_mass_.Request(tick, shifted_, x);
+  } else {
+    Vec4 xl;
+    xl << x(0), x(1), x(3), x(4);
+    s = lipm_.Request(tick, shifted_, xl);
+  }
+  if (Ok(s)) pending_ground_z_ = ground_z_m;
+  return s;
 }
 
 bool WalkPlanner::Update(std::uint64_t tick) {
@@ -54,6 +68,7 @@ bool WalkPlanner::Update(std::uint64_t tick) {
   const std::uint64_t n = stats().published;
   const bool fresh = n != published_;
   published_ = n;
+  if (fresh) ground_z_ = pending_ground_z_;
   return fresh;
 }
 
@@ -82,13 +97,15 @@ Status WalkPlanner::Policy(double t_s, const Vec6& x, Vec3* acc, Vec2* cop) cons
     const auto* plan = point_mass_.active();
     if (plan == nullptr) return Status::kNotReady;
     const planner::PointMassModel& m = point_mass_.planner().model;
-    if (!m.StateAdmissible(x)) return Status::kInvalidInput;
+    Vec6 xg = x;
+    xg(2) -= ground_z_;
+    if (!m.StateAdmissible(xg)) return Status::kInvalidInput;
     planner::PointMassModel::Control u;
-    const Status st = plan->Policy(t_s, x, u);
+    const Status st = plan->Policy(t_s, xg, u);
     if (!Ok(st)) return st;
     const double fz = u(2) > 0.0 ? u(2) : 0.0;  // the ground only pushes
-    const double fz_over_mz = fz / (m.mass_kg * x(2));
-    *acc = Vec3((x(0) - u(0)) * fz_over_mz, (x(1) - u(1)) * fz_over_mz, fz / m.mass_kg - m.gravity_mps2);
+    const double fz_over_mz = fz / (m.mass_kg * xg(2));
+    *acc = Vec3((xg(0) - u(0)) * fz_over_mz, (xg(1) - u(1)) * fz_over_mz, fz / m.mass_kg - m.gravity_mps2);
     *cop = u.head<2>();
     return Status::kOk;
   }
@@ -114,12 +131,12 @@ Status WalkPlanner::Sample(double t_s, ComPlanPoint* out) const {
     if (!Ok(st)) return st;
     const planner::PointMassModel& m = point_mass_.planner().model;
     const double fz_over_mz = s.u(2) / (m.mass_kg * s.x(2));
-    out->com_m = s.x.head<3>();
+    out->com_m = s.x.head<3>() + Vec3(0.0, 0.0, ground_z_);
     out->com_vel_mps = s.x.tail<3>();
     out->com_acc_mps2 = Vec3((s.x(0) - s.u(0)) * fz_over_mz, (s.x(1) - s.u(1)) * fz_over_mz,
                              s.u(2) / m.mass_kg - m.gravity_mps2);
     out->cop_m = s.u.head<2>();
-    out->x_nom = s.x;
+    out->x_nom << out->com_m, out->com_vel_mps;
     out->vx = s.vx;
     out->vxx = s.vxx;
     return Status::kOk;
@@ -131,7 +148,7 @@ Status WalkPlanner::Sample(double t_s, ComPlanPoint* out) const {
   if (!Ok(st)) return st;
   const planner::LipmModel& m = lipm_.planner().model;
   const double w2 = m.OmegaSquared();
-  const double z = planner::ReferenceAt(plan->request, t_s).com_z_m;
+  const double z = planner::ReferenceAt(plan->request, t_s).com_z_m + ground_z_;
   out->com_m = Vec3(s.x(0), s.x(1), z);
   out->com_vel_mps = Vec3(s.x(2), s.x(3), 0.0);
   out->com_acc_mps2 = Vec3(w2 * (s.x(0) - s.u(0)), w2 * (s.x(1) - s.u(1)), 0.0);

@@ -43,7 +43,10 @@ class WalkPlanner {
   static constexpr double MaxHorizon() { return kKnot_s * kWalkPlanKnots; }
 
   // Requests a plan at tick k from the CoM state x0 = [pos; vel] (world). Hand-off statuses.
-  Status Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0);
+  // The plan is made in a frame whose z = 0 is ground_z_m (the current stance sole): Eq. 2.1's
+  // xdd = (x - px) Fz / (m z) needs z above the CoP, not above the estimator's origin, which
+  // drifts in height by millimetres per step (touchdown anchors). Samples come back in world z.
+  Status Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0, double ground_z_m);
   // Once per tick; true when a new plan became active in this tick.
   bool Update(std::uint64_t tick);
   bool has_plan() const;
@@ -55,8 +58,9 @@ class WalkPlanner {
   // the point-mass model): *cop the policy's CoP (world xy), *acc the acceleration. kNotReady
   // without a plan, kInvalidInput for a non-finite state or a point-mass state below 0.2 m.
   Status Policy(double t_s, const Vec6& x, Vec3* acc, Vec2* cop) const;
-  // The request of the active plan (nullptr without one).
+  // The request of the active plan (nullptr without one), in the plan's ground frame.
   const planner::PlanRequest* active_request() const;
+  double ground_z() const { return ground_z_; }
   const HandoffStats& stats() const;
   // The point-mass planner's workspace and the LIPM planner's (benchmarks, tests).
   PlanHandoff<WalkPointMassPlanner>& point_mass() { return point_mass_; }
@@ -69,6 +73,9 @@ class WalkPlanner {
   PlanHandoff<WalkPointMassPlanner> point_mass_;
   PlanHandoff<WalkLipmPlanner> lipm_;
   std::uint64_t published_ = 0;
+  planner::PlanRequest shifted_;   // the request in the ground frame
+  double pending_ground_z_ = 0.0;  // ground height of the plan in flight
+  double ground_z_ = 0.0;          // ground height of the active plan
 };
 
 }  // namespace fw::walking

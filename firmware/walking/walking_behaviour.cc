@@ -203,6 +203,11 @@ Status WalkingBehaviour::BuildSteps(double t0_s, StepQueue* out) {
       const ScheduledStep& cur = (*out)[0];
       if (cur.closing) return Status::kOk;  // the walk ends with the current step
       (cur.target.side == FootSide::kLeft ? g.left : g.right) = cur.target.pose;
+      // Level walking: the steps to come are at the height of the stance foot as estimated now,
+      // not chained from earlier targets (the estimate's height moves by millimetres at every
+      // touchdown; chained targets fell 11 cm behind it in 60 steps).
+      (cur.target.side == FootSide::kLeft ? g.left : g.right).pos_m.z() =
+          feet_[static_cast<std::size_t>(SideIndex(OtherSide(cur.target.side)))].pos_m.z();
       g.first_swing = OtherSide(cur.target.side);
       g.count = config_.plan_steps > 1 ? config_.plan_steps - 1 : 1;
       done += cur.frame_distance_m;
@@ -312,7 +317,7 @@ void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
   }
   Vec6 x0;
   x0 << com_target_, Vec3::Zero();
-  if (Ok(planner_.Request(tick_, req, x0))) {
+  if (Ok(planner_.Request(tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z())))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
     mode_ = WalkMode::kStarting;
@@ -344,7 +349,8 @@ void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const Walkin
         config_.offset_ramp_s > 0.0 ? Clamp((t0 - offset_t0_s_) / config_.offset_ramp_s, 0.0, 1.0) : 1.0;
     x0 << p.com_m + a * offset_, p.com_vel_mps;
   }
-  if (Ok(planner_.Request(tick_, req, x0))) {
+  const double ground = feet_[static_cast<std::size_t>(SideIndex(OtherSide(steps_[0].target.side)))].pos_m.z();
+  if (Ok(planner_.Request(tick_, req, x0, ground))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
   }
@@ -475,6 +481,30 @@ void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, const W
   }
 }
 
+void WalkingBehaviour::UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {
+  if (!(config_.placement_gain > 0.0) || gait_.phase() != GaitPhase::kSwing || steps_.empty()) {
+    if (!gait_.swinging()) placement_m_.setZero();
+    return;
+  }
+  ComPlanPoint p;
+  if (!Ok(planner_.Sample(t_s, &p))) return;
+  const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
+  const Vec2 e_pos = (dyn.CoM() + off).head<2>() - (p.com_m + alpha_ * offset_).head<2>();
+  const Vec2 e_vel = dyn.CoMVelocity().head<2>() - p.com_vel_mps.head<2>();
+  const double omega = std::sqrt(-dyn.gravity().z() / com_height_m_);
+  Vec2 d = config_.placement_gain * (e_pos + e_vel / omega);
+  const double n = d.norm();
+  if (n > config_.placement_max_m) d *= config_.placement_max_m / n;
+  // The adjusted step must still be a valid step from the stance foot.
+  const ScheduledStep& s = steps_[0];
+  FootPose want = s.target.pose;
+  want.pos_m.head<2>() += d;
+  CommandCheck check;
+  const FootPose got = SaturateStep(feet_[static_cast<std::size_t>(SideIndex(OtherSide(s.target.side)))],
+                                    s.target.side, want, config_.limits, &check);
+  placement_m_ = got.pos_m.head<2>() - s.target.pose.pos_m.head<2>();
+}
+
 void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t) {
   const std::array<bool, 2> plan = gait_.contact_plan();
   t->in_contact = plan;
@@ -484,6 +514,10 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
     const bool swinging = gait_.swinging() && SideIndex(gait_.swing_side()) == c;
     if (swinging && gait_.phase() == GaitPhase::kSwing) {
       (void)swing_.Sample(t_s, &f);
+      // Eq. 5.4: the placement feedback blended in over the swing (position only).
+      const double swing_s = swing_.end_s() - swing_.start_s();
+      const double a = swing_s > 0.0 ? Clamp((t_s - swing_.start_s()) / swing_s, 0.0, 1.0) : 1.0;
+      f.pos_m.head<2>() += a * placement_m_;
     } else if (swinging) {
       // 4.2.1 late touchdown: straight down, fast.
       Vec3 p;
@@ -608,6 +642,7 @@ void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
   }
   com_target_ = t->com_pos_m;
   com_vel_target_ = t->com_vel_mps;
+  UpdatePlacement(t_s, dyn, in);
   FootTargets(t_s, dyn, t);
   for (int j = 0; j < wbc::kNumJoints; ++j) {
     t->joint_q_ref_rad[j] = config_.posture_joint[static_cast<std::size_t>(j)] ? config_.joint_posture_rad[j] : q(7 + j);

@@ -107,6 +107,7 @@ class WalkingBehaviour {
   const wbc::FrameTarget& foot_target(int side) const { return foot_target_[static_cast<std::size_t>(side)]; }
   const FootPose& foot(int side) const { return feet_[static_cast<std::size_t>(side)]; }
   const Vec3& plan_offset() const { return offset_; }
+  const Vec2& placement_adjustment() const { return placement_m_; }
   double offset_alpha() const { return alpha_; }
   const StepQueue& steps() const { return steps_; }
   // The command in force (what was accepted last).
@@ -125,6 +126,7 @@ class WalkingBehaviour {
   void OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed);
   void PlanTargets(double t_s, const RobotDynamics& dyn, const WalkingInput& in, wbc::IdTargets* t);
   void FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t);
+  void UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
   double DoubleSupportOf(double step_time_s) const;
 
   WalkingConfig config_;
@@ -168,6 +170,7 @@ class WalkingBehaviour {
   double offset_t0_s_ = 0.0;
   double alpha_ = 0.0;
 
+  Vec2 placement_m_ = Vec2::Zero();  // foot placement feedback of the current swing (world xy)
   Vec3 com_target_ = Vec3::Zero();
   Vec3 com_vel_target_ = Vec3::Zero();
   Vec2 cop_target_ = Vec2::Zero();

@@ -50,7 +50,8 @@ Status ValidateWalkingConfig(const WalkingConfig& c) {
     if (!std::isfinite(x) || !(x > 0.0)) return Status::kInvalidInput;
   }
   const double non_negative[] = {c.double_support_s, c.stance_width_m, c.touchdown_depth_m, c.com_height_drop_m, c.offset_ramp_s,
-                                 c.late_speed_mps,   c.late_acc_mps2,  c.settle_after_s, c.switch_blend_s};
+                                 c.late_speed_mps,   c.late_acc_mps2,  c.settle_after_s, c.switch_blend_s,
+                                 c.placement_gain,   c.placement_max_m};
   for (double x : non_negative) {
     if (!std::isfinite(x) || x < 0.0) return Status::kInvalidInput;
   }

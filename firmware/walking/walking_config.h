@@ -58,6 +58,12 @@ struct WalkingConfig {
   // switch_blend_s, so tracking errors do not accumulate from step to step.
   bool replan_from_estimate = false;
   double switch_blend_s = 0.1;
+  // Foot placement feedback during the swing (a capture-point form of thesis 5.2; Eq. 5.4 blends
+  // it in over the swing): the swing target moves by gain (e_x + e_v / omega) in the ground
+  // plane, e the estimated CoM's error against the plan, limited to placement_max_m and then
+  // saturated as any step. 0 turns it off (pure thesis 4.2: the plan offset of Eq. 4.3 alone).
+  double placement_gain = 0.0;
+  double placement_max_m = 0.15;
   // Eq. 4.3: alpha ramps from 0 to 1 over this after each touchdown.
   double offset_ramp_s = 0.1;
   // 4.2.1 late touchdown: the swing foot is driven down at this speed and acceleration.
