@@ -69,6 +69,8 @@ class LockstepRunner {
   const behaviour::HoldPosture& behaviour() const { return controller_->hold(); }
   // The firmware's top-level controller (hold posture only unless the scenario is a balance one).
   const controller::Controller& controller() const { return *controller_; }
+  // For tests and scenarios that send motion commands between ticks.
+  controller::Controller& mutable_controller() { return *controller_; }
   // Installs the controller's stage hook (benchmarks time the stages of a tick with it).
   void SetControllerStageHook(controller::StageHook hook, void* context) { controller_->SetStageHook(hook, context); }
   const hal::SensorFrame& last_sensors() const { return sensors_; }

@@ -177,7 +177,28 @@ void WalkingBehaviour::StandingTarget(double t_s, wbc::IdTargets* t) {
 
 Status WalkingBehaviour::BuildSteps(double t0_s, StepQueue* out) {
   const bool start = out->empty();
-  if (command_.kind == MotionKind::kWalkFootsteps) {
+  if (start) walk_kind_ = command_.kind;
+  if (walk_kind_ == MotionKind::kWalkFootsteps && stop_requested_ && !start) {
+    // Stop during a list: finish the current step, then one closing step beside it.
+    GeneratorInput g;
+    g.velocity = VelocityCommand{0.0, 0.0, 0.0, config_.default_step_time_s};
+    g.left = feet_[0];
+    g.right = feet_[1];
+    const ScheduledStep& cur = (*out)[0];
+    (cur.target.side == FootSide::kLeft ? g.left : g.right) = cur.target.pose;
+    g.first_swing = OtherSide(cur.target.side);
+    g.width_m = width_m_;
+    g.count = 1;
+    g.close_after = true;
+    GeneratorOutput gen;
+    CommandCheck check;
+    if (!cur.closing && Ok(GenerateFootsteps(g, config_.limits, &gen, &check)) && !gen.steps.empty()) {
+      ScheduledStep st;
+      st.target = gen.steps[0];
+      st.closing = true;
+      (void)out->PushBack(st);
+    }
+  } else if (walk_kind_ == MotionKind::kWalkFootsteps) {
     if (start) {
       for (const FootstepTarget& f : command_.footsteps) {
         ScheduledStep s;

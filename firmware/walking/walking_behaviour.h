@@ -142,6 +142,7 @@ class WalkingBehaviour {
   Mat3 pelvis_rot0_ = Mat3::Identity(), torso_rot0_ = Mat3::Identity();
 
   MotionCommand command_;
+  MotionKind walk_kind_ = MotionKind::kNone;  // the walk in progress: velocity or footsteps
   bool stop_requested_ = false;
   double walked_distance_m_ = 0.0;   // walking-frame distance of the steps planned so far
   std::array<FootPose, 2> feet_{};   // the feet's last touchdown poses (estimate world)
