@@ -71,25 +71,30 @@ void WalkScenario::BeforeTick(controller::Controller* c, double t_s) {
   const Status s = c->SetMotionCommand(cmd, &check);
   if (s == Status::kNotReady) return;  // the behaviour has not started yet: next tick
   sent_ = true;
-  char buf[256];
+  char* buf = pending_message_;
+  const std::size_t size = sizeof pending_message_;
   if (Ok(s)) {
     char sat[160];
     walking::FormatSaturation(check.saturated, sat, sizeof sat);
-    std::snprintf(buf, sizeof buf, "%s command accepted at t = %.3f s; saturated to the limits: %s (%d values)",
+    std::snprintf(buf, size, "%s command accepted at t = %.3f s; saturated to the limits: %s (%d values)",
                   walking::MotionKindName(cmd.kind), t_s, sat, check.saturated_values);
   } else {
-    std::snprintf(buf, sizeof buf, "%s command REJECTED at t = %.3f s (%s): %s%s%s; the robot keeps standing",
-                  walking::MotionKindName(cmd.kind), t_s, StatusName(s), walking::CommandErrorName(check.error),
-                  check.error_index >= 0 ? " at footstep " : "",
-                  check.error_index >= 0 ? std::to_string(check.error_index + 1).c_str() : "");
+    char where[48] = "";
+    if (check.error_index >= 0) std::snprintf(where, sizeof where, " at footstep %d", check.error_index + 1);
+    std::snprintf(buf, size, "%s command REJECTED at t = %.3f s (%s): %s%s; the robot keeps standing",
+                  walking::MotionKindName(cmd.kind), t_s, StatusName(s), walking::CommandErrorName(check.error), where);
   }
-  figures_.command_message = buf;
-  std::printf("sim: %s\n", buf);
-  std::fflush(stdout);
+  message_pending_ = true;
 }
 
 void WalkScenario::AfterTick(const controller::Controller& c, const OdeWorld& world, int pelvis_link,
                              const int sole_link[2], double t_s) {
+  if (message_pending_) {
+    message_pending_ = false;
+    figures_.command_message = pending_message_;
+    std::printf("sim: %s\n", pending_message_);
+    std::fflush(stdout);
+  }
   const Vec3 pelvis = world.LinkPose(pelvis_link).translation();
   const Vec2 pelvis_ctl = pelvis.head<2>() - frame_offset_;
   if (pelvis.z() < 0.6) figures_.fell = true;

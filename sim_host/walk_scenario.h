@@ -52,6 +52,10 @@ class WalkScenario {
   WalkOptions options_;
   walking::FootstepList footsteps_;
   bool sent_ = false;
+  // The command's message, made in BeforeTick (inside the firmware half of a tick, so without
+  // heap) and printed in AfterTick.
+  char pending_message_[320] = {};
+  bool message_pending_ = false;
   Vec2 frame_offset_ = Vec2::Zero();
   Vec2 pelvis_start_ = Vec2::Zero();
   bool have_start_ = false;
