@@ -1,11 +1,37 @@
 // walk_planner.cc: the two CoM planners behind one hand-off face, and plan sampling.
 #include "firmware/walking/walk_planner.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "firmware/planner/reference_trajectory.h"
 
 namespace fw::walking {
+
+bool ValueFunctionTerm(const ComPlanPoint& p, bool planar, Mat6* value_sqrt, Vec6* setpoint) {
+  static constexpr int kAll[6] = {0, 1, 2, 3, 4, 5};
+  static constexpr int kPlanar[4] = {0, 1, 3, 4};
+  const int n = planar ? 4 : 6;
+  const int* rows = planar ? kPlanar : kAll;
+  Mat6 vxx = Mat6::Identity();  // identity on the unused rows keeps the factorisation defined
+  Vec6 vx = Vec6::Zero();
+  for (int i = 0; i < n; ++i) {
+    vx(i) = p.vx(rows[i]);
+    for (int j = 0; j < n; ++j) vxx(i, j) = p.vxx(rows[i], rows[j]);
+  }
+  if (!vxx.allFinite() || !vx.allFinite()) return false;
+  const Eigen::LLT<Mat6> llt(vxx);
+  if (llt.info() != Eigen::Success) return false;
+  const Mat6 u = llt.matrixU();
+  const Vec6 step = llt.solve(vx);
+  value_sqrt->setZero();
+  *setpoint = p.x_nom;
+  for (int i = 0; i < n; ++i) {
+    (*setpoint)(rows[i]) -= step(i);
+    for (int j = 0; j < n; ++j) (*value_sqrt)(rows[i], rows[j]) = u(i, j);
+  }
+  return true;
+}
 
 Status WalkPlanner::Configure(PlannerModel model, const HandoffConfig& handoff, const planner::DdpConfig& ddp,
                               double mass_kg, double gravity_mps2, double lipm_height_m) {

@@ -30,6 +30,12 @@ struct ComPlanPoint {
   Mat6 vxx = Mat6::Zero();           // d2V/dX2
 };
 
+// The ID QP's value-function term from a plan point (Eq. 3.22-3.23): V_xx = V'^T V' (Cholesky,
+// upper factor) and the set point X* = x_nom - V_xx^-1 V_x, the minimum of the local model of
+// Eq. 2.2. planar: only rows (x, y, xd, yd) (the LIPM has no z); the other rows of V' are zero.
+// false (outputs untouched) when V_xx is not positive definite on those rows.
+bool ValueFunctionTerm(const ComPlanPoint& p, bool planar, Mat6* value_sqrt, Vec6* setpoint);
+
 class WalkPlanner {
  public:
   // kOk; kInvalidInput (bad hand-off or DDP settings, non-positive mass, gravity or height).

@@ -1,7 +1,6 @@
 // walking_behaviour.cc: the walking behaviour's modes, steps, plans and targets (see the header).
 #include "firmware/walking/walking_behaviour.h"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "firmware/behaviour/min_jerk.h"
@@ -472,20 +471,15 @@ void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, const W
   // Value function (Eq. 3.22): V ~ 0.5 (X' - X*)' Vxx (X' - X*) with X* = x_nom - Vxx^-1 V_x, the
   // minimum of the local model of Eq. 2.2, at the next tick; V' = L' (Vxx = L L').
   ComPlanPoint next;
-  if (Ok(planner_.Sample(t_s + dt_s_, &next))) {
-    const Eigen::LDLT<Mat6> ldlt(next.vxx);
-    Eigen::LLT<Mat6> llt(next.vxx);
-    if (llt.info() == Eigen::Success && ldlt.info() == Eigen::Success) {
-      Vec6 xs = next.x_nom - ldlt.solve(next.vx);
-      xs.head<3>() += alpha_ * offset_;
-      t->value_sqrt = llt.matrixU();
-      t->value_setpoint = xs;
-    } else {
-      // LIPM (z rows zero) or not positive definite: only the rows that are (LDLT of the
-      // positive block would do; the term is simply left out).
-      t->value_sqrt.setZero();
-      t->value_setpoint << t->com_pos_m, t->com_vel_mps;
-    }
+  t->value_sqrt.setZero();
+  t->value_setpoint << t->com_pos_m, t->com_vel_mps;
+  Mat6 v_sqrt;
+  Vec6 setpoint;
+  if (Ok(planner_.Sample(t_s + dt_s_, &next)) &&
+      ValueFunctionTerm(next, config_.planner_model == PlannerModel::kLipm, &v_sqrt, &setpoint)) {
+    setpoint.head<3>() += alpha_ * offset_;  // in the frame the plan is followed in (Eq. 4.3)
+    t->value_sqrt = v_sqrt;
+    t->value_setpoint = setpoint;
   }
   // Weight split and CoP per foot from the planned CoP.
   const std::array<bool, 2> plan = gait_.contact_plan();

@@ -36,6 +36,20 @@ TEST(WalkLong, TwentyMetresAtPointFourWithPointEightSecondSteps) {
   EXPECT_EQ(rec.figures.pauses, 0u);
 }
 
+TEST(WalkLong, TwentyMetresWithTheValueFunctionTerm) {
+  SKIP_UNLESS_LONG();
+  SimOptions o = WalkOptions(58.0);
+  o.walk.distance_m = 20.0;
+  o.walk.value_weight = 100.0;
+  WalkRecord rec;
+  std::string error;
+  ASSERT_TRUE(RunWalk(o, &rec, &error)) << error;
+  PrintFigures("20 m, value function w_V 100", rec);
+  ExpectHealthyWalk(rec);
+  EXPECT_GT(rec.figures.distance_m, 19.5);
+  EXPECT_LT(rec.figures.com_tracking_rms_m, 0.02);
+}
+
 TEST(WalkLong, NinetyDegreeTurnInPlace) {
   SKIP_UNLESS_LONG();
   // Eight steps of the generator at pi/2 / 8 per step, then a closing step: a footstep list

@@ -128,6 +128,24 @@ TEST(Walk, BadCommandsAreRejectedOrSaturatedAndNothingRunsHalfValidated) {
   EXPECT_EQ(rec.walking.walks, 0u);
 }
 
+// The LIPM planner (thesis 5.2.3) with the DDP value function in the ID QP (Eq. 3.22, weight
+// 100: measured 10.4 mm CoM RMS on 3 m against 13.1 mm without it).
+TEST(Walk, LipmPlanWithTheValueFunctionTermWalksTwoMetres) {
+  SimOptions o = WalkOptions(11.0);
+  o.walk.speed_mps = 0.4;
+  o.walk.distance_m = 2.0;
+  o.walk.planner = "lipm";
+  o.walk.value_weight = 100.0;
+  WalkRecord rec;
+  std::string error;
+  ASSERT_TRUE(RunWalk(o, &rec, &error)) << error;
+  PrintFigures("lipm + value function", rec);
+  ExpectHealthyWalk(rec);
+  EXPECT_NEAR(rec.figures.distance_m, 2.0, 0.15);
+  EXPECT_LT(rec.figures.com_tracking_rms_m, 0.02);
+  EXPECT_EQ(rec.final_walk_mode, walking::WalkMode::kStanding);
+}
+
 TEST(Walk, RepeatsBitForBit) {
   SimOptions o = WalkOptions(5.0);
   o.walk.speed_mps = 0.3;
