@@ -348,6 +348,8 @@ void LockstepRunner::FirmwareStep() {
   if (walk_) walk_->BeforeTick(controller_.get(), static_cast<double>(t_ns) * 1e-9);
   const Status st = controller_->Step(sensors_, t_ns, commands_);
   const hal::HalStatus tx = io_->Send(commands_);
+  // The planner's slower task, outside the tick (published L ticks after its request).
+  (void)controller_->RunPlannerWork();
   if (rx != hal::HalStatus::kOk || tx != hal::HalStatus::kOk || st != Status::kOk) ++stats_.controller_errors;
   if (recorder_) {
     record_->tick = static_cast<std::uint64_t>(tick_);

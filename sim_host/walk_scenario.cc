@@ -16,6 +16,8 @@ bool WalkScenario::Init(const WalkOptions& options, std::string* error) {
 
 bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error) const {
   c->walking_enabled = true;
+  // The planner as the slower task: requested in the tick, solved after it (LockstepRunner).
+  c->walking.handoff.synchronous = false;
   c->walking.planner_model =
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
   walking::ApplyWalkingIdWeights(&c->id);

@@ -168,6 +168,14 @@ Status Controller::SetMotionCommand(const walking::MotionCommand& command, walki
   return walking_.SetCommand(command, check);
 }
 
+bool Controller::PlannerWorkPending() const { return configured_ && config_.walking_enabled && walking_.PlannerWorkPending(); }
+
+bool Controller::RunPlannerWork() {
+  if (!PlannerWorkPending()) return false;
+  walking_.RunPlannerWork();
+  return true;
+}
+
 Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame& out) {
   Hook(ControllerStage::kTickStart);
   if (!configured_) {

@@ -103,6 +103,12 @@ class Controller {
   // Motion command for the walking behaviour (walking_enabled): validated at once; statuses of
   // WalkingBehaviour::SetCommand, kNotReady before the whole-body hand-over or without walking.
   Status SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check);
+  // The walking planner's slower task (DESIGN.md section 2): with a deferred hand-off
+  // (walking.handoff.synchronous = false) a replan requested inside Step waits until this is
+  // called, outside the tick: by the simulation and the replay after each Step (bit for bit the
+  // synchronous result), by a second thread on the robot. True when it solved something.
+  bool PlannerWorkPending() const;
+  bool RunPlannerWork();
 
   void SetStageHook(StageHook hook, void* context) {
     hook_ = hook;

@@ -131,6 +131,8 @@ class PlanHandoff {
 
   const Plan* active() const { return plans_[front_].valid ? &plans_[front_] : nullptr; }
   bool in_flight() const { return state_.load(std::memory_order_acquire) != kIdle; }
+  // DDP iterations of the last solve (also when it is not published yet).
+  int last_iterations() const { return iterations_; }
   // A solve has finished and waits for its due tick.
   bool result_ready() const { return state_.load(std::memory_order_acquire) == kDone; }
   std::uint64_t due_tick() const { return due_tick_; }

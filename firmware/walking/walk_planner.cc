@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "firmware/planner/reference_trajectory.h"
+#include "firmware/probe/tick_probe.h"
 
 namespace fw::walking {
 
@@ -40,9 +41,12 @@ Status WalkPlanner::Configure(PlannerModel model, const HandoffConfig& handoff, 
       (model != PlannerModel::kPointMass && model != PlannerModel::kLipm)) {
     return Status::kInvalidInput;
   }
-  Status s = point_mass_.Configure(handoff);
-  if (Ok(s)) s = lipm_.Configure(handoff);
+  HandoffConfig deferred = handoff;
+  deferred.synchronous = false;  // a synchronous request is solved by Request below, marked
+  Status s = point_mass_.Configure(deferred);
+  if (Ok(s)) s = lipm_.Configure(deferred);
   if (!Ok(s)) return s;
+  synchronous_ = handoff.synchronous;
   model_ = model;
   WalkPointMassPlanner& pm = point_mass_.planner();
   pm.model.mass_kg = mass_kg;
@@ -81,8 +85,27 @@ Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& requ
     xl << x(0), x(1), x(3), x(4);
     s = lipm_.Request(tick, shifted_, xl);
   }
-  if (Ok(s)) pending_ground_z_ = ground_z_m;
+  if (Ok(s)) {
+    pending_ground_z_ = ground_z_m;
+    if (synchronous_) RunPending();
+  }
   return s;
+}
+
+bool WalkPlanner::WorkPending() const {
+  return model_ == PlannerModel::kPointMass ? point_mass_.WorkPending() : lipm_.WorkPending();
+}
+
+void WalkPlanner::RunPending() {
+  if (!WorkPending()) return;
+  const probe::Scope mark(probe::Component::kPlanner);
+  if (model_ == PlannerModel::kPointMass) {
+    point_mass_.RunPending();
+  } else {
+    lipm_.RunPending();
+  }
+  probe::Count(probe::Counter::kDdpIterations,
+               model_ == PlannerModel::kPointMass ? point_mass_.last_iterations() : lipm_.last_iterations());
 }
 
 bool WalkPlanner::Update(std::uint64_t tick) {

@@ -53,6 +53,10 @@ class WalkPlanner {
   // xdd = (x - px) Fz / (m z) needs z above the CoP, not above the estimator's origin, which
   // drifts in height by millimetres per step (touchdown anchors). Samples come back in world z.
   Status Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0, double ground_z_m);
+  // Deferred hand-off (HandoffConfig::synchronous false): a request waits for RunPending.
+  bool WorkPending() const;
+  // Solves the pending request inside a probe::Component::kPlanner mark (DDP iterations counted).
+  void RunPending();
   // Once per tick; true when a new plan became active in this tick.
   bool Update(std::uint64_t tick);
   bool has_plan() const;
@@ -79,6 +83,7 @@ class WalkPlanner {
   PlanHandoff<WalkPointMassPlanner> point_mass_;
   PlanHandoff<WalkLipmPlanner> lipm_;
   std::uint64_t published_ = 0;
+  bool synchronous_ = true;        // solve inside Request (the hand-offs themselves defer)
   planner::PlanRequest shifted_;   // the request in the ground frame
   double pending_ground_z_ = 0.0;  // ground height of the plan in flight
   double ground_z_ = 0.0;          // ground height of the active plan

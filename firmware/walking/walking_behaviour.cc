@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "firmware/behaviour/min_jerk.h"
+#include "firmware/probe/tick_probe.h"
 
 namespace fw::walking {
 namespace {
@@ -501,6 +502,7 @@ void WalkingBehaviour::UpdatePlacement(double t_s, const RobotDynamics& dyn, con
     if (!gait_.swinging()) placement_m_.setZero();
     return;
   }
+  const probe::Scope mark(probe::Component::kMiddleLevel);
   ComPlanPoint p;
   if (!Ok(planner_.Sample(t_s, &p))) return;
   const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
@@ -557,6 +559,7 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
 
 void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
                             wbc::IdTargets* t) {
+  const probe::Scope mark(probe::Component::kBehaviour);
   *t = wbc::IdTargets{};
   if (!started_) {
     t->com_pos_m = dyn.CoM();

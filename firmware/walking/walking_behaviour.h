@@ -90,6 +90,10 @@ class WalkingBehaviour {
   void Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
             wbc::IdTargets* targets);
 
+  // The planner's slower task (walk_planner.h): pending work and its execution.
+  bool PlannerWorkPending() const { return planner_.WorkPending(); }
+  void RunPlannerWork() { planner_.RunPending(); }
+
   WalkMode mode() const { return mode_; }
   GaitPhase phase() const { return gait_.phase(); }
   const GaitStateMachine& gait() const { return gait_; }
