@@ -244,6 +244,16 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   v.balance_enabled = IsBalanceScenario(options_.scenario);
   v.force_compensation = options_.force_compensation;
   v.gravity_mps2 = options_.gravity_mps2 > 0.0 ? options_.gravity_mps2 : 0.0;
+  if (walk_) {
+    const WalkOptions& w = options_.walk;
+    if (!w.footsteps_path.empty() || w.lateral_mps != 0.0 || w.turn_radps != 0.0 || w.step_time_s != 0.0 ||
+        w.distance_m != 0.0 || w.planner != "point_mass" || w.value_weight >= 0.0 || w.command_t_s != 0.0 ||
+        w.speed_mps < 0.0) {
+      *error = options_.record_path + ": a walk recording replays --walk-speed V (>= 0) alone; other walking options are not in the recording header";
+      return false;
+    }
+    v.walk_speed_mps = w.speed_mps;
+  }
   if (!app::FormatControllerVariant(v, h.controller.data(), h.controller.size())) {
     *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
     return false;

@@ -66,6 +66,14 @@ Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
       const double g = std::strtod(buf, &end);
       if (end != buf + val_n || !std::isfinite(g) || g < 0.0) return Status::kParseError;
       v.gravity_mps2 = g;
+    } else if (Is(key, key_n, "walk")) {
+      char buf[40] = {};
+      if (val_n == 0 || val_n >= sizeof(buf)) return Status::kParseError;
+      std::memcpy(buf, val, val_n);
+      char* end = nullptr;
+      const double w = std::strtod(buf, &end);
+      if (end != buf + val_n || !std::isfinite(w) || w < 0.0) return Status::kParseError;
+      v.walk_speed_mps = w;
     } else {
       return Status::kParseError;
     }
@@ -83,7 +91,16 @@ bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t 
   }
   const int len = std::snprintf(out, n, "task=%s balance=%s fcomp=%s gravity=%s", behaviour::BalanceTaskName(v.task),
                                 v.balance_enabled ? "on" : "off", v.force_compensation ? "on" : "off", g);
-  return len >= 0 && static_cast<std::size_t>(len) < n;
+  if (len < 0 || static_cast<std::size_t>(len) >= n) return false;
+  if (v.walk_speed_mps < 0.0) return true;
+  char w[40] = {};
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(w, sizeof(w), "%.*g", digits, v.walk_speed_mps);
+    if (std::strtod(w, nullptr) == v.walk_speed_mps) break;
+  }
+  const std::size_t used = static_cast<std::size_t>(len);
+  const int more = std::snprintf(out + used, n - used, " walk=%s", w);
+  return more >= 0 && used + static_cast<std::size_t>(more) < n;
 }
 
 Status RobotController::Configure(const ControllerVariant& variant) {
@@ -95,6 +112,14 @@ Status RobotController::Configure(const ControllerVariant& variant) {
   c.force_compensation = c.offset_com_target = variant.force_compensation;
   if (variant.gravity_mps2 > 0.0) c.estimator.gravity_mps2 = variant.gravity_mps2;
   if (max_qp_iterations_ >= 0) c.id.max_qp_iterations = max_qp_iterations_;
+  if (variant.walk_speed_mps >= 0.0) {
+    // As sim_host/walk_scenario.cc configures scenario walk.
+    c.walking_enabled = true;
+    walking::ApplyWalkingIdWeights(&c.id);
+    c.joint.alpha = walking::kWalkingVelocityAlpha;
+    c.walking.handoff.synchronous = !deferred_planner_;
+  }
+  walk_sent_ = false;
   config_ = c;
   variant_ = variant;
   controller_.SetStageHook(&RobotController::OnStage, this);
@@ -147,6 +172,13 @@ Status RobotController::Step(const hal::SensorFrame& sensors, double t_s, hal::C
   const hal::TimeNs t_ns = time_ok ? static_cast<hal::TimeNs>(std::llround(t_s * 1e9)) : last_t_ns_;
   last_t_ns_ = t_ns;
   const std::uint64_t wbc_before = controller_.stats().wbc_ticks;
+  if (variant_.walk_speed_mps >= 0.0 && !walk_sent_ && controller_.mode() == controller::ControllerMode::kBalance) {
+    walking::MotionCommand cmd;
+    cmd.kind = walking::MotionKind::kWalkVelocity;
+    cmd.velocity.vx_mps = variant_.walk_speed_mps;
+    walking::CommandCheck check;
+    walk_sent_ = controller_.SetMotionCommand(cmd, &check) != Status::kNotReady;
+  }
   Status s = controller_.Step(sensors, t_ns, *out);
   if (!time_ok && s == Status::kOk) s = Status::kInvalidInput;
   if (open_ != probe::Component::kCount) Mark(probe::Component::kCount);  // a hook left open

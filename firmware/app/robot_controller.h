@@ -32,12 +32,17 @@ struct ControllerVariant {
   bool balance_enabled = false;
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
   double gravity_mps2 = 0.0;       // > 0: the estimator's gravity; 0: the default (9.81)
+  // >= 0: the walking behaviour (firmware/walking/) instead of the balance script, sent a forward
+  // walk at this speed (m/s, default step time) at its first whole-body tick, as `sim --scenario
+  // walk --walk-speed V` does. < 0: no walking.
+  double walk_speed_mps = -1.0;
 };
 
 // Text form: space-separated key=value, any subset, e.g.
 //   "task=stand balance=on fcomp=on gravity=9.81"
 // keys: task (stand | shift_left | squat | stand_on_left), balance (on | off), fcomp (on | off),
-// gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double).
+// gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double),
+// walk (m/s, >= 0; written only when walking).
 // "" gives the defaults. kParseError for an unknown key or value.
 Status ParseControllerVariant(const char* text, ControllerVariant* variant);
 // Writes the text form (always NUL-terminated, truncated to n - 1 characters). false when it
@@ -70,6 +75,12 @@ class RobotController final : public Controller {
   // Iteration caps of the iterative methods inside the tick (for the cap tests): the whole-body
   // QP's active-set changes. Takes effect at the next Configure.
   void set_max_qp_iterations(int cap) { max_qp_iterations_ = cap; }
+  // Walking: true defers the planner's solves to RunPlannerWork (called outside the tick: the
+  // timing tool measures the tick without them); false (default) solves inside the tick. Both
+  // give the same bits. Takes effect at the next Configure.
+  void set_deferred_planner(bool deferred) { deferred_planner_ = deferred; }
+  bool PlannerWorkPending() const { return controller_.PlannerWorkPending(); }
+  bool RunPlannerWork() { return controller_.RunPlannerWork(); }
 
  private:
   static void OnStage(void* self, controller::ControllerStage stage);
@@ -79,6 +90,8 @@ class RobotController final : public Controller {
   controller::Controller controller_;
   ControllerVariant variant_;
   int max_qp_iterations_ = -1;  // < 0: the default of wbc::IdParams
+  bool deferred_planner_ = false;
+  bool walk_sent_ = false;      // the variant's walk command was accepted
   hal::TimeNs last_t_ns_ = 0;
   probe::Component open_ = probe::Component::kCount;  // the mark open inside Step
 };

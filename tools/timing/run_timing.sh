@@ -14,6 +14,9 @@
 #   one_foot  5.9 s of the one_foot scenario (CoM over the left foot, the right foot lifts);
 #             counted 4.60-5.90 s: the unloading of the right foot, the contact switch, single
 #             support
+#   walk      5.2 s of scenario walk at 0.4 m/s (0.8 s steps; first liftoff at 3.3 s); counted
+#             3.60-5.20 s: two steps (swings, touchdowns, weight transfers) and two replans,
+#             which run after their tick (pseudo-recording walk_planner, per call)
 # --planner adds the high and middle levels per call (tools/timing/planner_cases.h).
 # The coverage table of the report counts double/single support and switches from the recorded
 # foot force/torque frames (normal force > 100 N).
@@ -49,10 +52,11 @@ record() {
 record stand --scenario stand --duration 2.0
 record push --scenario stand --duration 2.6 --push t=2.0,body=pelvis,fx=0,fy=800,fz=0,dur=0.1
 record one_foot --scenario one_foot --duration 5.9
+record walk --scenario walk --walk-speed 0.4 --duration 5.2
 
 args=(--callgrind-out "$out/cg/cg.out" --report "$out/report.txt" --per-tick "$out/per_tick.txt"
       --recording "stand=$out/stand.rec@1400" --recording "push=$out/push.rec@1950"
-      --recording "one_foot=$out/one_foot.rec@4600" --planner)
+      --recording "one_foot=$out/one_foot.rec@4600" --recording "walk=$out/walk.rec@3600" --planner)
 [[ $ticks != 0 ]] && args+=(--ticks "$ticks")
 [[ -n $budget ]] && args+=(--budget "$budget")
 args+=(${extra[@]+"${extra[@]}"})

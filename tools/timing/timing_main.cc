@@ -33,10 +33,13 @@ fw::app::RobotController g_controller;
 
 // Counts the ticks from `from` on: before that no sink is installed and callgrind does not
 // instrument (so the warm-up ticks run fast and are not counted).
+// A walking recording's replans run after their tick (deferred planner): each one is counted as
+// a call of its own into `planner` (when given), outside the tick it was requested in.
 class CostHooks final : public fw::replay::TickHooks, public fw::timing::CaseHooks {
  public:
-  CostHooks(fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs, std::uint64_t from)
-      : sink_(sink), costs_(costs), from_(from) {
+  CostHooks(fw::timing::CallgrindSink* sink, fw::timing::RecordingCosts* costs, std::uint64_t from,
+            fw::timing::RecordingCosts* planner = nullptr)
+      : sink_(sink), costs_(costs), from_(from), planner_(planner) {
     fw::probe::SetSink(nullptr);
     fw::timing::CallgrindSink::StopInstrumentation();
   }
@@ -51,10 +54,20 @@ class CostHooks final : public fw::replay::TickHooks, public fw::timing::CaseHoo
     sink_->BeginTick();
   }
   void AfterTick(std::uint64_t tick, fw::Status status) override {
-    if (tick < from_) return;
-    costs_->tick_index.push_back(tick);
-    costs_->ticks.push_back(sink_->tick());
-    if (status != fw::Status::kOk) ++costs_->non_ok;
+    if (tick >= from_) {
+      costs_->tick_index.push_back(tick);
+      costs_->ticks.push_back(sink_->tick());
+      if (status != fw::Status::kOk) ++costs_->non_ok;
+    }
+    if (!g_controller.PlannerWorkPending()) return;
+    if (tick < from_ || planner_ == nullptr) {
+      (void)g_controller.RunPlannerWork();  // needed for the replay, not counted
+      return;
+    }
+    sink_->BeginTick();
+    (void)g_controller.RunPlannerWork();
+    planner_->tick_index.push_back(tick);
+    planner_->ticks.push_back(sink_->tick());
   }
   void Before(std::uint64_t index) override { BeforeTick(index); }
   void After(std::uint64_t index, fw::Status status) override { AfterTick(index, status); }
@@ -63,6 +76,7 @@ class CostHooks final : public fw::replay::TickHooks, public fw::timing::CaseHoo
   fw::timing::CallgrindSink* sink_;
   fw::timing::RecordingCosts* costs_;
   std::uint64_t from_;
+  fw::timing::RecordingCosts* planner_;
   bool counting_ = false;
 };
 
@@ -141,8 +155,10 @@ int main(int argc, char** argv) {
 
   fw::probe::SetSink(nullptr);
   if (max_qp_iterations >= 0) g_controller.set_max_qp_iterations(max_qp_iterations);
+  g_controller.set_deferred_planner(true);  // walking replans measured per call, outside the tick
 
   std::vector<fw::timing::RecordingCosts> costs(recordings.size());
+  std::vector<fw::timing::RecordingCosts> walk_planner(recordings.size());
   for (std::size_t r = 0; r < recordings.size(); ++r) {
     fw::timing::RecordingCosts& c = costs[r];
     c.name = recordings[r].first;
@@ -158,7 +174,9 @@ int main(int argc, char** argv) {
     options.max_ticks = max_ticks > 0 ? from[r] + max_ticks : 0;
     // The recorded commands came from the default caps; forced caps change them.
     options.check_recorded = max_qp_iterations < 0;
-    CostHooks hooks(&sink, &c, from[r]);
+    walk_planner[r].name = c.name + "_planner";
+    walk_planner[r].source = "per call: the replans of recording " + c.name + " (deferred, after their tick)";
+    CostHooks hooks(&sink, &c, from[r], &walk_planner[r]);
     fw::replay::ReplayStats stats;
     if (!fw::replay::Replay(&g_controller, recordings[r].second, "", options, &hooks, &stats, &error)) return Fail(error);
     if (sink.failed()) return Fail(sink.error());
@@ -166,6 +184,10 @@ int main(int argc, char** argv) {
       return Fail(recordings[r].second + ": the replay differs from the recorded commands at tick " +
                   std::to_string(stats.first_mismatch_tick) + " (recording made by another controller build?)");
     }
+  }
+  for (fw::timing::RecordingCosts& w : walk_planner) {
+    w.coverage.ticks = w.ticks.size();
+    if (!w.ticks.empty()) costs.push_back(w);
   }
   if (planner) {
     for (int p = 0; p < 2; ++p) {
