@@ -387,7 +387,9 @@ void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
   Vec3 p1 = s.target.pose.pos_m;
   p1.z() -= config_.touchdown_depth_m;
   const Mat3 r1 = YawRotation(s.target.pose.yaw_rad);
-  (void)swing_.Plan(p0, r0, p1, r1, t_s, std::fmax(s.touchdown_s - t_s, 2.0 * dt_s_), config_.swing);
+  const bool stairs = std::fabs(s.target.pose.pos_m.z() - p0.z()) > config_.step_height_threshold_m;
+  (void)swing_.Plan(p0, r0, p1, r1, t_s, std::fmax(s.touchdown_s - t_s, 2.0 * dt_s_),
+                    stairs ? config_.swing_stairs : config_.swing);
   step_target_ = s.target.pose;
   replanned_this_step_ = false;
 }

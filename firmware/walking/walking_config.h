@@ -30,6 +30,10 @@ struct WalkingConfig {
   WalkLimits limits;
   GaitConfig gait;
   SwingShape swing;
+  // Steps up or down by more than step_height_threshold_m use this shape instead: the foot rises
+  // before it travels (an edge is cleared before the toe reaches it) and with more clearance.
+  SwingShape swing_stairs{0.08, 0.45, 0.35, 0.9, 0.0};
+  double step_height_threshold_m = 0.03;
   HandoffConfig handoff;           // latency L of the planner hand-off, synchronous or threaded
   PlannerModel planner_model = PlannerModel::kPointMass;
   planner::DdpConfig ddp;          // iteration cap and tolerances of the replans
