@@ -1,6 +1,8 @@
 // walk_options.cc: parsing of the walking options and of footstep files.
 #include "sim_host/walk_options.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -21,60 +23,60 @@ bool ParseReal(const std::string& s, double* out) {
   return true;
 }
 
-OptionHandler Real(double* dst, double lo, double hi, const char* what, std::string* error) {
-  return [=](const std::string& v) {
-    double x = 0.0;
-    if (!ParseReal(v, &x) || !std::isfinite(x) || x < lo || x > hi) {
-      std::ostringstream s;
-      s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
-      *error = s.str();
-      return false;
-    }
-    *dst = x;
-    return true;
-  };
+// A real in [lo, hi] (CLI11 validator: "" for a good value, else the message).
+CLI::Validator RealIn(double lo, double hi, const char* what) {
+  return CLI::Validator(
+      [=](std::string& v) {
+        double x = 0.0;
+        if (ParseReal(v, &x) && std::isfinite(x) && x >= lo && x <= hi) return std::string();
+        std::ostringstream s;
+        s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
+        return s.str();
+      },
+      "", "");
 }
 
 }  // namespace
 
-void AddWalkOptions(std::map<std::string, OptionHandler>* t, WalkOptions* w, std::string* error) {
+void AddWalkOptions(CLI::App* app, WalkOptions* w) {
   // Wide ranges on purpose: values beyond the robot's limits reach the firmware, which saturates
   // and counts them (the issue's bad-input behaviour); only nonsense is refused here.
-  (*t)["--walk-speed"] = Real(&w->speed_mps, -100, 100, "m/s", error);
-  (*t)["--walk-lateral"] = Real(&w->lateral_mps, -100, 100, "m/s", error);
-  (*t)["--walk-turn"] = Real(&w->turn_radps, -100, 100, "rad/s", error);
-  (*t)["--step-time"] = Real(&w->step_time_s, 0, 100, "seconds", error);
-  (*t)["--walk-distance"] = Real(&w->distance_m, 0, 1e6, "metres", error);
-  (*t)["--walk-start"] = Real(&w->command_t_s, 0, 1e6, "seconds", error);
-  (*t)["--value-function"] = Real(&w->value_weight, 0, 1e6, "a weight", error);
-  (*t)["--footsteps"] = [=](const std::string& v) {
-    w->footsteps_path = v;
-    return !v.empty() || (*error = "needs a file name", false);
-  };
-  (*t)["--planner"] = [=](const std::string& v) {
-    if (v != "point_mass" && v != "lipm") {
-      *error = "needs point_mass or lipm, got '" + v + "'";
-      return false;
-    }
-    w->planner = v;
-    return true;
-  };
-}
-
-const char* WalkHelpText() {
-  return R"(walking (scenario walk):
-  --walk-speed VX       forward speed, m/s (default 0.4)
-  --walk-lateral VY     sideways speed, m/s, left positive (default 0)
-  --walk-turn WZ        turn rate, rad/s, left positive (default 0)
-  --step-time S         touchdown-to-touchdown time of a step, s (default 0.8)
-  --walk-distance M     stop and stand after M metres of walking (default: walk to the end)
-  --walk-start T        send the command at T s (default: as soon as the controller balances)
-  --footsteps FILE      walk a footstep list instead: one per line `x y z yaw side [duration]`
-                        (m, rad, left|right, s; `#` comments; the controller's world frame:
-                        origin at the midpoint of the soles at start-up, x forward)
-  --planner P           CoM planner: point_mass (DDP on Eq. 2.1, default) or lipm
-  --value-function W    weight of the ID QP's value-function term (Eq. 3.22; default 0: off)
-)";
+  const char* group = "walking (scenario walk)";
+  app->add_option("--walk-speed", w->speed_mps, "forward speed, m/s (default 0.4)")
+      ->check(RealIn(-100, 100, "m/s"))
+      ->group(group);
+  app->add_option("--walk-lateral", w->lateral_mps, "sideways speed, m/s, left positive (default 0)")
+      ->check(RealIn(-100, 100, "m/s"))
+      ->group(group);
+  app->add_option("--walk-turn", w->turn_radps, "turn rate, rad/s, left positive (default 0)")
+      ->check(RealIn(-100, 100, "rad/s"))
+      ->group(group);
+  app->add_option("--step-time", w->step_time_s, "touchdown-to-touchdown time of a step, s (default 0.8)")
+      ->check(RealIn(0, 100, "seconds"))
+      ->group(group);
+  app->add_option("--walk-distance", w->distance_m, "stop and stand after M metres of walking (default: walk to the end)")
+      ->check(RealIn(0, 1e6, "metres"))
+      ->group(group);
+  app->add_option("--walk-start", w->command_t_s, "send the command at T s (default: as soon as the controller balances)")
+      ->check(RealIn(0, 1e6, "seconds"))
+      ->group(group);
+  app->add_option("--footsteps", w->footsteps_path,
+                  "walk a footstep list instead: one per line `x y z yaw side [duration]` (m, rad, left|right, s; "
+                  "`#` comments; the controller's world frame: origin at the midpoint of the soles at start-up, x "
+                  "forward)")
+      ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("needs a file name") : std::string(); },
+                             "", ""))
+      ->group(group);
+  app->add_option("--planner", w->planner, "CoM planner: point_mass (DDP on Eq. 2.1, default) or lipm")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v == "point_mass" || v == "lipm" ? std::string() : "needs point_mass or lipm, got '" + v + "'";
+          },
+          "", ""))
+      ->group(group);
+  app->add_option("--value-function", w->value_weight, "weight of the ID QP's value-function term (Eq. 3.22; default 0: off)")
+      ->check(RealIn(0, 1e6, "a weight"))
+      ->group(group);
 }
 
 bool LoadFootstepFile(const std::string& path, walking::FootstepList* list, std::string* error) {

@@ -2,11 +2,13 @@
 // footstep file reader.
 #pragma once
 
-#include <functional>
-#include <map>
 #include <string>
 
 #include "firmware/walking/motion_command.h"
+
+namespace CLI {
+class App;
+}
 
 namespace fw::sim {
 
@@ -22,11 +24,9 @@ struct WalkOptions {
   double command_t_s = 0.0;    // --walk-start T: command time (0: as soon as the controller balances)
 };
 
-using OptionHandler = std::function<bool(const std::string&)>;
-// Adds the walking options to a parser table; handlers write into *w and errors into *error.
-void AddWalkOptions(std::map<std::string, OptionHandler>* table, WalkOptions* w, std::string* error);
-// Help lines of the walking options.
-const char* WalkHelpText();
+// Adds the walking options to sim's CLI11 parser (group "walking (scenario walk)"), bound to *w.
+// A bad value fails the parse with "--OPTION: needs UNIT in [LO, HI], got 'VALUE'".
+void AddWalkOptions(CLI::App* app, WalkOptions* w);
 
 // Reads a footstep file: one footstep per line, `x y z yaw side [duration]` (m, rad, side `left`
 // / `right` or `l` / `r`, s), `#` starts a comment, blank lines ignored. Coordinates are the

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace fw::sim {
@@ -15,51 +14,13 @@ bool WalkScenario::Init(const WalkOptions& options, std::string* error) {
 }
 
 bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error) const {
-  c->walking_enabled = true;
-  // The planner as the slower task: requested in the tick, solved after it (LockstepRunner).
-  c->walking.handoff.synchronous = false;
+  // MakeControllerConfig (controller_variant.cc) made the walking configuration of variant
+  // walk=V; the walking options add the planner, the value-function weight and the command.
   c->walking.planner_model =
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
-  walking::ApplyWalkingIdWeights(&c->id);
-  c->joint.alpha = walking::kWalkingVelocityAlpha;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
-  if (const char* e = std::getenv("WALK_FOOT_W")) {
-    c->id.weights.foot = std::atof(e);
-    c->id.weights.stance_foot_factor = 100.0 / c->id.weights.foot;
-  }
-  if (const char* e = std::getenv("WALK_QDD_W")) c->id.weights.qdd = std::atof(e);
-  if (const char* e = std::getenv("WALK_CLEAR")) c->walking.swing.clearance_m = std::atof(e);
-  if (const char* e = std::getenv("WALK_DROP")) c->walking.com_height_drop_m = std::atof(e);
-  if (const char* e = std::getenv("WALK_XY0")) c->walking.swing.xy_start_fraction = std::atof(e);
-  if (const char* e = std::getenv("WALK_DS")) c->walking.double_support_s = std::atof(e);
-  if (const char* e = std::getenv("WALK_W_ANG")) c->id.weights.angular_momentum = std::atof(e);
-  if (const char* e = std::getenv("WALK_W_COM")) c->id.weights.com = std::atof(e);
-  if (const char* e = std::getenv("WALK_KP_SW")) c->id.gains.swing_kp_lin *= std::atof(e);
-  if (const char* e = std::getenv("WALK_W_PELVIS")) c->id.weights.pelvis = std::atof(e);
-  if (const char* e = std::getenv("WALK_W_TORSO")) c->id.weights.torso = std::atof(e);
-  if (const char* e = std::getenv("WALK_COM_KP")) c->id.gains.com_kp.head<2>() *= std::atof(e);
-  if (const char* e = std::getenv("WALK_COM_KD")) c->id.gains.com_kd.head<2>() *= std::atof(e);
-  if (const char* e = std::getenv("WALK_PAUSE_E")) c->walking.pause_com_error_m = std::atof(e);
-  if (const char* e = std::getenv("WALK_KQD")) {
-    for (std::size_t j = 0; j < c->joint.gains.size(); ++j) {
-      if (c->joint.integrate_velocity[j]) c->joint.gains[j].kqd_Nms_per_rad *= std::atof(e);
-    }
-  }
-  if (const char* e = std::getenv("WALK_ALPHA")) c->joint.alpha = std::atof(e);
-  if (const char* e = std::getenv("WALK_PLACE")) c->walking.placement_gain = std::atof(e);
-  if (std::getenv("WALK_FROM_EST")) c->walking.replan_from_estimate = true;
-  if (std::getenv("WALK_POLICY")) c->walking.com_feedback = walking::ComFeedback::kPolicy;
-  if (const char* e = std::getenv("WALK_XY1")) c->walking.swing.xy_end_fraction = std::atof(e);
-  if (!Ok(walking::ValidateWalkingConfig(c->walking))) {
-    *error = "the walking configuration is invalid";
-    return false;
-  }
-  return true;
-}
-
-void WalkScenario::BeforeTick(controller::Controller* c, double t_s) {
-  if (sent_ || c->mode() != controller::ControllerMode::kBalance || t_s < options_.command_t_s) return;
-  walking::MotionCommand cmd;
+  walking::MotionCommand& cmd = c->walk_command;
+  cmd = walking::MotionCommand{};
   if (!footsteps_.empty()) {
     cmd.kind = walking::MotionKind::kWalkFootsteps;
     cmd.footsteps = footsteps_;
@@ -69,39 +30,51 @@ void WalkScenario::BeforeTick(controller::Controller* c, double t_s) {
                                             options_.step_time_s};
     cmd.distance_m = options_.distance_m;
   }
-  walking::CommandCheck check;
-  const Status s = c->SetMotionCommand(cmd, &check);
-  if (s == Status::kNotReady) return;  // the behaviour has not started yet: next tick
-  sent_ = true;
-  char* buf = pending_message_;
-  const std::size_t size = sizeof pending_message_;
+  c->walk_command_t_s = options_.command_t_s;
+  if (c->behaviour != controller::BehaviourKind::kWalk || !Ok(walking::ValidateWalkingConfig(c->walking))) {
+    *error = "the walking configuration is invalid";
+    return false;
+  }
+  return true;
+}
+
+bool WalkScenario::PlainForwardWalk() const {
+  return footsteps_.empty() && options_.lateral_mps == 0.0 && options_.turn_radps == 0.0 &&
+         options_.step_time_s == 0.0 && options_.distance_m == 0.0 && options_.planner == "point_mass" &&
+         options_.value_weight < 0.0 && options_.command_t_s == 0.0 && options_.speed_mps >= 0.0;
+}
+
+void WalkScenario::Report(const controller::Controller& c) {
+  const controller::Controller::WalkCommandResult& r = c.walk_command_result();
+  if (reported_ || !r.sent) return;
+  reported_ = true;
+  const walking::MotionKind kind = c.config().walk_command.kind;
+  char buf[320];
+  const Status s = r.check.status;
   if (Ok(s)) {
     char sat[160];
-    walking::FormatSaturation(check.saturated, sat, sizeof sat);
-    std::snprintf(buf, size, "%s command accepted at t = %.3f s; saturated to the limits: %s (%d values)",
-                  walking::MotionKindName(cmd.kind), t_s, sat, check.saturated_values);
+    walking::FormatSaturation(r.check.saturated, sat, sizeof sat);
+    std::snprintf(buf, sizeof buf, "%s command accepted at t = %.3f s; saturated to the limits: %s (%d values)",
+                  walking::MotionKindName(kind), r.t_s, sat, r.check.saturated_values);
   } else {
     char where[48] = "";
-    if (check.error_index >= 0) std::snprintf(where, sizeof where, " at footstep %d", check.error_index + 1);
-    std::snprintf(buf, size, "%s command REJECTED at t = %.3f s (%s): %s%s; the robot keeps standing",
-                  walking::MotionKindName(cmd.kind), t_s, StatusName(s), walking::CommandErrorName(check.error), where);
+    if (r.check.error_index >= 0) std::snprintf(where, sizeof where, " at footstep %d", r.check.error_index + 1);
+    std::snprintf(buf, sizeof buf, "%s command REJECTED at t = %.3f s (%s): %s%s; the robot keeps standing",
+                  walking::MotionKindName(kind), r.t_s, StatusName(s), walking::CommandErrorName(r.check.error), where);
   }
-  message_pending_ = true;
+  figures_.command_message = buf;
+  std::printf("sim: %s\n", buf);
+  std::fflush(stdout);
 }
 
 void WalkScenario::AfterTick(const controller::Controller& c, const OdeWorld& world, int pelvis_link,
                              const int sole_link[2], double t_s) {
-  if (message_pending_) {
-    message_pending_ = false;
-    figures_.command_message = pending_message_;
-    std::printf("sim: %s\n", pending_message_);
-    std::fflush(stdout);
-  }
+  Report(c);
   const Vec3 pelvis = world.LinkPose(pelvis_link).translation();
   const Vec2 pelvis_ctl = pelvis.head<2>() - frame_offset_;
   if (pelvis.z() < 0.6) figures_.fell = true;
   const walking::WalkingBehaviour& w = c.walking();
-  if (sent_ && !have_start_) {
+  if (c.walk_command_result().sent && !have_start_) {
     pelvis_start_ = pelvis_ctl;
     have_start_ = true;
   }
@@ -133,9 +106,6 @@ void WalkScenario::AfterTick(const controller::Controller& c, const OdeWorld& wo
   }
   figures_.estimator_drift_m = (c.estimate().base_pos_world_m.head<2>() - pelvis_ctl).norm();
   if (figures_.walk_end_t_s > figures_.walk_start_t_s && figures_.walk_start_t_s >= 0.0 && have_start_) {
-    // Forward: along the heading of the feet at the start.
-    const double yaw0 = 0.5 * (w.foot(0).yaw_rad + w.foot(1).yaw_rad);
-    (void)yaw0;
     figures_.average_speed_mps = figures_.distance_m / (figures_.walk_end_t_s - figures_.walk_start_t_s);
   }
 }

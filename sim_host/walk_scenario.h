@@ -1,5 +1,7 @@
-// walk_scenario.h: the `sim --scenario walk` run: the controller configuration for walking, the motion command sent once the controller balances,
-// the walking log columns and the run's walking figures (from the plant's ground truth).
+// walk_scenario.h: the `sim --scenario walk` run: the walking options applied to the controller
+// configuration (planner, value function, the motion command the controller gives itself at the
+// start of whole-body control), the walking log columns and the run's walking figures (from the
+// plant's ground truth).
 #pragma once
 
 #include <cstdint>
@@ -30,19 +32,21 @@ struct WalkFigures {
   std::string command_message;       // what happened to the command (accepted / saturated / rejected)
 };
 
-// Drives a walk run: Init reads the footstep file; Configure sets the controller up for walking;
-// BeforeTick sends the command once the controller balances; AfterTick accumulates the figures.
+// Drives a walk run: Init reads the footstep file; Configure applies the options to the
+// configuration MakeControllerConfig made for variant walk=V; AfterTick (plant side) reports the
+// command's outcome once and accumulates the figures.
 class WalkScenario {
  public:
   bool Init(const WalkOptions& options, std::string* error);
   bool Configure(controller::ControllerConfig* config, std::string* error) const;
   // Records the frame offset between the plant and the controller's world (soles at start).
   void SetWorldOffset(const Vec2& soles_mid_world_m) { frame_offset_ = soles_mid_world_m; }
-  void BeforeTick(controller::Controller* c, double t_s);
+  // True when the options are a forward walk at --walk-speed alone: what variant walk=V (and so
+  // a recording) describes.
+  bool PlainForwardWalk() const;
   void AfterTick(const controller::Controller& c, const OdeWorld& world, int pelvis_link, const int sole_link[2],
                  double t_s);
   const WalkFigures& figures() const { return figures_; }
-  bool command_sent() const { return sent_; }
 
   static std::vector<std::string> LogColumns();
   // Values of LogColumns() for the last tick, appended to *row from index *k.
@@ -51,11 +55,8 @@ class WalkScenario {
  private:
   WalkOptions options_;
   walking::FootstepList footsteps_;
-  bool sent_ = false;
-  // The command's message, made in BeforeTick (inside the firmware half of a tick, so without
-  // heap) and printed in AfterTick.
-  char pending_message_[320] = {};
-  bool message_pending_ = false;
+  void Report(const controller::Controller& c);
+  bool reported_ = false;
   Vec2 frame_offset_ = Vec2::Zero();
   Vec2 pelvis_start_ = Vec2::Zero();
   bool have_start_ = false;

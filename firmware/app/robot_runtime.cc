@@ -14,7 +14,7 @@ const char* StartupStateName(StartupState state) {
 
 Status RobotRuntime::Init(const RobotConfig& config, std::span<const char* const> joint_names,
                           std::span<hal::CanBus* const> buses, hal::Clock* clock, ActivityWaiter* waiter,
-                          Controller* controller, const RuntimeOptions& options) {
+                          controller::Controller* controller, const RuntimeOptions& options) {
   ready_ = false;
   if (clock == nullptr || controller == nullptr || (options.free_run && waiter == nullptr)) {
     return Status::kInvalidInput;
@@ -44,10 +44,10 @@ Status RobotRuntime::Init(const RobotConfig& config, std::span<const char* const
     safety.damping_kd_Nms_per_rad[i] = config.damping_kd[static_cast<std::size_t>(d)];
   }
   if (safety_.Configure(safety) != Status::kOk) return Status::kInvalidInput;
-  const hal::HalStatus io = io_.Init(config.wiring(), std::span<hal::CanBus* const>(staged_ptrs_.data(), num_buses_),
+  const Status io = io_.Init(config.wiring(), std::span<hal::CanBus* const>(staged_ptrs_.data(), num_buses_),
                                      joint_names);
-  if (io == hal::HalStatus::kNotFound) return Status::kNotFound;
-  if (io != hal::HalStatus::kOk) return Status::kInvalidInput;
+  if (io == Status::kNotFound) return Status::kNotFound;
+  if (io != Status::kOk) return Status::kInvalidInput;
   period_ns_ = static_cast<hal::TimeNs>(1e9 / config.loop.rate_hz + 0.5);
   state_ = StartupState::kWaitingForActuators;
   sensors_ = hal::SensorFrame{};
@@ -121,6 +121,12 @@ void RobotRuntime::Settle(hal::TimeNs quiet_ns) {
 }
 
 Status RobotRuntime::Cycle() {
+  const Status work = Work();
+  if (work != Status::kOk) return work;
+  return Wait();
+}
+
+Status RobotRuntime::Work() {
   if (!ready_) return Status::kNotReady;
   const hal::TimeNs start = clock_->Now();
   if (cycle_ > 0) {
@@ -132,7 +138,7 @@ Status RobotRuntime::Cycle() {
   last_start_ns_ = start;
 
   // 1. Receive: the drivers drain every bus and close the cycle (freshness).
-  if (io_.Receive(start, &sensors_) != hal::HalStatus::kOk) ++stats_.receive_errors;
+  if (io_.Receive(start, &sensors_) != Status::kOk) ++stats_.receive_errors;
   for (std::size_t b = 0; b < num_buses_; ++b) {
     bus_states_[b] = staging_[b].Counters().state;
     if (bus_states_[b] == hal::BusState::kBusOff && stats_.first_bus_off_cycle[b] == 0) {
@@ -175,9 +181,13 @@ Status RobotRuntime::Cycle() {
   if (!was_tripped && safety_.trip().reason == TripReason::kStaleActuator) {
     stats_.trip_onset_cycle = stale_since_[static_cast<std::size_t>(safety_.trip().index)];
   }
-  const double t_s = options_.free_run ? static_cast<double>(cycle_) * hal::NsToSeconds(period_ns_)
-                                       : hal::NsToSeconds(start - t0_ns_);
-  if (controller_->Step(sensors_, t_s, &cmd_) != Status::kOk) ++stats_.controller_errors;
+  const hal::TimeNs t_ns = options_.free_run ? static_cast<hal::TimeNs>(cycle_) * period_ns_ : start - t0_ns_;
+  const Status controller_status = controller_->Step(sensors_, t_ns, &cmd_);
+  if (controller_status != Status::kOk) ++stats_.controller_errors;
+  if (controller_->mode() == controller::ControllerMode::kStopped && state_ == StartupState::kRunning) {
+    safety_.ControllerStopped(static_cast<int>(controller_->stats().stop_reason), cycle_);
+  }
+  if (observer_ != nullptr) observer_->AfterController(cycle_, t_ns, sensors_, controller_status, cmd_);
   cmd_.num_joints = static_cast<std::uint16_t>(num_joints_);
   if (safety_.tripped() && state_ == StartupState::kWaitingForActuators) state_ = StartupState::kRefused;
   cmd_.motors_enabled = state_ == StartupState::kRunning;
@@ -188,17 +198,26 @@ Status RobotRuntime::Cycle() {
   }
 
   // 4. Send, then wait for the next cycle.
-  if (io_.Send(cmd_) != hal::HalStatus::kOk) ++stats_.send_errors;
+  if (io_.Send(cmd_) != Status::kOk) ++stats_.send_errors;
   const hal::TimeNs work = clock_->Now() - start;
   stats_.sum_work_ns += work;
   if (work > stats_.max_work_ns) stats_.max_work_ns = work;
+  // 5. The controller's slower task (a walking replan requested in this cycle) after the send,
+  // outside the measured work: its result is used L ticks after the request, so the cycle's
+  // commands never wait for it (firmware/controller/controller.h, RunPlannerWork).
+  static_cast<void>(controller_->RunPlannerWork());
   ++stats_.cycles;
   ++cycle_;
+  return Status::kOk;
+}
+
+Status RobotRuntime::Wait() {
+  if (!ready_) return Status::kNotReady;
   if (options_.free_run) {
     SetExpectations();
     WaitForReplies();
   } else {
-    clock_->SleepUntil(schedule_.Finish(clock_->Now()));
+    if (clock_->SleepUntil(schedule_.Finish(clock_->Now())) != Status::kOk) ++stats_.clock_errors;
   }
   return Status::kOk;
 }

@@ -17,7 +17,7 @@
 
 #include <array>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/walking/motion_command.h"
 
 namespace fw::walking {

@@ -22,7 +22,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/walking/foot_pose.h"
 
 namespace fw::walking {

@@ -18,7 +18,7 @@
 #include <cstdint>
 
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/walking/foot_pose.h"
 
 namespace fw::walking {

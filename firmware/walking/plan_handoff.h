@@ -19,7 +19,7 @@
 #include <atomic>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/planner/com_planner.h"
 
 namespace fw::walking {

@@ -11,7 +11,7 @@
 // phi = Log(R0' R1), s the quintic fraction (a slerp with a quintic time law).
 #pragma once
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/walking/quintic.h"
 #include "firmware/wbc/id_targets.h"

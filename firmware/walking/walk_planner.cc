@@ -68,7 +68,7 @@ void WalkPlanner::Reset() {
   published_ = 0;
 }
 
-Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0,
+Status WalkPlanner::Request(const probe::Probe& probe, std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0,
                             double ground_z_m) {
   if (!std::isfinite(ground_z_m)) return Status::kInvalidInput;
   if (in_flight()) return model_ == PlannerModel::kPointMass ? point_mass_.Request(tick, request, x0)
@@ -87,7 +87,7 @@ Status WalkPlanner::Request(std::uint64_t tick, const planner::PlanRequest& requ
   }
   if (Ok(s)) {
     pending_ground_z_ = ground_z_m;
-    if (synchronous_) RunPending();
+    if (synchronous_) RunPending(probe);
   }
   return s;
 }
@@ -96,15 +96,15 @@ bool WalkPlanner::WorkPending() const {
   return model_ == PlannerModel::kPointMass ? point_mass_.WorkPending() : lipm_.WorkPending();
 }
 
-void WalkPlanner::RunPending() {
+void WalkPlanner::RunPending(const probe::Probe& probe) {
   if (!WorkPending()) return;
-  const probe::Scope mark(probe::Component::kPlanner);
+  const probe::Scope mark(probe, probe::Component::kPlanner);
   if (model_ == PlannerModel::kPointMass) {
     point_mass_.RunPending();
   } else {
     lipm_.RunPending();
   }
-  probe::Count(probe::Counter::kDdpIterations,
+  probe.Count(probe::Counter::kDdpIterations,
                model_ == PlannerModel::kPointMass ? point_mass_.last_iterations() : lipm_.last_iterations());
 }
 

@@ -6,7 +6,8 @@
 
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "firmware/probe/tick_probe.h"
+#include "hal/status.h"
 #include "firmware/planner/com_planner.h"
 #include "firmware/walking/plan_handoff.h"
 #include "firmware/walking/walking_config.h"
@@ -52,11 +53,11 @@ class WalkPlanner {
   // The plan is made in a frame whose z = 0 is ground_z_m (the current stance sole): Eq. 2.1's
   // xdd = (x - px) Fz / (m z) needs z above the CoP, not above the estimator's origin, which
   // drifts in height by millimetres per step (touchdown anchors). Samples come back in world z.
-  Status Request(std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0, double ground_z_m);
+  Status Request(const probe::Probe& probe, std::uint64_t tick, const planner::PlanRequest& request, const Vec6& x0, double ground_z_m);
   // Deferred hand-off (HandoffConfig::synchronous false): a request waits for RunPending.
   bool WorkPending() const;
   // Solves the pending request inside a probe::Component::kPlanner mark (DDP iterations counted).
-  void RunPending();
+  void RunPending(const probe::Probe& probe);
   // Once per tick; true when a new plan became active in this tick.
   bool Update(std::uint64_t tick);
   bool has_plan() const;

@@ -60,7 +60,25 @@ void WalkingBehaviour::MeasureFeet(const RobotDynamics& dyn) {
   }
 }
 
-void WalkingBehaviour::Start(const RobotDynamics& dyn, double t_s) {
+Status WalkingBehaviour::Start(const behaviour::BehaviourContext& ctx) {
+  if (!configured_) return Status::kNotReady;
+  probe_ = &ctx.probe;
+  Begin(ctx.dyn, ctx.t_s);
+  return Status::kOk;
+}
+
+Status WalkingBehaviour::Step(const behaviour::BehaviourContext& ctx, wbc::IdTargets* targets) {
+  probe_ = &ctx.probe;
+  WalkingInput in;
+  in.foot_fz_N = ctx.est.foot_fz_N;
+  in.external_force_N = ctx.est.com_offset.force_world_N;
+  in.com_offset_m = ctx.est.com_offset.offset_world_m;
+  in.estimate_valid = ctx.est.com_offset.valid;
+  Tick(ctx.dyn, ctx.est.q, in, ctx.t_s, targets);
+  return Status::kOk;
+}
+
+void WalkingBehaviour::Begin(const RobotDynamics& dyn, double t_s) {
   if (!configured_) return;
   MeasureFeet(dyn);
   const Vec3 com = dyn.CoM();
@@ -338,7 +356,7 @@ void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
   }
   Vec6 x0;
   x0 << com_target_, Vec3::Zero();
-  if (Ok(planner_.Request(tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z())))) {
+  if (Ok(planner_.Request(*probe_, tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z())))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
     mode_ = WalkMode::kStarting;
@@ -371,7 +389,7 @@ void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const Walkin
     x0 << p.com_m + a * offset_, p.com_vel_mps;
   }
   const double ground = feet_[static_cast<std::size_t>(SideIndex(OtherSide(steps_[0].target.side)))].pos_m.z();
-  if (Ok(planner_.Request(tick_, req, x0, ground))) {
+  if (Ok(planner_.Request(*probe_, tick_, req, x0, ground))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
   }
@@ -504,7 +522,7 @@ void WalkingBehaviour::UpdatePlacement(double t_s, const RobotDynamics& dyn, con
     if (!gait_.swinging()) placement_m_.setZero();
     return;
   }
-  const probe::Scope mark(probe::Component::kMiddleLevel);
+  const probe::Scope mark(*probe_, probe::Component::kMiddleLevel);
   ComPlanPoint p;
   if (!Ok(planner_.Sample(t_s, &p))) return;
   const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
@@ -559,9 +577,8 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
   t->torso.rot = YawRotation(turn) * torso_rot0_;
 }
 
-void WalkingBehaviour::Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
+void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
                             wbc::IdTargets* t) {
-  const probe::Scope mark(probe::Component::kBehaviour);
   *t = wbc::IdTargets{};
   if (!started_) {
     t->com_pos_m = dyn.CoM();

@@ -1,11 +1,13 @@
 // walking_behaviour.h: the walking behaviour of the controller (thesis 4.1, 4.2): turns motion
 // commands and the estimate into the whole-body ID QP's targets every tick.
 //
+// It is the controller's BehaviourKind::kWalk (firmware/behaviour/behaviour.h):
 //   static WalkingBehaviour walk;               // ~1.5 MB: both planners and their plans
 //   walk.Configure(config, id_params);
-//   walk.Start(dyn, t);                         // at the hand-over: stands where it is
+//   walk.Start(ctx);                            // at the hand-over: stands where it is
 //   walk.SetCommand(cmd, &check);               // any time; validated at once
-//   every tick: walk.Step(dyn, q, input, t, &targets);
+//   every tick: walk.Step(ctx, &targets);       // marks middle_level (and planner) on ctx.probe
+//   after the tick: if (walk.PlannerWorkPending()) walk.RunPlannerWork(probe);  // deferred hand-off
 //
 // Modes: standing (the CoM moves to the support centre and stays) -> starting (the first plan is
 // requested; published L ticks later) -> walking -> standing. In walking, each step is double
@@ -25,9 +27,11 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/behaviour/behaviour.h"
 #include "firmware/core/fixed_vector.h"
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/model/robot.h"
+#include "firmware/probe/tick_probe.h"
 #include "firmware/walking/footstep_generator.h"
 #include "firmware/walking/gait_state_machine.h"
 #include "firmware/walking/motion_command.h"
@@ -73,12 +77,19 @@ struct WalkingStats {
   double last_placement_error_m = 0.0;
 };
 
-class WalkingBehaviour {
+class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
  public:
   // kOk; kInvalidInput (ValidateWalkingConfig, ValidateIdParams).
   Status Configure(const WalkingConfig& config, const wbc::IdParams& id_params);
-  // Captures the feet and the CoM from dyn (updated at the estimate) at t_s: standing.
-  void Start(const RobotDynamics& dyn, double t_s);
+
+  const char* name() const override { return "walk"; }
+  // Captures the feet and the CoM from ctx.dyn (updated at the estimate) at ctx.t_s: standing.
+  // kOk; kNotReady when not configured.
+  Status Start(const behaviour::BehaviourContext& ctx) override;
+  // Targets for ctx.t_s from the estimate (model state, foot forces, CoM offset / external force
+  // estimate of Eq. 3.43-3.44). Always kOk (the targets are complete and finite; a walk that
+  // cannot go on comes to a stand and says so in its counters).
+  Status Step(const behaviour::BehaviourContext& ctx, wbc::IdTargets* targets) override;
   bool started() const { return started_; }
 
   // Validates and applies a command (motion_command.h): kOk (check says what was saturated);
@@ -86,13 +97,9 @@ class WalkingBehaviour {
   // a walk is in progress: stop first).
   Status SetCommand(const MotionCommand& command, CommandCheck* check);
 
-  // Targets for t_s; dyn updated at the estimated state, q its configuration.
-  void Step(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
-            wbc::IdTargets* targets);
-
-  // The planner's slower task (walk_planner.h): pending work and its execution.
+  // The planner's slower task (walk_planner.h): pending work and its execution (marked on probe).
   bool PlannerWorkPending() const { return planner_.WorkPending(); }
-  void RunPlannerWork() { planner_.RunPending(); }
+  void RunPlannerWork(const probe::Probe& probe) { planner_.RunPending(probe); }
 
   WalkMode mode() const { return mode_; }
   GaitPhase phase() const { return gait_.phase(); }
@@ -118,6 +125,9 @@ class WalkingBehaviour {
   const MotionCommand& command() const { return command_; }
 
  private:
+  void Begin(const RobotDynamics& dyn, double t_s);
+  void Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, const WalkingInput& in, double t_s,
+            wbc::IdTargets* targets);
   void MeasureFeet(const RobotDynamics& dyn);
   bool Stable(const RobotDynamics& dyn, const WalkingInput& in) const;
   void BeginStanding(double t_s, const Vec3& from_pos, const Vec3& from_vel);
@@ -135,6 +145,8 @@ class WalkingBehaviour {
 
   WalkingConfig config_;
   wbc::IdParams id_params_;
+  probe::Probe no_probe_;                   // before the first Start / Step
+  const probe::Probe* probe_ = &no_probe_;  // the controller's, from the context of the tick
   bool configured_ = false;
   bool started_ = false;
   WalkMode mode_ = WalkMode::kStanding;

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/core/status.h"
+#include "hal/status.h"
 #include "firmware/planner/ddp_config.h"
 #include "firmware/walking/gait_state_machine.h"
 #include "firmware/walking/motion_command.h"

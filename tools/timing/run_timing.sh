@@ -15,8 +15,9 @@
 #             counted 4.60-5.90 s: the unloading of the right foot, the contact switch, single
 #             support
 #   walk      5.2 s of scenario walk at 0.4 m/s (0.8 s steps; first liftoff at 3.3 s); counted
-#             3.60-5.20 s: two steps (swings, touchdowns, weight transfers) and two replans,
-#             which run after their tick (pseudo-recording walk_planner, per call)
+#             3.60-5.20 s: two steps (swings, touchdowns, weight transfers); the replans run
+#             after their tick (deferred planner) and are not in the tick counts: the --planner
+#             case ddp counts them per call
 # --planner adds the high and middle levels per call (tools/timing/planner_cases.h).
 # The coverage table of the report counts double/single support and switches from the recorded
 # foot force/torque frames (normal force > 100 N).

@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "firmware/app/hold_posture_controller.h"
+#include "firmware/controller/controller.h"
+#include "firmware/controller/controller_variant.h"
 #include "gen/robot_model.h"
 #include "hal/sim/sim_can_network.h"
 #include "hal/sim/stepped_clock.h"
@@ -26,8 +27,8 @@ constexpr const char* kConfigPath = "firmware/app/config/atlas_v5.conf";
 class SimInjector final : public vcan_bench::ErrorInjector {
  public:
   explicit SimInjector(hal::sim::SimCanNetwork* net) : net_(net) {}
-  bool InjectBusOff(hal::BusId bus) override { return net_->SetBusOff(bus, true) == hal::HalStatus::kOk; }
-  bool InjectRestarted(hal::BusId bus) override { return net_->SetBusOff(bus, false) == hal::HalStatus::kOk; }
+  bool InjectBusOff(hal::BusId bus) override { return net_->SetBusOff(bus, true) == Status::kOk; }
+  bool InjectRestarted(hal::BusId bus) override { return net_->SetBusOff(bus, false) == Status::kOk; }
 
  private:
   hal::sim::SimCanNetwork* net_;
@@ -44,7 +45,7 @@ class EmulatorWaiter final : public ActivityWaiter {
     const std::size_t n = emu_->Service();
     own_allocations_ += test_support::TotalAllocations() - before;
     const hal::TimeNs step = 50 * hal::kNsPerUs;
-    if (n == 0) clock_->SleepUntil(clock_->Now() + step < deadline_ns ? clock_->Now() + step : deadline_ns);
+    if (n == 0) fw::IgnoreStatus(clock_->SleepUntil(clock_->Now() + step < deadline_ns ? clock_->Now() + step : deadline_ns), "the emulated clock only steps time");
     ++calls_;
     return n > 0 ? ~0u : 0u;
   }
@@ -63,7 +64,7 @@ class EmulatingClock final : public hal::Clock {
  public:
   EmulatingClock(vcan_bench::Emulator* emu, hal::sim::SteppedClock* clock) : emu_(emu), clock_(clock) {}
   hal::TimeNs Now() const override { return clock_->Now(); }
-  hal::HalStatus SleepUntil(hal::TimeNs deadline_ns) override {
+  Status SleepUntil(hal::TimeNs deadline_ns) override {
     emu_->Service();
     return clock_->SleepUntil(deadline_ns);
   }
@@ -92,14 +93,18 @@ struct Bench {
     ok = emulator.Init(config, devices, 1.0 / config.loop.rate_hz, 175.0, plan, injector.get(), &why);
     EXPECT_TRUE(ok) << why;
     for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = RobotModel::kJoints[i].name;
-    EXPECT_EQ(controller.Configure(), Status::kOk);
+    // The robot's default controller: the hold posture (what fw-robot runs by default).
+    ctl = std::make_unique<controller::Controller>();
+    controller::ControllerConfig cc;
+    EXPECT_EQ(controller::MakeControllerConfig(controller::ControllerVariant{}, &cc), Status::kOk);
+    EXPECT_EQ(ctl->Configure(cc), Status::kOk);
     waiter = std::make_unique<EmulatorWaiter>(&emulator, &clock);
     periodic_clock = std::make_unique<EmulatingClock>(&emulator, &clock);
     RuntimeOptions options;
     options.free_run = free_run;
     hal::Clock* c = free_run ? static_cast<hal::Clock*>(&clock) : periodic_clock.get();
     EXPECT_EQ(runtime.Init(config, joints, std::span<hal::CanBus* const>(fw_buses.data(), config.num_buses), c,
-                           waiter.get(), &controller, options),
+                           waiter.get(), ctl.get(), options),
               Status::kOk);
   }
   void Run(std::uint64_t cycles) {
@@ -121,7 +126,7 @@ struct Bench {
   std::array<hal::CanBus*, hal::kMaxBuses> fw_buses{};
   vcan_bench::Emulator emulator;
   std::array<const char*, RobotModel::kNumJoints> joints{};
-  HoldPostureController controller;
+  std::unique_ptr<controller::Controller> ctl;  // about 1 MB: on the heap in tests
   std::unique_ptr<EmulatorWaiter> waiter;
   std::unique_ptr<EmulatingClock> periodic_clock;
   RobotRuntime runtime;
@@ -173,8 +178,8 @@ TEST(RobotRuntime, HoldsTheStandingPostureAfterTheRamp) {
   auto bench = std::make_unique<Bench>();
   ASSERT_TRUE(bench->ok);
   bench->Run(1300);  // 1 s ramp (behaviour::MakeStandingHoldConfig) plus 0.3 s at nominal time
-  const auto& hold = bench->controller.config();
-  ASSERT_EQ(bench->controller.behaviour().phase(), behaviour::HoldPosture::Phase::kHolding);
+  const auto& hold = bench->ctl->config().hold;
+  ASSERT_EQ(bench->ctl->hold().phase(), behaviour::HoldPosture::Phase::kHolding);
   for (std::size_t i = 0; i < bench->joints.size(); ++i) {
     const auto& a = bench->Actuator(bench->joints[i]);
     // Steady state of kp (q_d - q) = load: error = load / kp (5 % of peak torque over
@@ -245,7 +250,7 @@ TEST(RobotRuntime, BusOffTripsDampingOnTheOtherBusesInTheNextCycle) {
 TEST(RobotRuntime, ABusOffBeforeStartUpRefusesToEnableTheMotors) {
   auto bench = std::make_unique<Bench>();
   ASSERT_TRUE(bench->ok);
-  bench->net->SetBusOff(2, true);
+  EXPECT_EQ(bench->net->SetBusOff(2, true), fw::Status::kOk);
   bench->Run(10);
   EXPECT_EQ(bench->runtime.startup_state(), StartupState::kRefused);
   EXPECT_FALSE(bench->runtime.stats().started);

@@ -35,7 +35,7 @@ TEST_P(WalkPlannerTest, PlansComeBackInWorldHeightsWithTheModelsAcceleration) {
     ASSERT_EQ(p->Configure(GetParam(), HandoffConfig{1, true}, planner::DdpConfig{}, 174.3, 9.81, 1.1), Status::kOk);
     Vec6 x0;
     x0 << 0.0, 0.11, ground + 1.1, 0.0, 0.0, 0.0;
-    ASSERT_EQ(p->Request(1, Walk(1.0, ground), x0, ground), Status::kOk);
+    ASSERT_EQ(p->Request(fw::probe::Probe{}, 1, Walk(1.0, ground), x0, ground), Status::kOk);
     EXPECT_FALSE(p->Update(1));
     ASSERT_TRUE(p->Update(2));
     EXPECT_EQ(p->ground_z(), ground);
@@ -62,7 +62,7 @@ TEST_P(WalkPlannerTest, ValueFunctionTermIsTheLocalModelsMinimum) {
   ASSERT_EQ(p->Configure(GetParam(), HandoffConfig{1, true}, planner::DdpConfig{}, 174.3, 9.81, 1.1), Status::kOk);
   Vec6 x0;
   x0 << 0.0, 0.11, 1.1, 0.0, 0.0, 0.0;
-  ASSERT_EQ(p->Request(0, Walk(0.0, 0.0), x0, 0.0), Status::kOk);
+  ASSERT_EQ(p->Request(fw::probe::Probe{}, 0, Walk(0.0, 0.0), x0, 0.0), Status::kOk);
   (void)p->Update(1);
   const bool planar = GetParam() == PlannerModel::kLipm;
   for (double t : {0.3, 1.0, 1.7}) {

@@ -46,10 +46,10 @@ TEST(WalkOptions, ValuesAndTerrainReachTheOptions) {
   EXPECT_EQ(o.walk.distance_m, 12.0);
   EXPECT_EQ(o.walk.planner, "lipm");
   EXPECT_EQ(o.walk.value_weight, 0.5);
-  EXPECT_EQ(TerrainOf(o), "stairs");
+  EXPECT_EQ(o.terrain, "stairs");
   SimOptions d;
   ASSERT_EQ(Parse({"--scenario", "stand"}, &d, &e), 0);
-  EXPECT_EQ(TerrainOf(d), "flat");
+  EXPECT_EQ(d.terrain, "flat");
   EXPECT_EQ(Parse({"--planner", "pendulum"}, &d, &e), -1);
   EXPECT_NE(e.find("--planner"), std::string::npos);
   EXPECT_EQ(Parse({"--terrain", "moon"}, &d, &e), -1);

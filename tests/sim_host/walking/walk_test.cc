@@ -1,6 +1,6 @@
 // walk_test.cc: short closed-loop walks for `make test` (about a minute): 3 m at 0.4 m/s with
 // 0.8 s steps ending in a stand, a footstep list placed within 2 cm, bad commands (rejected,
-// saturated, nothing half-executed), and bit-identical repeats. Physical outcomes from the
+// saturated, nothing half-executed), bit-identical repeats and the replay of a walk recording. Physical outcomes from the
 // plant's ground truth.
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "firmware/app/replay_loop.h"
 #include "firmware/walking/footstep_generator.h"
 #include "tests/sim_host/walking/walk_run.h"
 
@@ -146,13 +147,41 @@ TEST(Walk, LipmPlanWithTheValueFunctionTermWalksTwoMetres) {
   EXPECT_EQ(rec.final_walk_mode, walking::WalkMode::kStanding);
 }
 
-TEST(Walk, RepeatsBitForBit) {
+// Two runs give the same bits, and the controller alone replays the run's recording (variant
+// walk=0.3 in its header; the deferred planner run after each Step by the replay loop as by the
+// robot runtime) bit for bit.
+TEST(Walk, RepeatsBitForBitAndReplaysItsRecording) {
   SimOptions o = WalkOptions(5.0);
   o.walk.speed_mps = 0.3;
   WalkRecord a, b;
   std::string error;
-  ASSERT_TRUE(RunWalk(o, &a, &error)) << error;
+  const std::string rec_path = TempFile("");
+  ASSERT_FALSE(rec_path.empty());
+  SimOptions recorded = o;
+  recorded.record_path = rec_path;
+  ASSERT_TRUE(RunWalk(recorded, &a, &error)) << error;
   ASSERT_TRUE(RunWalk(o, &b, &error)) << error;
+  {
+    static controller::Controller replayed;  // large: static
+    static app::ReplayLoop loop;
+    controller::ControllerVariant v;
+    ASSERT_EQ(app::ReadRecordingVariant(rec_path.c_str(), &v), Status::kOk);
+    EXPECT_EQ(v.walk_speed_mps, 0.3);
+    ASSERT_EQ(app::ConfigureFromRecording(rec_path.c_str(), &replayed), Status::kOk);
+    ASSERT_EQ(loop.Run(rec_path.c_str(), nullptr, &replayed, app::ReplayOptions{}, nullptr), Status::kOk);
+    EXPECT_GT(loop.stats().recorded_compared, 3000u);
+    EXPECT_EQ(loop.stats().recorded_mismatches, 0u) << "first at tick " << loop.stats().first_mismatch_tick;
+    EXPECT_EQ(replayed.walking().gait().counters().steps, a.gait.steps);
+    EXPECT_GT(replayed.walking().planner().stats().published, 1u);
+  }
+  std::remove(rec_path.c_str());
+  // Options the variant cannot describe are refused for a recording, naming the reason.
+  SimOptions sideways = recorded;
+  sideways.walk.lateral_mps = 0.1;
+  LockstepRunner r;
+  EXPECT_FALSE(r.Init(sideways, &error));
+  EXPECT_NE(error.find("--walk-speed V (>= 0) alone"), std::string::npos) << error;
+  std::remove(rec_path.c_str());
   EXPECT_GT(a.figures.steps, 1u);
   EXPECT_EQ(a.figures.steps, b.figures.steps);
   for (int f = 0; f < 2; ++f) {

@@ -2,7 +2,7 @@
 # short ones; `make walk-tests` the long ones (20 m, turning, sidestepping, speeds, terrain) and
 # prints their figures.
 HOST_ONLY_TESTS += test_sim_host_walking
-TEST_DEPS_test_sim_host_walking += $(LIB_SIM_HOST)
+TEST_DEPS_test_sim_host_walking += $(LIB_SIM_HOST) $(LIB_FW_APP)
 TEST_LIBS_test_sim_host_walking += $(SIM_LIBS)
 
 .PHONY: walk-tests
