@@ -66,10 +66,10 @@ class ReplayHooks {
 class ReplayLoop {
  public:
   // Replays `recording_path` through `controller` (configured by the caller; Reset first), one
-  // Step per record at the record's t_ns (then the controller's RunPlannerWork, after the
-  // AfterTick hook, as the robot runtime runs it after its send), writing the outputs to `output_path` (a tick file
-  // with commands only, the recording's variant in its header; nullptr: none). kOk, or the
-  // status of what failed (failure() says what).
+  // Step per record at the record's t_ns, then (after the AfterTick hook) the controller's
+  // RunPlannerWork, as the robot runtime runs it after its send; writes the outputs to
+  // `output_path` (a tick file with commands only, the recording's variant in its header;
+  // nullptr: none). kOk, or the status of what failed (failure() says what).
   Status Run(const char* recording_path, const char* output_path, controller::Controller* controller,
              const ReplayOptions& options, ReplayHooks* hooks);
 

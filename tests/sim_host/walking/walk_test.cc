@@ -1,7 +1,7 @@
 // walk_test.cc: short closed-loop walks for `make test` (about a minute): 3 m at 0.4 m/s with
 // 0.8 s steps ending in a stand, a footstep list placed within 2 cm, bad commands (rejected,
-// saturated, nothing half-executed), bit-identical repeats and the replay of a walk recording. Physical outcomes from the
-// plant's ground truth.
+// saturated, nothing half-executed), bit-identical repeats and the replay of a walk recording.
+// Physical outcomes from the plant's ground truth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -181,7 +181,6 @@ TEST(Walk, RepeatsBitForBitAndReplaysItsRecording) {
   LockstepRunner r;
   EXPECT_FALSE(r.Init(sideways, &error));
   EXPECT_NE(error.find("--walk-speed V (>= 0) alone"), std::string::npos) << error;
-  std::remove(rec_path.c_str());
   EXPECT_GT(a.figures.steps, 1u);
   EXPECT_EQ(a.figures.steps, b.figures.steps);
   for (int f = 0; f < 2; ++f) {
