@@ -83,7 +83,7 @@ Status GenerateFootsteps(const GeneratorInput& in, const WalkLimits& limits, Gen
         Compose(centre, FootPose{Vec3(0.0, LateralSign(side) * 0.5 * in.width_m + lateral, 0.0), yaw});
     s.pose = SaturateStep(feet[SideIndex(OtherSide(side))], side, wanted, limits, check);
     feet[SideIndex(side)] = s.pose;
-    (void)out->steps.PushBack(s);
+    IgnoreStatus(out->steps.PushBack(s), "in.count <= kMaxCommandFootsteps, checked above");
     if (out->closes) break;
     side = OtherSide(side);
   }

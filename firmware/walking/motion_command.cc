@@ -180,7 +180,7 @@ Status CheckFootstepList(const FootstepList& in, const FootPose& left, const Foo
     s.pose = SaturateStep(stance, f.side, f.pose, limits, check);
     s.duration_s = SaturateStepTime(f.duration_s, default_step_time_s, limits, check);
     feet[SideIndex(f.side)] = s.pose;
-    (void)out->PushBack(s);  // same capacity as in
+    IgnoreStatus(out->PushBack(s), "the same capacity as the list it is copied from");
   }
   check->status = Status::kOk;
   return Status::kOk;

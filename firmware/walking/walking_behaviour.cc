@@ -54,7 +54,7 @@ void WalkingBehaviour::MeasureFeet(const RobotDynamics& dyn) {
     const std::size_t i = static_cast<std::size_t>(c);
     Vec3 p;
     Mat3 r;
-    (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+    IgnoreStatus(dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
     feet_[i] = FootPose{p, YawOf(r)};
     feet_rot_[i] = r;
   }
@@ -86,11 +86,13 @@ void WalkingBehaviour::Begin(const RobotDynamics& dyn, double t_s) {
   const FootPose mid{0.5 * (feet_[0].pos_m + feet_[1].pos_m), MeanYaw(feet_[0].yaw_rad, feet_[1].yaw_rad)};
   width_m_ = config_.stance_width_m > 0.0 ? config_.stance_width_m : std::fabs(Relative(mid, feet_[0]).pos_m.y()) * 2.0;
   Vec3 p;
-  (void)dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot0_, &p);
-  if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &torso_rot0_, &p);
+  IgnoreStatus(dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot0_, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
+  if (id_params_.torso_frame >= 0) IgnoreStatus(dyn.FramePlacement(id_params_.torso_frame, &torso_rot0_, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
   feet_yaw0_ = mid.yaw_rad;
-  (void)planner_.Configure(config_.planner_model, config_.handoff, config_.ddp, RobotModel::kTotalMass_kg,
-                           -dyn.gravity().z(), com_height_m_);
+  IgnoreStatus(planner_.Configure(config_.planner_model, config_.handoff, config_.ddp, RobotModel::kTotalMass_kg,
+                                 -dyn.gravity().z(), com_height_m_),
+               "hand-off and DDP settings validated in Configure; a planner that refuses takes no requests, so "
+               "the robot keeps standing");
   gait_.Reset();
   steps_.Clear();
   pending_steps_.Clear();
@@ -214,19 +216,19 @@ Status WalkingBehaviour::BuildSteps(double t0_s, StepQueue* out) {
       ScheduledStep st;
       st.target = gen.steps[0];
       st.closing = true;
-      (void)out->PushBack(st);
+      IgnoreStatus(out->PushBack(st), "a full queue leaves the closing step out: the walk ends at the last queued step");
     }
   } else if (walk_kind_ == MotionKind::kWalkFootsteps) {
     if (start) {
       for (const FootstepTarget& f : command_.footsteps) {
         ScheduledStep s;
         s.target = f;
-        (void)out->PushBack(s);
+        IgnoreStatus(out->PushBack(s), "the command list has the queue's capacity");
       }
       if (!out->empty()) (*out)[out->size() - 1].closing = true;
     } else {
       // A replan keeps the list: the queue as it stands.
-      for (std::size_t i = 1; i < steps_.size(); ++i) (void)out->PushBack(steps_[i]);
+      for (std::size_t i = 1; i < steps_.size(); ++i) IgnoreStatus(out->PushBack(steps_[i]), "fewer steps than the queue they come from");
     }
   } else {
     GeneratorInput g;
@@ -264,7 +266,7 @@ Status WalkingBehaviour::BuildSteps(double t0_s, StepQueue* out) {
       st.target = gen.steps[i];
       st.frame_distance_m = gen.step_distance_m[i];
       st.closing = gen.closes && i + 1 == gen.steps.size();
-      (void)out->PushBack(st);
+      IgnoreStatus(out->PushBack(st), "a full queue leaves the last generated steps out; each replan generates them again");
     }
   }
   // Times: each step's touchdown one step time after the previous one; liftoff after the
@@ -370,7 +372,7 @@ void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const Walkin
   const bool from_estimate = config_.replan_from_estimate;
   const double t0 = from_estimate ? t_s : t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
   pending_steps_.Clear();
-  (void)pending_steps_.PushBack(steps_[0]);
+  IgnoreStatus(pending_steps_.PushBack(steps_[0]), "the queue was just cleared");
   if (!Ok(BuildSteps(t0, &pending_steps_))) return;
   planner::PlanRequest req;
   if (!Ok(BuildRequest(t0, false, pending_steps_, &req))) return;
@@ -401,13 +403,14 @@ void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
   const std::size_t i = static_cast<std::size_t>(SideIndex(s.target.side));
   Vec3 p0;
   Mat3 r0;
-  (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r0, &p0);
+  IgnoreStatus(dyn.FramePlacement(id_params_.contacts[i].frame, &r0, &p0), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
   Vec3 p1 = s.target.pose.pos_m;
   p1.z() -= config_.touchdown_depth_m;
   const Mat3 r1 = YawRotation(s.target.pose.yaw_rad);
   const bool stairs = std::fabs(s.target.pose.pos_m.z() - p0.z()) > config_.step_height_threshold_m;
-  (void)swing_.Plan(p0, r0, p1, r1, t_s, std::fmax(s.touchdown_s - t_s, 2.0 * dt_s_),
-                    stairs ? config_.swing_stairs : config_.swing);
+  IgnoreStatus(swing_.Plan(p0, r0, p1, r1, t_s, std::fmax(s.touchdown_s - t_s, 2.0 * dt_s_),
+                           stairs ? config_.swing_stairs : config_.swing),
+               "poses from the model and the checked footstep, at least two ticks long, shapes validated in Configure");
   step_target_ = s.target.pose;
   replanned_this_step_ = false;
 }
@@ -419,7 +422,7 @@ void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool mi
   const std::size_t i = static_cast<std::size_t>(SideIndex(s.target.side));
   Vec3 p;
   Mat3 r;
-  (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+  IgnoreStatus(dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
   feet_[i] = FootPose{p, YawOf(r)};
   feet_rot_[i] = r;
   last_step_side_ = s.target.side;
@@ -432,7 +435,7 @@ void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool mi
   PopFront(&steps_);
   if (!steps_.empty()) {
     const ScheduledStep& n = steps_[0];
-    (void)gait_.Schedule(n.target.side, std::fmax(n.liftoff_s, t_s + dt_s_), n.touchdown_s);
+    IgnoreStatus(gait_.Schedule(n.target.side, std::fmax(n.liftoff_s, t_s + dt_s_), n.touchdown_s), "the queued times are finite and ordered (BuildSteps) and the foot has touched down");
   } else {
     end_touchdown_s_ = t_s;
   }
@@ -550,7 +553,7 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
     wbc::FrameTarget f;
     const bool swinging = gait_.swinging() && SideIndex(gait_.swing_side()) == c;
     if (swinging && gait_.phase() == GaitPhase::kSwing) {
-      (void)swing_.Sample(t_s, &f);
+      IgnoreStatus(swing_.Sample(t_s, &f), "the swing was planned at liftoff (OnLiftoff)");
       // Eq. 5.4: the placement feedback blended in over the swing (position only).
       const double swing_s = swing_.end_s() - swing_.start_s();
       const double a = swing_s > 0.0 ? Clamp((t_s - swing_.start_s()) / swing_s, 0.0, 1.0) : 1.0;
@@ -559,7 +562,7 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
       // 4.2.1 late touchdown: straight down, fast.
       Vec3 p;
       Mat3 r;
-      (void)dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p);
+      IgnoreStatus(dyn.FramePlacement(id_params_.contacts[i].frame, &r, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
       f.pos_m = Vec3(swing_.end_pos().x(), swing_.end_pos().y(), p.z());
       f.rot = swing_.end_rot();
       f.vel_mps = Vec3(0.0, 0.0, -config_.late_speed_mps);
@@ -584,11 +587,11 @@ void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
     t->com_pos_m = dyn.CoM();
     for (int c = 0; c < 2; ++c) {
       wbc::FrameTarget& f = t->foot[static_cast<std::size_t>(c)];
-      (void)dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &f.rot, &f.pos_m);
+      IgnoreStatus(dyn.FramePlacement(id_params_.contacts[static_cast<std::size_t>(c)].frame, &f.rot, &f.pos_m), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
     }
     Vec3 p;
-    (void)dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p);
-    if (id_params_.torso_frame >= 0) (void)dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p);
+    IgnoreStatus(dyn.FramePlacement(id_params_.pelvis_frame, &t->pelvis.rot, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
+    if (id_params_.torso_frame >= 0) IgnoreStatus(dyn.FramePlacement(id_params_.torso_frame, &t->torso.rot, &p), "the contact, pelvis and torso frames were validated with the ID parameters in Configure");
     t->joint_q_ref_rad = q.tail<wbc::kNumJoints>();
     t->value_sqrt.setZero();
     t->value_setpoint << t->com_pos_m, Vec3::Zero();
@@ -604,7 +607,7 @@ void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
       ++stats_.walks;
       offset_.setZero();
       end_touchdown_s_ = -1.0;
-      if (!steps_.empty()) (void)gait_.Schedule(steps_[0].target.side, steps_[0].liftoff_s, steps_[0].touchdown_s);
+      if (!steps_.empty()) IgnoreStatus(gait_.Schedule(steps_[0].target.side, steps_[0].liftoff_s, steps_[0].touchdown_s), "the plan's first step has finite, ordered times (BuildSteps) and no swing is in progress");
     } else {
       offset_.setZero();  // the new plan starts from the actual stance foot
       if (config_.replan_from_estimate) {
