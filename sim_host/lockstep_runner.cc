@@ -42,6 +42,9 @@ controller::ControllerVariant VariantOf(const SimOptions& o) {
   v.force_compensation = o.force_compensation;
   v.gravity_mps2 = o.gravity_mps2 > 0.0 ? o.gravity_mps2 : 0.0;
   if (IsManipulationScenario(o.scenario)) v.behaviour = controller::BehaviourKind::kManipulate;
+  // Walking: the variant of a forward walk at --walk-speed (what a recording stores); the other
+  // walking options refine the configuration in WalkScenario::Configure.
+  if (o.scenario == "walk") v.walk_speed_mps = std::fmax(0.0, o.walk.speed_mps);
   return v;
 }
 
@@ -133,6 +136,11 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   controller_config_ = std::make_unique<controller::ControllerConfig>();
   controller_ = std::make_unique<controller::Controller>();
   Status cs = controller::MakeControllerConfig(variant_, controller_config_.get());
+  walk_.reset();
+  if (cs == Status::kOk && options.scenario == "walk") {
+    walk_ = std::make_unique<WalkScenario>();
+    if (!walk_->Init(options.walk, error) || !walk_->Configure(controller_config_.get(), error)) return false;
+  }
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);
@@ -165,6 +173,10 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
       *error = std::string("controller configuration: ") + StatusName(ms);
       return false;
     }
+  }
+  if (walk_) {
+    walk_->SetWorldOffset(0.5 * (world_->LinkPose(sole_link_[0]).translation().head<2>() +
+                                 world_->LinkPose(sole_link_[1]).translation().head<2>()));
   }
   if (!BuildDevices(error)) return false;
   if (!faults_.Init(options.faults, config_->wiring(), &devices(), network_.get(), error)) {
@@ -280,6 +292,11 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   std::snprintf(h.source.data(), h.source.size(), "sim %s seed %llu", options_.scenario.c_str(),
                 static_cast<unsigned long long>(options_.seed));
   // The controller variant as configured in Init, so that a replay configures it the same way.
+  if (walk_ && !walk_->PlainForwardWalk()) {
+    *error = options_.record_path +
+             ": a walk recording replays --walk-speed V (>= 0) alone; other walking options are not in the recording header";
+    return false;
+  }
   if (!controller::FormatControllerVariant(variant_, h.controller.data(), h.controller.size())) {
     *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
     return false;
@@ -309,6 +326,9 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
   AppendControllerColumns(&c);
   if (manipulation_) manipulation_->AppendColumns(&c);
+  if (walk_) {
+    for (const std::string& n : WalkScenario::LogColumns()) c.push_back(n);
+  }
   return c;
 }
 
@@ -429,6 +449,7 @@ void LockstepRunner::StepTick() {
 
   UpdateStats();
   if (manipulation_) manipulation_->Observe(*world_, TrueConfiguration(), *controller_, time_s(), duration_s());
+  if (walk_) walk_->AfterTick(*controller_, *world_, pelvis_link_, sole_link_.data(), time_s());
   if (log_.is_open() && tick_ % log_every_ == 0) LogRow();
 }
 
@@ -524,6 +545,7 @@ void LockstepRunner::LogRow() {
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices().actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
   if (manipulation_) manipulation_->PutColumns(&row_, &k);
+  if (walk_) WalkScenario::PutLogValues(*controller_, &row_, &k);
   log_.Row(row_);
 }
 

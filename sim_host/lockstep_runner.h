@@ -26,6 +26,7 @@
 #include "sim_host/plant_clock.h"
 #include "sim_host/robot_description.h"
 #include "sim_host/sim_options.h"
+#include "sim_host/walk_scenario.h"
 
 namespace fw::sim {
 
@@ -94,6 +95,10 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   // The controller time of the next cycle (the runtime's clock since the start-up gate), s.
   double next_controller_time_s() const { return hal::NsToSeconds(controller_t_ns_ + dt_ns_); }
   const controller::ControllerVariant& variant() const { return variant_; }
+  // For tests that send motion commands between ticks (Controller::SetMotionCommand).
+  controller::Controller& mutable_controller() { return *controller_; }
+  // The walking run (scenario walk), else nullptr.
+  const WalkScenario* walk() const { return walk_.get(); }
   // The controller's probe (benchmarks give it a sink to time the stages of a tick).
   probe::Probe& controller_probe() { return controller_->probe(); }
   // The robot runtime (start-up state, safety monitor, its counters) and its configuration.
@@ -138,6 +143,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   std::unique_ptr<controller::Controller> controller_;
   std::unique_ptr<controller::ControllerConfig> controller_config_;
   controller::ControllerVariant variant_;
+  std::unique_ptr<WalkScenario> walk_;  // scenario walk
   std::unique_ptr<app::RobotRuntime> runtime_;
   std::vector<std::string> joint_names_;   // firmware order
   std::vector<const char*> joint_name_ptrs_;

@@ -106,6 +106,8 @@ const char* kScenarioHelp = R"(scenarios (--scenario, the behaviour; default hol
   squat    CoM 10 cm down and back up (about 8 s)
   one_foot CoM over the left foot, right foot lifted 5 cm, 5 s on one foot, down and back
            (about 15 s)
+  walk     walking (firmware/walking/): a velocity command or a footstep list (the walking
+           options); --push and --mass-scale work while walking
   (all but hold run the whole-body controller: estimator -> behaviour -> ID QP -> joint law,
   after a hold-posture start-up of about 1.5 s)
 terrains (--terrain, the world; default flat):
@@ -247,6 +249,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
       ->check(RealIn(0, 1000, "a scale"))
       ->group("devices");
   AddManipulationOptions(app.get(), &raw->manipulation);
+  AddWalkOptions(app.get(), &o->walk);
   return app;
 }
 
@@ -261,8 +264,8 @@ std::string Message(const CLI::ParseError& e) {
 }  // namespace
 
 const std::vector<std::string>& ScenarioNames() {
-  static const std::vector<std::string> names = {"hold",  "stand",     "shift",     "squat",
-                                                 "one_foot", "reach", "keyframes", "wall_press"};
+  static const std::vector<std::string> names = {"hold",     "stand", "shift",     "squat",     "one_foot",
+                                                 "walk",     "reach", "keyframes", "wall_press"};
   return names;
 }
 
@@ -273,7 +276,7 @@ const std::vector<std::string>& TerrainNames() {
 
 bool IsBalanceScenario(const std::string& scenario) {
   return scenario == "stand" || scenario == "shift" || scenario == "squat" || scenario == "one_foot" ||
-         IsManipulationScenario(scenario);
+         scenario == "walk" || IsManipulationScenario(scenario);
 }
 
 std::string SimHelpText() {

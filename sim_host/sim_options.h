@@ -9,6 +9,7 @@
 #include "firmware/core/types.h"
 #include "sim_host/fault_spec.h"
 #include "sim_host/manipulation_options.h"
+#include "sim_host/walk_options.h"
 
 namespace fw::sim {
 
@@ -31,7 +32,7 @@ struct MassScale {
 struct SimOptions {
   // Scenario and run.
   std::string scenario = "hold";  // the behaviour: hold (hold posture); stand | shift | squat |
-                                  // one_foot (whole-body controller); reach | keyframes |
+                                  // one_foot | walk (whole-body controller); reach | keyframes |
                                   // wall_press (manipulation, IK -> ID)
   std::string terrain = "flat";   // the world: flat | slope | stairs | blocks | space
   double duration_s = 10.0;
@@ -67,8 +68,9 @@ struct SimOptions {
   double min_inertia_kgm2 = 0.01;
   bool exact_solver = false;
 
-  // Whole-body controller (scenarios stand, shift, squat, one_foot).
+  // Whole-body controller (scenarios stand, shift, squat, one_foot, walk).
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
+  WalkOptions walk;                // scenario walk (--walk-*, --footsteps, ...)
 
   // Manipulation scenarios (sim_host/manipulation_options.h).
   ManipulationOptions manipulation;

@@ -119,6 +119,8 @@ Status ReplayLoop::Run(const char* recording_path, const char* output_path, cont
     if (hooks != nullptr) hooks->BeforeTick(in_);
     const Status st = controller->Step(in_.sensors, in_.t_ns, &out_.commands);
     if (hooks != nullptr) hooks->AfterTick(in_, st, out_.commands);
+    // The controller's slower task after the tick, as the robot runtime runs it after its send.
+    static_cast<void>(controller->RunPlannerWork());
     out_.status = st;
     ++stats_.ticks;
     if (st != Status::kOk) ++stats_.non_ok_steps;

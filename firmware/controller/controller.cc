@@ -16,6 +16,7 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = behaviour::MakeDefaultBalanceConfig(task, &c.balance);
   if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
   if (Ok(s)) s = manipulation::MakeDefaultManipulationConfig(&c.manipulation);
+  if (Ok(s)) s = walking::MakeDefaultWalkingConfig(&c.walking);
   if (!Ok(s)) return s;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
@@ -31,6 +32,7 @@ const char* BehaviourKindName(BehaviourKind kind) {
   switch (kind) {
     case BehaviourKind::kStand: return "stand";
     case BehaviourKind::kManipulate: return "manipulate";
+    case BehaviourKind::kWalk: return "walk";
   }
   return "unknown";
 }
@@ -61,6 +63,7 @@ Status Controller::Configure(const ControllerConfig& config) {
   switch (config.behaviour) {
     case BehaviourKind::kStand: active_ = &balance_; break;
     case BehaviourKind::kManipulate: active_ = &manipulate_; break;
+    case BehaviourKind::kWalk: active_ = &walking_; break;
     default: return Status::kInvalidInput;
   }
   // Manipulating, the ID tracks the IK's configuration stiffly (Eq. 4.5, ManipulationConfig).
@@ -72,6 +75,10 @@ Status Controller::Configure(const ControllerConfig& config) {
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
   if (Ok(s) && manipulate) s = manipulate_.Configure(config.manipulation);
+  if (Ok(s) && config.behaviour == BehaviourKind::kWalk) s = walking_.Configure(config.walking, config.id);
+  if (Ok(s) && config.behaviour == BehaviourKind::kWalk && config.walk_command.kind != walking::MotionKind::kNone) {
+    s = std::isfinite(config.walk_command_t_s) ? Status::kOk : Status::kInvalidInput;
+  }
   if (Ok(s)) s = fall_.Configure(config.fall, config.id);
   if (!Ok(s)) return s;
   config_ = config;
@@ -99,6 +106,10 @@ void Controller::Reset() {
   if (config_.behaviour == BehaviourKind::kManipulate) {
     IgnoreStatus(manipulate_.Configure(config_.manipulation), "the same configuration was accepted in Configure");
   }
+  if (config_.behaviour == BehaviourKind::kWalk) {
+    IgnoreStatus(walking_.Configure(config_.walking, config_.id), "the same configuration was accepted in Configure");
+  }
+  walk_command_result_ = WalkCommandResult{};
   applied_force_.setZero();
   applied_offset_.setZero();
 }
@@ -169,6 +180,26 @@ void Controller::ApplyCompensation(double t_s) {
   targets_.com_pos_m -= applied_offset_;
 }
 
+Status Controller::SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check) {
+  const bool whole_body = mode_ == ControllerMode::kHandover || mode_ == ControllerMode::kBalance;
+  if (!configured_ || config_.behaviour != BehaviourKind::kWalk || !whole_body) {
+    *check = walking::CommandCheck{};
+    check->status = Status::kNotReady;
+    return Status::kNotReady;
+  }
+  return walking_.SetCommand(command, check);
+}
+
+bool Controller::PlannerWorkPending() const {
+  return configured_ && config_.behaviour == BehaviourKind::kWalk && walking_.PlannerWorkPending();
+}
+
+bool Controller::RunPlannerWork() {
+  if (!PlannerWorkPending()) return false;
+  walking_.RunPlannerWork(probe_);
+  return true;
+}
+
 // Model terms, behaviour targets, ID QP (assembly and solve); the joint law follows in Step.
 Status Controller::WholeBodyTick(double t_s) {
   Status model = Status::kOk;
@@ -228,6 +259,14 @@ Status Controller::ModeTick(const hal::SensorFrame& sensors, double t_s, hal::Co
     }
     case ControllerMode::kHandover:
     case ControllerMode::kBalance: {
+      if (mode_ == ControllerMode::kBalance && !walk_command_result_.sent &&
+          config_.walk_command.kind != walking::MotionKind::kNone && config_.behaviour == BehaviourKind::kWalk &&
+          t_s >= config_.walk_command_t_s) {
+        walk_command_result_.sent = true;
+        walk_command_result_.t_s = t_s;
+        IgnoreStatus(walking_.SetCommand(config_.walk_command, &walk_command_result_.check),
+                     "the outcome is in walk_command_result(); a rejected command leaves the robot standing");
+      }
       status = WholeBodyTick(t_s);
       const probe::Scope mark(probe_, probe::Component::kJointLaw);
       const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,

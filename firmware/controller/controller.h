@@ -9,10 +9,12 @@
 //   controller.Configure(config);
 //   every tick: status = controller.Step(sensors, t_ns, &commands);
 //
-// Whole-body behaviours (stand, manipulate; walk plugs in at the same place) implement
-// behaviour::WholeBodyBehaviour; the controller holds one instance of each and runs the active
-// one (ControllerConfig::behaviour). The manipulation behaviour's commands (hand targets, key
-// frames) go to manipulation() between ticks. Its probe (probe()) marks every stage of the tick when a
+// Whole-body behaviours (stand, walk, manipulate) implement behaviour::WholeBodyBehaviour; the
+// controller holds one instance of each and runs the active one (ControllerConfig::behaviour).
+// The walking behaviour takes motion commands through SetMotionCommand (or
+// ControllerConfig::walk_command at the start of whole-body control); its planner is the slower
+// task the loop runs after each tick (RunPlannerWork). The manipulation behaviour's commands
+// (hand targets, key frames) go to manipulation() between ticks. Its probe (probe()) marks every stage of the tick when a
 // sink is set: tick, estimator, then model_terms, behaviour, cost_assembly, qp_solve, joint_law in
 // whole-body ticks or behaviour (the hold posture) in start-up and fallback ticks.
 //
@@ -40,6 +42,7 @@
 #include "firmware/manipulation/manipulation.h"
 #include "firmware/model/robot.h"
 #include "firmware/probe/tick_probe.h"
+#include "firmware/walking/walking_behaviour.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
 #include "hal/sensor_frame.h"
@@ -49,8 +52,9 @@
 namespace fw::controller {
 
 // The whole-body behaviours the controller holds (the behaviour slot).
-// kManipulate: the manipulation controller of thesis 4.3 (firmware/manipulation: IK -> ID).
-enum class BehaviourKind : std::uint8_t { kStand = 0, kManipulate };
+// kWalk: walking (firmware/walking: footsteps -> DDP CoM plan -> ID); kManipulate: the
+// manipulation controller of thesis 4.3 (firmware/manipulation: IK -> ID).
+enum class BehaviourKind : std::uint8_t { kStand = 0, kWalk, kManipulate };
 const char* BehaviourKindName(BehaviourKind kind);
 
 struct ControllerConfig {
@@ -62,6 +66,11 @@ struct ControllerConfig {
   FallDetectorConfig fall;
   manipulation::ManipulationConfig manipulation;  // BehaviourKind::kManipulate
   BehaviourKind behaviour = BehaviourKind::kStand;  // active after the hand-over
+  walking::WalkingConfig walking;   // BehaviourKind::kWalk
+  // kWalk: a command given to the walking behaviour in the first tick of whole-body control
+  // (after the hand-over) at or after walk_command_t_s; kind kNone: none.
+  walking::MotionCommand walk_command;
+  double walk_command_t_s = 0.0;
   bool balance_enabled = true;      // false: stay in the hold posture (start-up mode) for ever
   double startup_hold_s = 0.5;      // hold after the posture ramp before handing over, s
   double handover_s = 0.3;          // command blend from hold posture to whole-body control, s
@@ -113,6 +122,26 @@ class Controller {
   // status in kStartup/kFallback, the QP status in kHandover/kBalance).
   Status Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::CommandFrame* out);
 
+  // Motion command for the walking behaviour (BehaviourKind::kWalk), validated at once: the
+  // statuses of WalkingBehaviour::SetCommand; kNotReady before whole-body control or without
+  // walking (*check says the same).
+  Status SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check);
+  // The result of ControllerConfig::walk_command: sent() once it was given (status in check).
+  struct WalkCommandResult {
+    bool sent = false;
+    double t_s = -1.0;
+    walking::CommandCheck check;
+  };
+  const WalkCommandResult& walk_command_result() const { return walk_command_result_; }
+  // The walking planner's slower task (DESIGN.md section 2): with the deferred hand-off
+  // (walking.handoff.synchronous false, what MakeControllerConfig sets) a replan requested
+  // inside Step is solved here, after the tick: by the robot runtime after each cycle's send
+  // (robot, vcan bench, simulation) and by the replay loop after each Step, so that runs repeat
+  // bit for bit (its result is used L ticks after the request either way). True when it solved
+  // something; marks probe::Component::kPlanner on probe().
+  bool PlannerWorkPending() const;
+  bool RunPlannerWork();
+
   // The probe of this controller's stages (set a sink on it to measure; off by default).
   probe::Probe& probe() { return probe_; }
 
@@ -128,6 +157,7 @@ class Controller {
   // hand-over has started it (kNotReady before).
   manipulation::ManipulationBehaviour& manipulation() { return manipulate_; }
   const manipulation::ManipulationBehaviour& manipulation() const { return manipulate_; }
+  const walking::WalkingBehaviour& walking() const { return walking_; }
   // The whole-body behaviour that runs after the hand-over.
   const behaviour::WholeBodyBehaviour& active_behaviour() const { return *active_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
@@ -160,7 +190,9 @@ class Controller {
   behaviour::HoldPosture hold_;
   behaviour::StandingBalance balance_;
   manipulation::ManipulationBehaviour manipulate_;
+  walking::WalkingBehaviour walking_;
   behaviour::WholeBodyBehaviour* active_ = &balance_;
+  WalkCommandResult walk_command_result_;
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;

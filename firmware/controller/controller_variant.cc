@@ -71,6 +71,13 @@ Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
         }
       }
       if (!found) return Status::kParseError;
+    } else if (Is(key, key_n, "walk")) {
+      double w = 0.0;
+      const std::from_chars_result r = std::from_chars(val, val + val_n, w);
+      if (val_n == 0 || r.ec != std::errc() || r.ptr != val + val_n || !std::isfinite(w) || w < 0.0) {
+        return Status::kParseError;
+      }
+      v.walk_speed_mps = w;
     } else {
       return Status::kParseError;
     }
@@ -84,10 +91,17 @@ bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t 
   char g[32] = {};
   const std::to_chars_result r = std::to_chars(g, g + sizeof(g) - 1, v.gravity_mps2);
   if (r.ec != std::errc()) return false;
+  char w[32] = {};
+  const bool walking = v.walk_speed_mps >= 0.0;
+  if (walking) {
+    const std::to_chars_result rw = std::to_chars(w, w + sizeof(w) - 1, v.walk_speed_mps);
+    if (rw.ec != std::errc()) return false;
+  }
   const bool stand = v.behaviour == BehaviourKind::kStand;
   const char* parts[] = {"task=",   behaviour::BalanceTaskName(v.task), " balance=", v.balance_enabled ? "on" : "off",
                          " fcomp=", v.force_compensation ? "on" : "off", " gravity=", g,
-                         stand ? "" : " behaviour=", stand ? "" : BehaviourKindName(v.behaviour)};
+                         stand ? "" : " behaviour=", stand ? "" : BehaviourKindName(v.behaviour),
+                         walking ? " walk=" : "", w};
   std::size_t len = 0;
   bool fits = true;
   for (const char* part : parts) {
@@ -116,6 +130,16 @@ Status MakeControllerConfig(const ControllerVariant& variant, ControllerConfig* 
     // so the ID-level offset is off; the external-force term F_err stays the controller's.
     c.manipulation.lean_into_com_offset = variant.force_compensation;
     c.offset_com_target = false;
+  }
+  if (variant.walk_speed_mps >= 0.0) {
+    c.behaviour = BehaviourKind::kWalk;
+    walking::ApplyWalkingIdWeights(&c.id);          // the walking tuning (walking_config.h)
+    c.joint.alpha = walking::kWalkingVelocityAlpha;  // Eq. 4.1 alpha for walking
+    // The planner as the slower task: requested in the tick, solved after it (RunPlannerWork).
+    c.walking.handoff.synchronous = false;
+    c.walk_command = walking::MotionCommand{};
+    c.walk_command.kind = walking::MotionKind::kWalkVelocity;
+    c.walk_command.velocity.vx_mps = variant.walk_speed_mps;
   }
   *config = c;
   return Status::kOk;

@@ -8,7 +8,9 @@
 // keys: task (stand | shift_left | squat | stand_on_left), balance (on | off), fcomp (on | off),
 // gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double),
 // behaviour (stand | manipulate: the whole-body behaviour after the hand-over; written only when
-// it is not stand, so stand recordings keep their header). "" gives the defaults.
+// it is not stand, so stand recordings keep their header), walk (m/s, >= 0, the same digits
+// rule; written only for a walking variant, which it makes BehaviourKind::kWalk).
+// "" gives the defaults.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +29,10 @@ struct ControllerVariant {
   bool force_compensation = true;  // CoM offset / external force compensation (thesis 3.7)
   double gravity_mps2 = 0.0;       // > 0: the estimator's gravity; 0: the default (9.81)
   BehaviourKind behaviour = BehaviourKind::kStand;  // ControllerConfig::behaviour
+  // >= 0: BehaviourKind::kWalk (firmware/walking/) with its tuning, commanded to walk forward at
+  // this speed (m/s, default step time) in the first tick of whole-body control, as `sim
+  // --scenario walk --walk-speed V` does. < 0: the standing balance (task).
+  double walk_speed_mps = -1.0;
 };
 
 // kOk; kParseError for an unknown key, a malformed value or more than 64 fields (then *variant

@@ -111,4 +111,55 @@ TEST(ControllerVariant, BehaviourKeyRoundTripsAndConfiguresManipulation) {
   EXPECT_STREQ(controller.active_behaviour().name(), "manipulate");
 }
 
+// The walk key (issue 14): only a walking variant writes it, it reads back bit for bit, and it
+// selects the walking behaviour with its tuning and the forward walk command.
+TEST(ControllerVariant, WalkKeyRoundTripsAndSelectsTheWalkingBehaviour) {
+  ControllerVariant stand;
+  stand.balance_enabled = true;
+  char text[64];
+  ASSERT_TRUE(fw::controller::FormatControllerVariant(stand, text, sizeof(text)));
+  EXPECT_EQ(std::strstr(text, "walk="), nullptr) << text;
+  for (double w : {0.0, 0.4, 0.35, 0.123456789}) {
+    ControllerVariant v;
+    v.balance_enabled = true;
+    v.gravity_mps2 = 9.81;
+    v.walk_speed_mps = w;
+    ASSERT_TRUE(fw::controller::FormatControllerVariant(v, text, sizeof(text))) << text;
+    EXPECT_NE(std::strstr(text, " walk="), nullptr) << text;
+    ControllerVariant back;
+    ASSERT_EQ(fw::controller::ParseControllerVariant(text, &back), Status::kOk) << text;
+    EXPECT_EQ(std::memcmp(&back.walk_speed_mps, &v.walk_speed_mps, sizeof(double)), 0) << text;
+  }
+  // 17 significant digits of speed next to gravity 9.81 do not fit a header's 64 bytes: reported.
+  ControllerVariant long_speed;
+  long_speed.gravity_mps2 = 9.81;
+  long_speed.walk_speed_mps = 1.0 / 3.0;
+  EXPECT_FALSE(fw::controller::FormatControllerVariant(long_speed, text, sizeof(text)));
+  for (const char* bad : {"walk=", "walk=-0.1", "walk=nan", "walk=inf", "walk=0.4m", "walk=fast"}) {
+    ControllerVariant w;
+    EXPECT_EQ(fw::controller::ParseControllerVariant(bad, &w), Status::kParseError) << bad;
+  }
+  ControllerVariant v;
+  ASSERT_EQ(fw::controller::ParseControllerVariant("balance=on walk=0.4", &v), Status::kOk);
+  fw::controller::ControllerConfig c;
+  ASSERT_EQ(fw::controller::MakeControllerConfig(v, &c), Status::kOk);
+  EXPECT_EQ(c.behaviour, fw::controller::BehaviourKind::kWalk);
+  EXPECT_STREQ(fw::controller::BehaviourKindName(c.behaviour), "walk");
+  EXPECT_EQ(c.walk_command.kind, fw::walking::MotionKind::kWalkVelocity);
+  EXPECT_EQ(c.walk_command.velocity.vx_mps, 0.4);
+  EXPECT_FALSE(c.walking.handoff.synchronous) << "the planner runs after the tick";
+  EXPECT_EQ(c.joint.alpha, fw::walking::kWalkingVelocityAlpha);
+  fw::controller::ControllerConfig d;
+  ASSERT_EQ(fw::controller::MakeControllerConfig(stand, &d), Status::kOk);
+  EXPECT_EQ(d.behaviour, fw::controller::BehaviourKind::kStand);
+  EXPECT_EQ(d.walk_command.kind, fw::walking::MotionKind::kNone);
+  EXPECT_NE(c.id.weights.com, d.id.weights.com) << "the walking ID weights";
+  static fw::controller::Controller controller;  // large: static
+  EXPECT_EQ(controller.Configure(c), Status::kOk);
+  EXPECT_STREQ(controller.active_behaviour().name(), "walk");
+  fw::walking::CommandCheck check;
+  EXPECT_EQ(controller.SetMotionCommand(c.walk_command, &check), Status::kNotReady) << "before whole-body control";
+  EXPECT_FALSE(controller.PlannerWorkPending());
+}
+
 }  // namespace
