@@ -122,9 +122,10 @@ int main(int argc, char** argv) {
     if (!tmp.empty()) std::remove(tmp.c_str());
     const bool on_output = g_loop.failure() == fw::app::ReplayFailure::kOpenOutput ||
                            g_loop.failure() == fw::app::ReplayFailure::kWriteOutput;
-    std::fprintf(stderr, "fw-replay: %s: %s after tick %llu (%s)%s%s\n", on_output ? out.c_str() : in.c_str(),
+    const char* reason = on_output ? "" : g_loop.reader_error();
+    std::fprintf(stderr, "fw-replay: %s: %s after tick %llu%s%s (%s)\n", on_output ? out.c_str() : in.c_str(),
                  fw::app::ReplayFailureName(g_loop.failure()), static_cast<unsigned long long>(g_loop.stats().ticks),
-                 fw::StatusName(rs), on_output ? "" : ": ", on_output ? "" : g_loop.reader_error());
+                 reason[0] != '\0' ? ": " : "", reason, fw::StatusName(rs));
     return 2;
   }
   if (!tmp.empty() && std::rename(tmp.c_str(), out.c_str()) != 0) {

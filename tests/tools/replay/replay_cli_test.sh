@@ -26,9 +26,11 @@ expect 2 "is the --in file" "$replay" --in "$out/r.tick" --out "$out/./link.tick
 if cmp -s "$out/r.tick" "$out/keep.tick"; then ok; else bad "the recording was changed (it was truncated to 1351 bytes before)"; fi
 
 # A complete replay, then one over a damaged copy into the same --out: the old output stays.
-"$replay" --in "$out/r.tick" --out "$out/o.cmd" > /dev/null || bad "replay"
+"$replay" --in "$out/r.tick" --out "$out/o.cmd" > "$out/replay.txt" || bad "replay"
 cp "$out/o.cmd" "$out/o.keep"
-size=$(stat -c %s "$out/r.tick"); rec=$(( (size - 128) / 300 ))
+# The record size from the number of records the replay read (the sim records from the start-up gate on).
+n=$(grep -oE 'ticks=[0-9]+' "$out/replay.txt" | head -1 | cut -d= -f2)
+size=$(stat -c %s "$out/r.tick"); rec=$(( (size - 128) / ${n:-1} ))
 head -c $(( 128 + 200 * rec + 17 )) "$out/r.tick" > "$out/cut.tick"
 expect 2 "bad record after tick 200: record 200: truncated" "$replay" --in "$out/cut.tick" --out "$out/o.cmd"
 if cmp -s "$out/o.cmd" "$out/o.keep"; then ok; else bad "a failed replay overwrote the existing --out"; fi
