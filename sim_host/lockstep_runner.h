@@ -86,7 +86,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   const behaviour::HoldPosture& behaviour() const { return controller_->hold(); }
   // The firmware's controller and the variant it was configured with.
   const controller::Controller& controller() const { return *controller_; }
-  // The same for sending commands between ticks (tests: the manipulation behaviour's commands).
+  // The same for sending commands between ticks (tests: motion commands, hand targets).
   controller::Controller* mutable_controller() { return controller_.get(); }
   // The manipulation scenario's driver (reach, keyframes, wall_press), else null.
   const ManipulationScenario* manipulation_scenario() const { return manipulation_.get(); }
@@ -95,8 +95,6 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   // The controller time of the next cycle (the runtime's clock since the start-up gate), s.
   double next_controller_time_s() const { return hal::NsToSeconds(controller_t_ns_ + dt_ns_); }
   const controller::ControllerVariant& variant() const { return variant_; }
-  // For tests that send motion commands between ticks (Controller::SetMotionCommand).
-  controller::Controller& mutable_controller() { return *controller_; }
   // The walking run (scenario walk), else nullptr.
   const WalkScenario* walk() const { return walk_.get(); }
   // The controller's probe (benchmarks give it a sink to time the stages of a tick).

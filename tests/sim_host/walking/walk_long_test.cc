@@ -75,7 +75,7 @@ TEST(WalkLong, NinetyDegreeTurnInPlace) {
     cmd.kind = walking::MotionKind::kWalkFootsteps;
     cmd.footsteps = gen.steps;
     walking::CommandCheck c;
-    sent = Ok(r.mutable_controller().SetMotionCommand(cmd, &c));
+    sent = Ok(r.mutable_controller()->SetMotionCommand(cmd, &c));
   })) << error;
   PrintFigures("turn 90 deg in place", rec);
   ExpectHealthyWalk(rec);

@@ -88,7 +88,7 @@ TEST(Walk, BadCommandsAreRejectedOrSaturatedAndNothingRunsHalfValidated) {
   WalkRecord rec;
   std::string error;
   ASSERT_TRUE(RunWalk(o, &rec, &error, [&](LockstepRunner& r) {
-    controller::Controller& c = r.mutable_controller();
+    controller::Controller& c = *r.mutable_controller();
     if (stage != 0 || c.mode() != controller::ControllerMode::kBalance) return;
     walking::MotionCommand cmd;
     cmd.kind = walking::MotionKind::kWalkVelocity;
