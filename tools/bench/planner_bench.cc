@@ -9,6 +9,7 @@
 #include "firmware/middle/step_timing.h"
 #include "firmware/middle/value_samples.h"
 #include "firmware/planner/com_planner.h"
+#include "tools/bench/planner_workloads.h"
 
 namespace {
 
@@ -17,20 +18,7 @@ using fw::Vec4;
 namespace pl = fw::planner;
 namespace mid = fw::middle;
 
-// Left stance, then three 0.3 m steps every 0.6 s, 3 s horizon (300 knots at 10 ms).
-pl::PlanRequest ThreeStepRequest() {
-  pl::PlanRequest r;
-  r.horizon_s = 3.0;
-  for (int i = 0; i < 4; ++i) {
-    pl::Footstep f;
-    const bool left = i % 2 == 0;
-    f.side = left ? pl::FootSide::kLeft : pl::FootSide::kRight;
-    f.pos_m = fw::Vec3(0.3 * i, left ? 0.1 : -0.1, 0.0);
-    f.touchdown_s = 0.6 * i;
-    (void)r.footsteps.PushBack(f);
-  }
-  return r;
-}
+using fw::bench::ThreeStepRequest;
 
 void BM_Ddp3DThreeFootsteps(benchmark::State& state) {
   auto planner = std::make_unique<pl::PointMassPlanner>();

@@ -7,6 +7,7 @@
 #include "firmware/planner/com_planner.h"
 #include "firmware/planner/lip_flywheel_model.h"
 #include "firmware/probe/tick_probe.h"
+#include "tools/bench/planner_workloads.h"
 
 namespace fw::timing {
 namespace {
@@ -19,21 +20,7 @@ pl::PointMassPlanner g_planner;
 pl::PointMassPlanner::Plan g_plan;
 mid::FlywheelQp g_flywheel;
 
-// Left stance, then three 0.3 m steps every 0.6 s, 3 s horizon (300 knots at 10 ms), feet
-// 0.2 m apart: the request of tools/bench/planner_bench.cc.
-pl::PlanRequest ThreeStepRequest() {
-  pl::PlanRequest r;
-  r.horizon_s = 3.0;
-  for (int i = 0; i < 4; ++i) {
-    pl::Footstep f;
-    const bool left = i % 2 == 0;
-    f.side = left ? pl::FootSide::kLeft : pl::FootSide::kRight;
-    f.pos_m = Vec3(0.3 * i, left ? 0.1 : -0.1, 0.0);
-    f.touchdown_s = 0.6 * i;
-    (void)r.footsteps.PushBack(f);
-  }
-  return r;
-}
+using fw::bench::ThreeStepRequest;
 
 }  // namespace
 

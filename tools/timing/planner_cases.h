@@ -13,7 +13,7 @@ namespace fw::timing {
 
 // The cases, in order (deterministic inputs, no randomness):
 //   ddp       kDdpCases replans of the 3D point-mass DDP (Eq. 2.1, 2.4) for the three-footstep
-//             walk of tools/bench/planner_bench.cc (left stance, three 0.3 m steps every 0.6 s,
+//             walk of tools/bench/planner_workloads.h (left stance, three 0.3 m steps every 0.6 s,
 //             3 s horizon, 300 knots) from initial CoM states pushed by 0..0.5 m/s sideways and
 //             0..0.25 m/s forwards.
 //   flywheel  kFlywheelCases solves of the flywheel QP (Eq. 5.5-5.8, 120 variables, 120 angle
