@@ -41,11 +41,24 @@ bool AllDamping(const hal::CommandFrame& c) {
   return c.num_joints > 0 && c.motors_enabled;
 }
 
-TEST(SimSafety, BusOffDampsEveryActuatorInTheSameCycleAndTheRobotComesDownSafely) {
+// Options as the command line gives them.
+SimOptions Parsed(std::vector<const char*> args) {
+  args.insert(args.begin(), "sim");
   SimOptions o;
-  o.scenario = "stand";
-  o.duration_s = 6.0;
-  o.quiet = true;
+  std::string error, help;
+  EXPECT_EQ(ParseSimArgs(static_cast<int>(args.size()), args.data(), &o, &error, &help), 0) << error;
+  return o;
+}
+
+int FirmwareJoint(const LockstepRunner& r, const char* name) {
+  for (std::size_t i = 0; i < r.num_joints(); ++i) {
+    if (r.robot().joints()[r.plant_joint(i)].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+TEST(SimSafety, BusOffDampsEveryActuatorInTheSameCycleAndTheRobotComesDownSafely) {
+  const SimOptions o = Parsed({"--scenario", "stand", "--duration", "6", "--quiet"});
   LockstepRunner r;
   std::string error;
   ASSERT_TRUE(r.Init(o, &error)) << error;
@@ -71,15 +84,10 @@ TEST(SimSafety, BusOffDampsEveryActuatorInTheSameCycleAndTheRobotComesDownSafely
 }
 
 TEST(SimSafety, AFallIsDetectedTheControllerStopsAndTheRuntimeDamps) {
-  SimOptions o;
-  o.scenario = "stand";
-  o.duration_s = 5.0;
-  o.quiet = true;
-  PushSpec p;
-  p.t_s = 2.5;
-  p.dur_s = 0.1;
-  p.force_N = Vec3(2000.0, 0.0, 0.0);  // 200 N s: far beyond the 70-80 N s the stand recovers
-  o.pushes.push_back(p);
+  // 200 N s at t = 2.5 s: far beyond the 70-80 N s the stand recovers.
+  const double push_t_s = 2.5;
+  const SimOptions o = Parsed({"--scenario", "stand", "--duration", "5", "--quiet", "--push",
+                               "t=2.5,body=pelvis,fx=2000,fy=0,fz=0,dur=0.1"});
   LockstepRunner r;
   std::string error;
   ASSERT_TRUE(r.Init(o, &error)) << error;
@@ -92,7 +100,7 @@ TEST(SimSafety, AFallIsDetectedTheControllerStopsAndTheRuntimeDamps) {
   const controller::ControllerStats& cs = r.controller().stats();
   ASSERT_EQ(r.controller().mode(), controller::ControllerMode::kStopped);
   EXPECT_NE(cs.stop_reason, controller::FallReason::kNone);
-  EXPECT_GT(cs.stop_t_s, p.t_s);
+  EXPECT_GT(cs.stop_t_s, push_t_s);
   // Detected before the pelvis is 40 degrees down, or at most 50 ms after (the confirm ticks).
   ASSERT_GT(tilt_over_t, 0.0) << "the push did not topple the robot: the test cannot check detection";
   EXPECT_LT(cs.stop_t_s, tilt_over_t + 0.05) << controller::FallReasonName(cs.stop_reason);
@@ -103,22 +111,6 @@ TEST(SimSafety, AFallIsDetectedTheControllerStopsAndTheRuntimeDamps) {
   const Verdict v = JudgeRun(o, r.stats());
   EXPECT_EQ(v.outcome, Outcome::kFell) << v.text;
   EXPECT_EQ(v.exit_status, 1);
-}
-
-// Options as the command line gives them.
-SimOptions Parsed(std::vector<const char*> args) {
-  args.insert(args.begin(), "sim");
-  SimOptions o;
-  std::string error, help;
-  EXPECT_EQ(ParseSimArgs(static_cast<int>(args.size()), args.data(), &o, &error, &help), 0) << error;
-  return o;
-}
-
-int FirmwareJoint(const LockstepRunner& r, const char* name) {
-  for (std::size_t i = 0; i < r.num_joints(); ++i) {
-    if (r.robot().joints()[r.plant_joint(i)].name == name) return static_cast<int>(i);
-  }
-  return -1;
 }
 
 TEST(SimSafety, FaultOptionSilentActuatorTripsAsStaleWithinItsLimitAndDamps) {
@@ -180,10 +172,7 @@ TEST(SimSafety, FaultTargetsAreCheckedAgainstTheConfigurationAtStart) {
 }
 
 TEST(SimSafety, QuietStandingNeverStopsOrTrips) {
-  SimOptions o;
-  o.scenario = "stand";
-  o.duration_s = 4.0;
-  o.quiet = true;
+  const SimOptions o = Parsed({"--scenario", "stand", "--duration", "4", "--quiet"});
   LockstepRunner r;
   std::string error;
   ASSERT_TRUE(r.Init(o, &error)) << error;
