@@ -11,11 +11,7 @@
 // assembly (the ID cost assembly), id_solve, medians and worst (wall clock; worst values include
 // preemption on a shared machine).
 #include <benchmark/benchmark.h>
-#include <time.h>
 
-#include <algorithm>
-#include <array>
-#include <chrono>
 #include <string>
 #include <vector>
 
@@ -23,55 +19,15 @@
 #include "firmware/probe/tick_probe.h"
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/sim_options.h"
+#include "tools/bench/stage_times.h"
 #include "tools/bench/baseline_cholesky48.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using fw::bench::Series;
+using fw::bench::StageTimes;
+using fw::bench::ThreadCpuUs;
 using Component = fw::probe::Component;
-
-double Us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
-
-// Wall time of each component in the current tick (inclusive of the marks nested in it).
-class StageTimes final : public fw::probe::Sink {
- public:
-  void BeginTick() {
-    total_.fill(Clock::duration::zero());
-    seen_.fill(false);
-  }
-  void Enter(Component c) override { start_[static_cast<std::size_t>(c)] = Clock::now(); }
-  void Leave(Component c) override {
-    const std::size_t k = static_cast<std::size_t>(c);
-    total_[k] += Clock::now() - start_[k];
-    seen_[k] = true;
-  }
-  void Count(fw::probe::Counter, int) override {}
-  bool seen(Component c) const { return seen_[static_cast<std::size_t>(c)]; }
-  double us(Component c) const { return Us(total_[static_cast<std::size_t>(c)]); }
-
- private:
-  std::array<Clock::time_point, fw::probe::kNumComponents> start_{};
-  std::array<Clock::duration, fw::probe::kNumComponents> total_{};
-  std::array<bool, fw::probe::kNumComponents> seen_{};
-};
-
-// CPU time of this thread, us (excludes time the shared machine gave to other processes).
-double ThreadCpuUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
-
-struct Series {
-  std::vector<double> v;
-  double Median() {
-    if (v.empty()) return 0.0;
-    std::vector<double> c = v;
-    std::nth_element(c.begin(), c.begin() + static_cast<long>(c.size() / 2), c.end());
-    return c[c.size() / 2];
-  }
-  double Worst() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
-};
 
 void BM_ManipulationTickReach(benchmark::State& state) {
   fw::sim::SimOptions o;
