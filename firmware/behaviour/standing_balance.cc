@@ -2,7 +2,6 @@
 #include "firmware/behaviour/standing_balance.h"
 
 #include <cmath>
-#include <string_view>
 
 #include "firmware/behaviour/min_jerk.h"
 #include "firmware/behaviour/standing_posture.h"
@@ -83,14 +82,8 @@ Status MakeDefaultBalanceConfig(BalanceTask task, BalanceConfig* config) {
   BalanceConfig c;
   Status s = MakeBalanceScript(task, &c.script);
   if (!Ok(s)) return s;
-  HoldPostureConfig hold;
-  s = MakeStandingHoldConfig(&hold);
+  s = MakeStandingPostureTask(&c.joint_posture_rad, &c.posture_joint);
   if (!Ok(s)) return s;
-  for (int j = 0; j < wbc::kNumJoints; ++j) {
-    const std::size_t i = static_cast<std::size_t>(j);
-    c.joint_posture_rad[j] = hold.q_nominal_rad[i];
-    c.posture_joint[i] = std::string_view(RobotModel::kJoints[i].name).find("_leg_") == std::string_view::npos;
-  }
   *config = c;
   return Status::kOk;
 }

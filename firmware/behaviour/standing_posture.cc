@@ -58,4 +58,16 @@ Status MakeStandingHoldConfig(HoldPostureConfig* config) {
   return Status::kOk;
 }
 
+Status MakeStandingPostureTask(wbc::JointVec* posture_rad, std::array<bool, wbc::kNumJoints>* tracked) {
+  HoldPostureConfig hold;
+  const Status s = MakeStandingHoldConfig(&hold);
+  if (!Ok(s)) return s;
+  for (int j = 0; j < wbc::kNumJoints; ++j) {
+    const std::size_t i = static_cast<std::size_t>(j);
+    (*posture_rad)[j] = hold.q_nominal_rad[i];
+    (*tracked)[i] = std::string_view(RobotModel::kJoints[i].name).find("_leg_") == std::string_view::npos;
+  }
+  return Status::kOk;
+}
+
 }  // namespace fw::behaviour

@@ -2,7 +2,10 @@
 // generated robot model (joint order, limits, torque limits) for the hold-posture behaviour.
 #pragma once
 
+#include <array>
+
 #include "firmware/behaviour/hold_posture.h"
+#include "firmware/wbc/id_sizes.h"
 #include "hal/status.h"
 
 namespace fw::behaviour {
@@ -18,5 +21,10 @@ namespace fw::behaviour {
 //  - ramp 1 s.
 // kCapacityExceeded when the model has more than hal::kMaxJoints joints.
 Status MakeStandingHoldConfig(HoldPostureConfig* config);
+
+// The whole-body controller's joint posture task at the standing posture (what the standing
+// balance and walking hold): every joint's target is its nominal standing angle, and every joint
+// but the legs' (whose motion follows the feet and the CoM) is tracked. Status as above.
+Status MakeStandingPostureTask(wbc::JointVec* posture_rad, std::array<bool, wbc::kNumJoints>* tracked);
 
 }  // namespace fw::behaviour

@@ -2,7 +2,6 @@
 #include "firmware/walking/walking_config.h"
 
 #include <cmath>
-#include <string_view>
 
 #include "firmware/behaviour/hold_posture.h"
 #include "firmware/behaviour/standing_posture.h"
@@ -19,14 +18,8 @@ const char* PlannerModelName(PlannerModel m) {
 
 Status MakeDefaultWalkingConfig(WalkingConfig* config) {
   WalkingConfig c;
-  behaviour::HoldPostureConfig hold;
-  const Status s = behaviour::MakeStandingHoldConfig(&hold);
+  const Status s = behaviour::MakeStandingPostureTask(&c.joint_posture_rad, &c.posture_joint);
   if (!Ok(s)) return s;
-  for (int j = 0; j < wbc::kNumJoints; ++j) {
-    const std::size_t i = static_cast<std::size_t>(j);
-    c.joint_posture_rad[j] = hold.q_nominal_rad[i];
-    c.posture_joint[i] = std::string_view(RobotModel::kJoints[i].name).find("_leg_") == std::string_view::npos;
-  }
   *config = c;
   return Status::kOk;
 }

@@ -10,20 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "firmware/behaviour/standing_posture.h"
+#include "tests/firmware/manipulation/standing_configuration.h"
 
 namespace fw::manipulation {
 namespace {
 
 using Model = RobotModel;
 
-Vec<Model::kNq> Standing() {
-  behaviour::HoldPostureConfig hold;
-  (void)behaviour::MakeStandingHoldConfig(&hold);
-  Vec<Model::kNq> q = model::NeutralConfiguration<Model>();
-  for (int j = 0; j < kNumJoints; ++j) q(7 + j) = hold.q_nominal_rad[static_cast<std::size_t>(j)];
-  q(2) = 0.9;
-  return q;
-}
+Vec<Model::kNq> Standing() { return StandingConfiguration(); }
 
 int Joint(const char* name) { return model::FindJoint<Model>(name); }
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "firmware/behaviour/standing_posture.h"
+#include "tests/firmware/manipulation/standing_configuration.h"
 #include "tests/support/alloc_counter.h"
 
 namespace fw::manipulation {
@@ -17,14 +18,7 @@ namespace {
 
 using Model = RobotModel;
 
-Vec<Model::kNq> Standing() {
-  behaviour::HoldPostureConfig hold;
-  (void)behaviour::MakeStandingHoldConfig(&hold);
-  Vec<Model::kNq> q = model::NeutralConfiguration<Model>();
-  for (int j = 0; j < kNumJoints; ++j) q(7 + j) = hold.q_nominal_rad[static_cast<std::size_t>(j)];
-  q(2) = 0.9;
-  return q;
-}
+Vec<Model::kNq> Standing() { return StandingConfiguration(); }
 
 // An estimate at configuration q, at rest, both feet in contact.
 void EstimateAt(const Vec<Model::kNq>& q, RobotDynamics* dyn, estimation::EstimatorOutput* est) {
