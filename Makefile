@@ -188,6 +188,15 @@ $(BUILD)/bin/bench_%: $(BUILD)/obj/tools/bench/%_bench.o $$(BENCH_DEPS_$$*) $(ST
 	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(BENCH_DEPS_$*) $(STACK_LIBS) \
 	  $(BENCH_LIBS_$*) -lbenchmark -lpthread
 
+# A program is one line in its folder's fragment:
+#   $(eval $(call program,$(BUILD)/bin/NAME,MAIN_OBJECT ARCHIVES...[,EXTRA_LINK_FLAGS]))
+# links NAME from the objects and archives, in that order, and adds it to PROGRAMS (`make all`).
+define program
+$(1): $(2)
+	$$(call msg,LINK,$$@)
+	$$(Q)mkdir -p $$(@D) && $$(CXX) $$(LDFLAGS) -o $$@ $(2) $(3)
+PROGRAMS += $(1)
+endef
 PROGRAMS :=
 CHECKS :=
 

@@ -14,10 +14,7 @@ SIM_LOG_DIR := $(HOST_BUILD)/sim
 SIM_ARGS ?= --scenario stand --duration 10 --push t=5,body=pelvis,fx=400,fy=0,fz=0,dur=0.1
 
 ifeq ($(IS_HOST),1)
-$(SIM_BIN): $(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_SIM_HOST) $(LIB_FW_APP) $(STACK_LIBS) $(SIM_LIBS)
-PROGRAMS += $(SIM_BIN)
+$(eval $(call program,$(SIM_BIN),$(BUILD)/obj/sim_host/sim_main.o $(LIB_SIM_HOST) $(LIB_FW_APP) $(STACK_LIBS),$(SIM_LIBS)))
 endif
 
 .PHONY: sim

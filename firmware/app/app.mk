@@ -4,7 +4,4 @@ LIB_FW_APP := $(BUILD)/lib/libfw_app.a
 FW_APP_LIB_OBJS := $(filter-out %_main.o,$(FIRMWARE_APP_OBJS))
 $(LIB_FW_APP): $(FW_APP_LIB_OBJS)
 FW_ROBOT_BIN := $(BUILD)/bin/fw-robot
-$(FW_ROBOT_BIN): $(BUILD)/obj/firmware/app/fw_robot_main.o $(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_FW_APP) $(STACK_LIBS)
-PROGRAMS += $(FW_ROBOT_BIN)
+$(eval $(call program,$(FW_ROBOT_BIN),$(BUILD)/obj/firmware/app/fw_robot_main.o $(LIB_FW_APP) $(STACK_LIBS)))

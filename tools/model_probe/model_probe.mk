@@ -2,9 +2,6 @@
 ifneq ($(IS_HOST),)
 MODEL_PROBE := $(BUILD)/bin/model-probe
 MODEL_PROBE_OBJS := $(call obj_of,$(sort $(wildcard tools/model_probe/*.cc)))
-$(MODEL_PROBE): $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)
-PROGRAMS += $(MODEL_PROBE)
+$(eval $(call program,$(MODEL_PROBE),$(MODEL_PROBE_OBJS) $(LIB_FIRMWARE)))
 endif
 $(call obj_of,tools/model_probe/model_probe_main.cc): | $(CLI11_LINK)

@@ -5,8 +5,5 @@
 QPSOLVE := $(BUILD)/bin/qpsolve
 LIB_QPS := $(BUILD)/lib/libqps.a
 $(LIB_QPS): $(BUILD)/obj/tools/qpsolve/qps_reader.o $(BUILD)/obj/tools/qpsolve/qp_kkt.o
-$(QPSOLVE): $(BUILD)/obj/tools/qpsolve/qpsolve_main.o $(LIB_QPS) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $(filter %.o,$^) $(LIB_QPS) $(STACK_LIBS)
-PROGRAMS += $(QPSOLVE)
+$(eval $(call program,$(QPSOLVE),$(BUILD)/obj/tools/qpsolve/qpsolve_main.o $(LIB_QPS) $(STACK_LIBS)))
 $(call obj_of,tools/qpsolve/qpsolve_main.cc): | $(CLI11_LINK)

@@ -4,8 +4,5 @@ REPLAY_BIN := $(BUILD)/bin/fw-replay
 REPLAY_LIB_OBJS := $(call obj_of,tools/replay/stream_compare.cc)
 LIB_REPLAY := $(BUILD)/lib/libreplay.a
 $(LIB_REPLAY): $(REPLAY_LIB_OBJS)
-$(REPLAY_BIN): $(BUILD)/obj/tools/replay/replay_main.o $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
-PROGRAMS += $(REPLAY_BIN)
+$(eval $(call program,$(REPLAY_BIN),$(BUILD)/obj/tools/replay/replay_main.o $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)))
 $(call obj_of,tools/replay/replay_main.cc): | $(CLI11_LINK)

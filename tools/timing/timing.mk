@@ -7,10 +7,7 @@ LIB_TIMING := $(BUILD)/lib/libtiming.a
 $(LIB_TIMING): $(TIMING_LIB_OBJS)
 
 ifeq ($(IS_HOST),1)
-$(TIMING_BIN): $(BUILD)/obj/tools/timing/timing_main.o $(LIB_TIMING) $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_TIMING) $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)
-PROGRAMS += $(TIMING_BIN)
+$(eval $(call program,$(TIMING_BIN),$(BUILD)/obj/tools/timing/timing_main.o $(LIB_TIMING) $(LIB_REPLAY) $(LIB_FW_APP) $(STACK_LIBS)))
 endif
 
 .PHONY: timing

@@ -9,13 +9,8 @@ LIB_VCAN_BENCH := $(BUILD)/lib/libvcan_bench.a
 $(LIB_VCAN_BENCH): $(VCAN_BENCH_LIB_OBJS) $(SIM_DEVICES_OBJS)
 
 ifeq ($(IS_HOST),1)
-$(VCAN_EMULATOR_BIN): $(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $$(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)
-$(VCAN_CHECK_BIN): $(BUILD)/obj/tools/vcan_bench/bench_check.o $$(LIB_FW_APP) $(STACK_LIBS)
-	$(call msg,LINK,$@)
-	$(Q)mkdir -p $(@D) && $(CXX) $(LDFLAGS) -o $@ $< $(LIB_FW_APP) $(STACK_LIBS)
-PROGRAMS += $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN)
+$(eval $(call program,$(VCAN_EMULATOR_BIN),$(BUILD)/obj/tools/vcan_bench/vcan_emulator_main.o $(LIB_VCAN_BENCH) $(LIB_FW_APP) $(STACK_LIBS)))
+$(eval $(call program,$(VCAN_CHECK_BIN),$(BUILD)/obj/tools/vcan_bench/bench_check.o $(LIB_FW_APP) $(STACK_LIBS)))
 
 # Everything the bench runs inside the bench kernel.
 VCAN_BENCH_DEPS := $(FW_ROBOT_BIN) $(VCAN_EMULATOR_BIN) $(VCAN_CHECK_BIN) \
