@@ -12,6 +12,7 @@
 #include "firmware/core/types.h"
 #include "firmware/estimation/estimator_output.h"
 #include "firmware/model/robot.h"
+#include "firmware/robot/robot_constants.h"
 #include "firmware/wbc/id_params.h"
 #include "hal/status.h"
 
@@ -34,7 +35,7 @@ struct FallDetectorConfig {
   // box around both soles' corners (a step can still catch 0.1-0.2 m; this is far beyond).
   double max_capture_outside_m = 0.35;
   int confirm_ticks = 5;  // consecutive ticks a check must hold
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = robot::kGravity_mps2;
 };
 
 class FallDetector {

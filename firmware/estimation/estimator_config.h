@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/robot/robot_constants.h"
 #include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/com_offset_estimator.h"
@@ -16,7 +17,7 @@ namespace fw::estimation {
 
 struct EstimatorConfig {
   double dt_s = 0.001;            // nominal tick (the gains are designed for it), s
-  double gravity_mps2 = 9.81;     // magnitude; world gravity is (0, 0, -gravity)
+  double gravity_mps2 = robot::kGravity_mps2;     // magnitude; world gravity is (0, 0, -gravity)
 
   PelvisFilterNoise pelvis_noise;
   ContactThresholds contact;      // foot normal force hysteresis, N

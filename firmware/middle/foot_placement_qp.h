@@ -1,6 +1,7 @@
 // foot_placement_qp.h: the receding-horizon foot placement QP of thesis 5.2.1 (Eq. 5.1-5.3).
 #pragma once
 
+#include "firmware/robot/robot_constants.h"
 #include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/middle/stepping_region.h"
@@ -20,7 +21,7 @@ struct FootPlacementInput {
   double double_support_s = 0.0;         // T_DS, zero CoM acceleration during it (5.2.1)
   Vec2 planned_xy_m = Vec2::Zero();      // p*: the footstep planner's foothold [m]
   double placement_weight = 1.0;         // w of Eq. 5.3 [1/m^2 cost units]
-  double omega_radps = 3.3389;           // sqrt(g / z), z = 0.88 m (thesis 5.2.2)
+  double omega_radps = robot::kNominalOmega_radps;  // sqrt(g / z), z = 0.88 m (thesis 5.2.2)
   SteppingRegion region{};
   const ValueSamples* samples = nullptr;  // X*_t, V_t at T_i after the next liftoff
 };

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "firmware/robot/robot_constants.h"
 #include "hal/status.h"
 #include "firmware/middle/step_timing.h"
 #include "firmware/middle/value_samples.h"
@@ -27,7 +28,7 @@ struct SteppingConfig {
   double timing_cap_s = 2.0;            // 6.1.1: ... and within [0, 2] s
   Vec2 foot_half_size_m = Vec2(0.12, 0.04);  // stance CoP bounds (5.2.2), foot frame
   double double_support_s = 0.0;
-  double omega_radps = 3.3389;          // sqrt(9.81 / 0.88)
+  double omega_radps = robot::kNominalOmega_radps;  // sqrt(9.81 / 0.88)
 };
 
 struct SteppingInput {

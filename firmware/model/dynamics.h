@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 
+#include "firmware/robot/robot_constants.h"
 #include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/model/configuration.h"
@@ -125,7 +126,7 @@ class Dynamics {
   std::array<Vec3, kNumJoints> joint_pos_{};
   std::array<Vec3, kNumJoints> joint_axis_{};
 
-  Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
+  Vec3 gravity_ = Vec3(0.0, 0.0, -robot::kGravity_mps2);
 
   // Stage 1 (world axes; positions relative to base_pos_).
   Vec3 base_pos_ = Vec3::Zero();

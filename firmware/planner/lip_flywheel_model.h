@@ -2,6 +2,7 @@
 #pragma once
 
 #include "firmware/core/types.h"
+#include "firmware/robot/robot_constants.h"
 
 namespace fw::planner {
 
@@ -25,7 +26,7 @@ struct LipFlywheelModel {
   double mass_kg = 97.0;
   double com_height_m = 0.85;
   double inertia_kgm2 = 23.0;
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = robot::kGravity_mps2;
   double dt_s = 0.01;
   int axis = 1;  // which world axis the plane tracks: 0 = x (sagittal), 1 = y (coronal)
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "firmware/core/types.h"
+#include "firmware/robot/robot_constants.h"
 
 namespace fw::planner {
 
@@ -19,8 +20,8 @@ struct LipmModel {
   using ControlMat = Mat<kNu, kNu>;
   using GainMat = Mat<kNu, kNx>;
 
-  double com_height_m = 0.88;  // thesis 5.2.2
-  double gravity_mps2 = 9.81;
+  double com_height_m = robot::kNominalComHeight_m;
+  double gravity_mps2 = robot::kGravity_mps2;
   double dt_s = 0.01;
 
   double OmegaSquared() const { return gravity_mps2 / com_height_m; }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "firmware/planner/footstep.h"
+#include "firmware/robot/robot_constants.h"
 
 namespace fw::planner {
 
@@ -14,7 +15,7 @@ struct PlanRequest {
   double dt_s = 0.01;             // knot spacing [s]; must equal the model's dt_s
   double horizon_s = 3.0;         // plan length [s]; n_knots = round(horizon_s / dt_s)
   double double_support_s = 0.0;  // CoP transfer duration after each touchdown [s] (0: square wave)
-  double com_height_m = 0.88;     // desired CoM height above the stance foot [m] (thesis 5.2.2)
+  double com_height_m = robot::kNominalComHeight_m;  // desired CoM height above the stance foot [m] (thesis 5.2.2)
   FootstepSequence footsteps;     // ordered by touchdown_s; footsteps[0] is the current stance
 };
 

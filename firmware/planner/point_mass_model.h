@@ -2,6 +2,7 @@
 #pragma once
 
 #include "firmware/core/types.h"
+#include "firmware/robot/robot_constants.h"
 
 namespace fw::planner {
 
@@ -22,7 +23,7 @@ struct PointMassModel {
   using GainMat = Mat<kNu, kNx>;
 
   double mass_kg = 180.0;     // Atlas-class total mass (thesis 5.2.2: 72 N s / 0.4 m/s = 180 kg)
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = robot::kGravity_mps2;
   double dt_s = 0.01;         // knot spacing of the plan
   double min_height_m = 0.2;  // states below this height are rejected (1/z singularity)
 

@@ -15,6 +15,7 @@
 
 #include <array>
 
+#include "firmware/robot/robot_constants.h"
 #include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/safety/support_hull.h"
@@ -29,7 +30,7 @@ struct FallPreventionConfig {
   double margin_m = 0.05;
   // Consecutive near-fall ticks before the latch (rejects single-tick estimate noise).
   int confirm_ticks = 3;
-  double gravity_mps2 = 9.81;
+  double gravity_mps2 = robot::kGravity_mps2;
   // LIPM height floor, m (omega = sqrt(g / max(z, min_lipm_height_m))).
   double min_lipm_height_m = 0.2;
 };

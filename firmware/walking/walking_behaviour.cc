@@ -1,4 +1,5 @@
 // walking_behaviour.cc: the walking behaviour's modes, steps, plans and targets (see the header).
+#include "firmware/robot/robot_constants.h"
 #include "firmware/walking/walking_behaviour.h"
 
 #include <cmath>
@@ -40,7 +41,7 @@ Status WalkingBehaviour::Configure(const WalkingConfig& config, const wbc::IdPar
   id_params_ = id_params;
   dt_s_ = id_params.dt_s;
   const Status s = planner_.Configure(config.planner_model, config.handoff, config.ddp, RobotModel::kTotalMass_kg,
-                                      9.81, com_height_m_);
+                                      robot::kGravity_mps2, com_height_m_);
   if (!Ok(s)) return s;
   mode_ = WalkMode::kStanding;
   command_ = MotionCommand{};

@@ -1,4 +1,5 @@
 // id_params.cc: default parameters of the inverse dynamics QP from the generated robot model.
+#include "firmware/robot/robot_constants.h"
 #include "firmware/wbc/id_params.h"
 
 #include <cmath>
@@ -69,7 +70,7 @@ Status MakeDefaultIdParams(IdParams* params, double cop_margin_m) {
   }
   p.pelvis_frame = 0;
   p.torso_frame = model::FindFrame<Model>("utorso");
-  p.fz_max_N = 2.0 * Model::kTotalMass_kg * 9.81;
+  p.fz_max_N = 2.0 * Model::kTotalMass_kg * robot::kGravity_mps2;
   for (int j = 0; j < kNumJoints; ++j) {
     const double e = Model::kJoints[static_cast<std::size_t>(j)].effort_limit;
     p.tau_max_Nm[j] = e > 0.0 ? e : std::numeric_limits<double>::infinity();
