@@ -19,8 +19,9 @@ field() { grep -oE "(^| )$1=[^ ]+" <<<"$2" | head -1 | cut -d= -f2; }
 "$host/fw-replay" --in "$out/hold.rec" --out "$out/hold_host.cmd" > /dev/null || bad "host replay (flat)"
 # shellcheck disable=SC2086
 text=$($RUNNER "$BUILD/bin/fw-replay" --in "$out/hold.rec" --out "$out/hold_target.cmd"); rc=$?
-if [[ $rc -eq 0 && $(field recorded_mismatches "$text") == 0 && $(field ticks "$text") == 1500 ]]; then
-  ok "$CROSS hold-posture replay reproduces the host simulation's 1500 commands bit for bit"
+# The recordings hold every cycle from the start-up gate on (cycle 1): 1499 of 1.5 s, 1999 of 2 s.
+if [[ $rc -eq 0 && $(field recorded_mismatches "$text") == 0 && $(field ticks "$text") == 1499 ]]; then
+  ok "$CROSS hold-posture replay reproduces the host simulation's 1499 commands bit for bit"
 else bad "$CROSS hold-posture replay vs recorded commands" "$text"; fi
 if cmp -s "$out/hold_host.cmd" "$out/hold_target.cmd"; then ok "$CROSS and host hold-posture streams are bit-identical"
 else bad "$CROSS vs host hold-posture streams" "$("$host/fw-replay" --compare "$out/hold_host.cmd" "$out/hold_target.cmd")"; fi
@@ -32,8 +33,8 @@ else bad "$CROSS vs host hold-posture streams" "$("$host/fw-replay" --compare "$
 "$host/fw-replay" --in "$out/push.rec" --out "$out/host.cmd" > /dev/null || bad "host replay"
 # shellcheck disable=SC2086
 text=$($RUNNER "$BUILD/bin/fw-replay" --in "$out/push.rec" --out "$out/target.cmd" --no-check); rc=$?
-if [[ $rc -eq 0 && $(field ticks "$text") == 2000 && $(field non_ok "$text") == 0 ]]; then
-  ok "$CROSS whole-body replay: 2000 ticks, all ok"
+if [[ $rc -eq 0 && $(field ticks "$text") == 1999 && $(field non_ok "$text") == 0 ]]; then
+  ok "$CROSS whole-body replay: 1999 ticks, all ok"
 else bad "$CROSS whole-body replay" "$text"; fi
 cmp_text=$("$host/fw-replay" --compare "$out/host.cmd" "$out/target.cmd" --tolerance-abs 1e-6); rc=$?
 if [[ $rc -eq 0 && $(field same_length "$cmp_text") == yes && $(field status_mismatches "$cmp_text") == 0 ]]; then
