@@ -119,8 +119,9 @@ terrains (--terrain, the world; default flat):
   space    no ground and no gravity (the robot floats; use with --push)
 The robot runs the robot's own loop (start-up gate, safety monitor with damping, controller)
 over the simulated CAN buses; the plant steps when the loop sleeps until its next cycle.
-Exit status: 0 the scenario's outcome was reached ("result: standing", or floating in space);
-1 it was not (fell, left the ground, drifted), or the run could not start or write; 2 bad usage.
+Exit status: 0 the scenario's outcome was reached ("result: standing" or "walked", or floating
+in space); 1 it was not (fell, left the ground, drifted), or the run could not start or write;
+2 bad usage.
 )";
 
 struct RawOptions {
