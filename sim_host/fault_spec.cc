@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "firmware/core/number_parse.h"
+
 namespace fw::sim {
 namespace {
 
@@ -20,14 +22,6 @@ constexpr KindName kKinds[] = {
     {FaultKind::kSensorClamp, "sensor_clamp"},
 };
 
-bool ToFinite(const std::string& s, double* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
 
 }  // namespace
 
@@ -73,7 +67,7 @@ bool ParseFaultSpec(const std::string& text, FaultSpec* fault, std::string* erro
       continue;
     }
     double v = 0.0;
-    if (!ToFinite(value, &v)) {
+    if (!Ok(ParseFiniteReal(value, &v))) {
       *error = key + " needs a finite number, got '" + value + "'";
       return false;
     }

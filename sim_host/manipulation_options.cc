@@ -9,18 +9,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "firmware/core/number_parse.h"
+
 namespace fw::sim {
 namespace {
 
-bool ToDouble(const std::string& s, double* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
 
 bool ToVec3(const std::string& s, Vec3* out) {
   std::vector<std::string> parts;
@@ -29,7 +22,7 @@ bool ToVec3(const std::string& s, Vec3* out) {
   while (std::getline(in, cur, ',')) parts.push_back(cur);
   if (parts.size() != 3) return false;
   for (int i = 0; i < 3; ++i) {
-    if (!ToDouble(parts[static_cast<std::size_t>(i)], &(*out)[i])) return false;
+    if (!Ok(ParseFiniteReal(parts[static_cast<std::size_t>(i)], &(*out)[i]))) return false;
   }
   return true;
 }
@@ -41,7 +34,7 @@ bool ParseNudge(const std::string& text, NudgeSpec* n, std::string* error) {
   while (std::getline(in, field, ',')) {
     const auto eq = field.find('=');
     double v = 0.0;
-    if (eq == std::string::npos || !ToDouble(field.substr(eq + 1), &v)) {
+    if (eq == std::string::npos || !Ok(ParseFiniteReal(field.substr(eq + 1), &v))) {
       *error = "expected key=number, got '" + field + "'";
       return false;
     }
@@ -168,7 +161,7 @@ int ParseManipulationOption(const std::string& name, const std::string& value, M
   }
   auto real = [&](double* dst, double lo, double hi, const char* what) {
     double x = 0.0;
-    if (!ToDouble(value, &x) || x < lo || x > hi) {
+    if (!Ok(ParseFiniteReal(value, &x)) || x < lo || x > hi) {
       std::ostringstream s;
       s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << value << "'";
       *error = s.str();
@@ -256,7 +249,7 @@ bool ReadKeyframeFile(const std::string& path, int num_joints, int max_frames, s
     std::string tok;
     while (fields >> tok) {
       double v = 0.0;
-      if (!ToDouble(tok, &v)) {
+      if (!Ok(ParseFiniteReal(tok, &v))) {
         *error = where + "'" + tok + "' is not a finite number";
         return false;
       }

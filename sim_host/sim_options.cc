@@ -12,20 +12,13 @@
 #include <memory>
 #include <sstream>
 
+#include "firmware/core/number_parse.h"
+
 namespace fw::sim {
 namespace {
 
 constexpr double kMaxPushForce_N = 1e6;
 
-bool ToDouble(const std::string& s, double* out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (errno != 0 || end != s.c_str() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
 
 bool ToInt(const std::string& s, long long* out) {
   if (s.empty()) return false;
@@ -56,7 +49,7 @@ CLI::Validator RealIn(double lo, double hi, const char* what) {
   return CLI::Validator(
       [=](std::string& v) {
         double x = 0.0;
-        if (ToDouble(v, &x) && x >= lo && x <= hi) return std::string();
+        if (Ok(ParseFiniteReal(v, &x)) && x >= lo && x <= hi) return std::string();
         std::ostringstream s;
         s << "needs " << what << " in [" << lo << ", " << hi << "], got '" << v << "'";
         return s.str();
@@ -305,7 +298,7 @@ bool ParsePushSpec(const std::string& text, PushSpec* push, std::string* error) 
       continue;
     }
     double v = 0.0;
-    if (!ToDouble(value, &v)) {
+    if (!Ok(ParseFiniteReal(value, &v))) {
       *error = "" + key + " needs a number, got '" + value + "'";
       return false;
     }
@@ -346,7 +339,7 @@ bool ParseMassScale(const std::string& text, MassScale* scale, std::string* erro
   const auto eq = text.find('=');
   double f = 0.0;
   // Factors beyond [1e-3, 1e3] break the plant's solver (ODE asserts at 1e300).
-  if (eq == std::string::npos || eq == 0 || !ToDouble(text.substr(eq + 1), &f) || f < 1e-3 || f > 1e3) {
+  if (eq == std::string::npos || eq == 0 || !Ok(ParseFiniteReal(text.substr(eq + 1), &f)) || f < 1e-3 || f > 1e3) {
     *error = "expected LINK=FACTOR with FACTOR in [0.001, 1000], got '" + text + "'";
     return false;
   }
