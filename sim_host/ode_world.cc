@@ -188,7 +188,7 @@ bool OdeWorld::Build(const RobotDescription& robot, const WorldOptions& options,
   return true;
 }
 
-void OdeWorld::AddGroundPlane() { dCreatePlane(env_space_, 0, 0, 1, 0); }
+void OdeWorld::AddGroundPlane() { env_geoms_.push_back(dCreatePlane(env_space_, 0, 0, 1, 0)); }
 
 void OdeWorld::AddStaticBox(const Vec3& c, const Mat3& rot, const Vec3& size) {
   dGeomID g = dCreateBox(env_space_, size.x(), size.y(), size.z());
@@ -196,6 +196,7 @@ void OdeWorld::AddStaticBox(const Vec3& c, const Mat3& rot, const Vec3& size) {
   dMatrix3 r;
   ToOdeRotation(rot, r);
   dGeomSetRotation(g, r);
+  env_geoms_.push_back(g);
 }
 
 void OdeWorld::AddDynamicBox(const Vec3& c, const Mat3& rot, const Vec3& size, double mass_kg) {
@@ -210,6 +211,25 @@ void OdeWorld::AddDynamicBox(const Vec3& c, const Mat3& rot, const Vec3& size, d
   dGeomID g = dCreateBox(env_space_, size.x(), size.y(), size.z());
   dGeomSetBody(g, b);
   env_bodies_.push_back(b);
+  env_geoms_.push_back(g);
+}
+
+std::vector<TerrainPiece> OdeWorld::TerrainPieces() const {
+  std::vector<TerrainPiece> pieces;
+  for (dGeomID g : env_geoms_) {
+    TerrainPiece p;
+    p.plane = dGeomGetClass(g) == dPlaneClass;
+    if (!p.plane) {
+      dVector3 size;
+      dGeomBoxGetLengths(g, size);
+      p.box_size_m = V(size);
+      p.pose.linear() = FromOdeRotation(dGeomGetRotation(g));
+      p.pose.translation() = V(dGeomGetPosition(g));
+      p.moving = dGeomGetBody(g) != nullptr;
+    }
+    pieces.push_back(p);
+  }
+  return pieces;
 }
 
 Iso3 OdeWorld::BodyPose(int body) const {

@@ -36,6 +36,14 @@ struct WorldOptions {
   bool exact_solver = false;         // dWorldStep (Dantzig LCP, ~10x slower) instead of QuickStep
 };
 
+// One terrain geometry as it is now (the replay file draws it): the plane z = 0 or a box.
+struct TerrainPiece {
+  bool plane = false;
+  Vec3 box_size_m = Vec3::Zero();  // full edge lengths (boxes)
+  Iso3 pose = Iso3::Identity();    // box frame (its centre) in the world
+  bool moving = false;             // a dynamic box (loose blocks)
+};
+
 // Sum of the contact wrenches the environment exerts on one robot body in the last step.
 struct ContactWrench {
   Vec3 force_world = Vec3::Zero();
@@ -96,6 +104,8 @@ class OdeWorld {
   // Height of the highest terrain surface (ground, boxes, blocks) below (x, y), found with a
   // vertical ray from z = 10 m; -infinity when there is none (scenario space).
   double TerrainHeight(double x, double y) const;
+  // The terrain in the order it was added (stable over the run; moving boxes at their pose now).
+  std::vector<TerrainPiece> TerrainPieces() const;
   int body_of_link(int link) const { return link_body_[link]; }
   int num_bodies() const { return static_cast<int>(bodies_.size()); }
   int last_contact_count() const { return num_contacts_; }
@@ -140,6 +150,7 @@ class OdeWorld {
   std::vector<Iso3> link_in_body_frame_;  // link frame in its ODE body frame
   std::vector<Joint> joints_;             // indexed like robot.joints() (fixed: id null)
   std::vector<dBodyID> env_bodies_;
+  std::vector<dGeomID> env_geoms_;  // terrain in the order added (TerrainPieces)
   double robot_mass_kg_ = 0.0;
   double soft_erp_ = 0.0, soft_cfm_ = 0.0;
   std::array<dJointFeedback, kMaxContacts> feedback_{};

@@ -12,6 +12,7 @@
 #include "drivers/wiring.h"
 #include "firmware/app/robot_runtime.h"
 #include "sim_host/lockstep_runner.h"
+#include "sim_host/replay_writer.h"
 #include "sim_host/run_verdict.h"
 #include "sim_host/sim_options.h"
 
@@ -47,6 +48,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sim: %s\n", error.c_str());
     return runner.init_usage_error() ? 2 : 1;
   }
+  fw::sim::ReplayWriter replay;  // --replay-out
+  if (!options.replay_path.empty() && !replay.Open(options.replay_path, runner, options, &error)) {
+    std::fprintf(stderr, "sim: %s\n", error.c_str());
+    return 1;
+  }
   std::printf("sim: scenario %s on %s, %.3g s, seed %llu, %zu joints, %.2f kg, %.0f Hz control, %d physics step%s/tick%s%s\n",
               options.scenario.c_str(), options.terrain.c_str(), runner.duration_s(), static_cast<unsigned long long>(options.seed),
               runner.num_joints(), runner.robot().total_mass_kg(), options.rate_Hz, options.substeps,
@@ -60,6 +66,7 @@ int main(int argc, char** argv) {
   double next_report_s = 1.0;
   while (!runner.finished()) {
     runner.Tick();
+    replay.AfterTick(runner);
     const double t = runner.time_s();
     if (options.realtime) {
       std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
@@ -74,7 +81,7 @@ int main(int argc, char** argv) {
   const double wall = Seconds(Clock::now() - start);
   const double cpu = CpuSeconds() - cpu_start;
   if (!options.quiet && tty) std::fputc('\n', stderr);
-  if (!runner.Finish(&error)) {
+  if (!runner.Finish(&error) || !replay.Close(&error)) {
     std::fprintf(stderr, "sim: %s\n", error.c_str());
     return 1;
   }
@@ -167,5 +174,6 @@ int main(int argc, char** argv) {
   }
   std::printf("  result: %s\n", verdict.text.c_str());
   if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
+  if (replay.frames() > 0) std::printf("  replay: %s (%zu frames; tools/viewer/)\n", options.replay_path.c_str(), replay.frames());
   return verdict.exit_status;
 }

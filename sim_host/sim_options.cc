@@ -170,6 +170,11 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
                   "fw-robot --bench)")
       ->check(NonEmpty("a file name"))
       ->group("run");
+  app->add_option("--replay-out", o->replay_path,
+                  "write a replay file for the 3D viewer (tools/viewer/: link poses, terrain, forces, CoM, CoP, "
+                  "footsteps at the log rate)")
+      ->check(NonEmpty("a file name"))
+      ->group("run");
   app->add_option("--urdf", o->urdf, "robot description (default: the robot the firmware was built for)")
       ->check(NonEmpty("a file name"))
       ->group("run");
@@ -399,6 +404,10 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
   }
   if (!opt.log_path.empty() && opt.log_path == opt.record_path) {
     *error = "--log and --record name the same file '" + opt.log_path + "'";
+    return -1;
+  }
+  if (!opt.replay_path.empty() && (opt.replay_path == opt.log_path || opt.replay_path == opt.record_path)) {
+    *error = "--replay-out names the same file as --log or --record: '" + opt.replay_path + "'";
     return -1;
   }
   if (!ApplyManipulationOptions(raw.manipulation, opt.scenario, &opt.manipulation, error)) return -1;

@@ -39,6 +39,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   std::string log_path;           // empty: no log
   std::string record_path;        // empty: no tick recording (firmware/app/tick_record.h)
+  std::string replay_path;        // empty: no replay file (sim_host/replay_writer.h, tools/viewer/)
   double log_rate_Hz = 200.0;     // rows per second of sim time (<= control rate)
   int log_precision = 9;          // significant digits in the CSV
   std::string urdf;               // robot description; empty: the built-in default
