@@ -86,6 +86,9 @@ bool ReplayWriter::Open(const std::string& path, const LockstepRunner& runner, c
     *error = "replay file: the robot has no l_sole / r_sole link";
     return false;
   }
+  tick_s_ = 1.0 / options.rate_Hz;
+  pushes_ = options.pushes;
+  for (const PushSpec& p : pushes_) push_links_.push_back(robot.FindLink(p.body));  // Init checked them
   controller_world_offset_m_ =
       0.5 * (world.LinkPose(sole_link_[0]).translation().head<2>() + world.LinkPose(sole_link_[1]).translation().head<2>());
 
@@ -225,6 +228,20 @@ void ReplayWriter::Frame(const LockstepRunner& runner) {
     std::fputs(",\"step\":", file_);
     Array(step, 4, 4);
   }
+  // --push forces acting in the tick that ended now (tested at its middle, as the runner does),
+  // drawn at the pushed link's origin.
+  bool first_push = true;
+  for (std::size_t i = 0; i < pushes_.size(); ++i) {
+    const PushSpec& p = pushes_[i];
+    const double t_mid = runner.time_s() - 0.5 * tick_s_;
+    if (push_links_[i] < 0 || t_mid < p.t_s || t_mid >= p.t_s + p.dur_s) continue;
+    const Vec3 at = world.LinkPose(push_links_[i]).translation();
+    const double pf[6] = {at.x(), at.y(), at.z(), p.force_N.x(), p.force_N.y(), p.force_N.z()};
+    std::fputs(first_push ? ",\"pushes\":[" : ",", file_);
+    first_push = false;
+    Array(pf, 6, 4);
+  }
+  if (!first_push) std::fputc(']', file_);
   if (!moving_pieces_.empty()) {
     const std::vector<TerrainPiece> pieces = world.TerrainPieces();
     std::fputs(",\"blocks\":[", file_);

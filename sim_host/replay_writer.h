@@ -1,6 +1,7 @@
 // replay_writer.h: `sim --replay-out FILE`: the replay file the 3D viewer (tools/viewer/) plays:
 // the robot's collision geometry, the terrain, and per logged row every link pose, the foot
-// contact forces, CoM, its ground projection, CoP, the footstep target and the phase.
+// contact forces, CoM, its ground projection, CoP, the footstep target, the --push forces acting
+// and the phase.
 #pragma once
 
 #include <cstdio>
@@ -44,6 +45,9 @@ class ReplayWriter {
   std::vector<int> links_;          // description links drawn (those with collision shapes)
   std::vector<int> moving_pieces_;  // indices of TerrainPieces() that move
   int sole_link_[2] = {-1, -1};
+  std::vector<PushSpec> pushes_;  // --push, with the pushed link
+  std::vector<int> push_links_;
+  double tick_s_ = 0.0;
   Vec2 controller_world_offset_m_ = Vec2::Zero();  // plant xy of the controller's world origin
   std::vector<std::string> phases_;
   std::size_t frames_ = 0;

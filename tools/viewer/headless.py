@@ -123,8 +123,10 @@ class Browser:
                 self.errors.append("console.%s: %s" % (p["type"], text))
         elif method == "Log.entryAdded":
             e = p["entry"]
-            # WebGL performance notes from the software renderer are not script errors
-            if e["level"] == "error" and "GPU stall due to ReadPixels" not in e.get("text", ""):
+            # Not script errors: a file that is not there (the page reports that itself) and the
+            # software renderer's WebGL performance notes.
+            if (e["level"] == "error" and e.get("source") != "network"
+                    and "GPU stall due to ReadPixels" not in e.get("text", "")):
                 self.errors.append("log: %s %s" % (e.get("text", ""), e.get("url", "")))
 
     def _call(self, method, session=None, timeout_s=60, **params):

@@ -77,6 +77,9 @@
       if (f.cop !== null && !isNumbers(f.cop, 3)) return at + "'cop' must be null or 3 numbers";
       if (!Array.isArray(f.forces) || !f.forces.every((x) => isNumbers(x, 6))) return at + "'forces' must be [[px,py,pz,fx,fy,fz], ...]";
       if (f.step !== undefined && !isNumbers(f.step, 4)) return at + "'step' must be [x, y, z, yaw]";
+      if (f.pushes !== undefined && !(Array.isArray(f.pushes) && f.pushes.every((x) => isNumbers(x, 6)))) {
+        return at + "'pushes' must be [[px,py,pz,fx,fy,fz], ...]";
+      }
       if (moving > 0 && !isNumbers(f.blocks, 7 * moving)) return at + "'blocks' must hold 7 numbers per moving terrain box";
       if (!Number.isInteger(f.phase) || f.phase < 0 || f.phase >= d.phases.length) return at + "'phase' is not an index into 'phases'";
     }
@@ -97,7 +100,7 @@
   scene.add(sun);
   const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 200);
   // Side view from -y, a little ahead and above (thesis Fig. 4.1(a) shows the robot from the side).
-  const cameraOffset = new THREE.Vector3(0.25, -4.2, 0.35);
+  const cameraOffset = new THREE.Vector3(0.2, -3.7, 0.3);
   const controls = new THREE.OrbitControls(camera, renderer.domElement);
 
   const robotMaterial = new THREE.MeshLambertMaterial({ color: 0x8aa0b8 });
@@ -131,6 +134,28 @@
     return g;
   }
 
+  // A solid arrow (three's ArrowHelper draws a 1 pixel line) along +z of its group, unit length;
+  // setArrow places it from `from` along `vec` with length `len`.
+  function solidArrow(color) {
+    const material = new THREE.MeshLambertMaterial({ color: color });
+    const g = new THREE.Group();
+    const shaft = new THREE.Mesh(new THREE.CylinderBufferGeometry(0.012, 0.012, 1, 10), material);
+    const head = new THREE.Mesh(new THREE.ConeBufferGeometry(0.035, 0.09, 14), material);
+    shaft.rotation.x = head.rotation.x = Math.PI / 2;
+    g.add(shaft, head);
+    g.userData = { shaft: shaft, head: head };
+    return g;
+  }
+  const zAxis = new THREE.Vector3(0, 0, 1);
+  function setArrow(a, from, dir, len) {
+    const shaftLen = Math.max(0.01, len - 0.09);
+    a.position.copy(from);
+    a.quaternion.setFromUnitVectors(zAxis, dir);
+    a.userData.shaft.scale.set(1, shaftLen, 1);  // the cylinder's length runs along its y
+    a.userData.shaft.position.z = 0.5 * shaftLen;
+    a.userData.head.position.z = shaftLen + 0.045;
+  }
+
   function disc(radius, color) {
     const m = new THREE.Mesh(new THREE.CircleBufferGeometry(radius, 24), new THREE.MeshBasicMaterial({ color: color }));
     return m;
@@ -142,7 +167,7 @@
   }
 
   let replay = null;
-  let linkObjects = [], blockObjects = [], forceArrows = [], stepTrail = [];
+  let linkObjects = [], blockObjects = [], forceArrows = [], pushArrows = [], stepTrail = [];
   const overlays = { forces: new THREE.Group(), com: new THREE.Group(), steps: new THREE.Group() };
   const comBall = new THREE.Mesh(new THREE.SphereBufferGeometry(0.035, 16, 12), new THREE.MeshBasicMaterial({ color: 0xd62728 }));
   const comGround = disc(0.035, 0xd62728);
@@ -167,7 +192,7 @@
     blockObjects = [];
     for (const p of d.terrain) {
       if (p.type === 'plane') {
-        const ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(80, 80), new THREE.MeshLambertMaterial({ color: 0xd9d4c7 }));
+        const ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(80, 80), new THREE.MeshLambertMaterial({ color: 0xb9b3a4 }));
         scene.add(ground);
         const grid = new THREE.GridHelper(80, 160, 0xa8a498, 0xbdb9ad);
         grid.rotation.x = Math.PI / 2;  // GridHelper lies in xz
@@ -182,7 +207,7 @@
     forceArrows = [];
     const nFeet = d.frames[0].forces.length;
     for (let i = 0; i < nFeet; ++i) {
-      const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 1, 0x1f77b4, 0.08, 0.05);
+      const a = solidArrow(0x1f77b4);
       forceArrows.push(a);
       overlays.forces.add(a);
     }
@@ -225,11 +250,20 @@
       const force = new THREE.Vector3(p[3], p[4], p[5]);
       const n = force.length();
       forceArrows[k].visible = n > 5;
-      if (n > 5) {
-        forceArrows[k].position.set(p[0], p[1], p[2]);
-        forceArrows[k].setDirection(force.clone().divideScalar(n));
-        forceArrows[k].setLength(Math.max(0.1, n * FORCE_SCALE_M_PER_N), 0.08, 0.05);
-      }
+      if (n > 5) setArrow(forceArrows[k], new THREE.Vector3(p[0], p[1], p[2]), force.divideScalar(n), Math.max(0.1, n * FORCE_SCALE_M_PER_N));
+    });
+    const pushes = f.pushes || [];
+    while (pushArrows.length < pushes.length) {
+      pushArrows.push(solidArrow(0xe6550d));
+      overlays.forces.add(pushArrows[pushArrows.length - 1]);
+    }
+    pushArrows.forEach((a, k) => {
+      a.visible = k < pushes.length;
+      if (!a.visible) return;
+      const p = pushes[k], force = new THREE.Vector3(p[3], p[4], p[5]);
+      const len = Math.max(0.1, force.length() * FORCE_SCALE_M_PER_N), dir = force.normalize();
+      // the arrow ends at the pushed link
+      setArrow(a, new THREE.Vector3(p[0], p[1], p[2]).addScaledVector(dir, -len), dir, len);
     });
     comBall.position.fromArray(f.com);
     comGround.position.set(f.com_ground[0], f.com_ground[1], f.com_ground[2] + 0.003);
@@ -343,7 +377,8 @@
     lastWall = null;
   }
 
-  function tick(wallMs) {
+  function tick() {
+    const wallMs = performance.now();
     if (playing && replay) {
       if (lastWall !== null) tNow += ((wallMs - lastWall) / 1000) * parseFloat(ui.speed.value);
       lastWall = wallMs;
