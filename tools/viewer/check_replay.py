@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """check_replay.py: checks a replay file against the sim CSV log of the same run.
 
-usage: check_replay.py REPLAY.json LOG.csv [--urdf FILE] [--pos-tol M] [--rot-tol RAD]
+usage: check_replay.py REPLAY.json LOG.csv [--urdf FILE] [--pos-tol M] [--rot-tol RAD] [--point-tol M] [--force-tol N]
 
 Every frame must have a log row at the same time, every link pose must match the pose the URDF's
 kinematics (tools/viewer/urdf_fk.py, numpy: independent of the simulation's C++ and ODE) gives
@@ -26,7 +26,7 @@ def rotation_angle(r1, r2):
     return math.acos(max(-1.0, min(1.0, c)))
 
 
-def check(replay_path, log_path, urdf, pos_tol, rot_tol, force_tol):
+def check(replay_path, log_path, urdf, pos_tol, rot_tol, force_tol, point_tol):
     with open(replay_path) as f:
         d = json.load(f)
     cols = read_log(log_path)
@@ -58,7 +58,7 @@ def check(replay_path, log_path, urdf, pos_tol, rot_tol, force_tol):
                                 (k, fr['t'], name, 1e3 * dp, 1e3 * dr))
         dc = float(np.linalg.norm(np.array(fr['com']) - [cols['com_x'][k], cols['com_y'][k], cols['com_z'][k]]))
         worst['com_m'] = max(worst['com_m'], dc)
-        if dc > pos_tol:
+        if dc > point_tol:
             problems.append('frame %d: CoM %.2f mm from the log\'s' % (k, 1e3 * dc))
         log_has_cop = math.isfinite(cols['cop_x'][k])
         if (fr['cop'] is not None) != log_has_cop:
@@ -66,7 +66,7 @@ def check(replay_path, log_path, urdf, pos_tol, rot_tol, force_tol):
         elif log_has_cop:
             dcop = math.hypot(fr['cop'][0] - cols['cop_x'][k], fr['cop'][1] - cols['cop_y'][k])
             worst['cop_m'] = max(worst['cop_m'], dcop)
-            if dcop > pos_tol:
+            if dcop > point_tol:
                 problems.append('frame %d: CoP %.2f mm from the log\'s' % (k, 1e3 * dcop))
         for foot, side in enumerate('lr'):
             f = np.array(fr['forces'][foot][3:])
@@ -86,10 +86,11 @@ def main():
     ap.add_argument('--urdf', default=DEFAULT_URDF)
     ap.add_argument('--pos-tol', type=float, default=5e-4, help='m (the replay rounds to 0.1 mm)')
     ap.add_argument('--rot-tol', type=float, default=1e-3, help='rad (quaternions rounded to 1e-4)')
+    ap.add_argument('--point-tol', type=float, default=5e-4, help='m, CoM and CoP (rounded to 0.1 mm)')
     ap.add_argument('--force-tol', type=float, default=0.5, help='N (rounded to 0.1 N)')
     a = ap.parse_args()
     try:
-        problems, worst, n = check(a.replay, a.log, a.urdf, a.pos_tol, a.rot_tol, a.force_tol)
+        problems, worst, n = check(a.replay, a.log, a.urdf, a.pos_tol, a.rot_tol, a.force_tol, a.point_tol)
     except (OSError, ValueError, KeyError, IndexError, TypeError) as e:
         sys.exit('check_replay: %s' % e)
     print('check_replay: %d frames; largest differences: link position %.3f mm, link rotation %.3f mrad, '
