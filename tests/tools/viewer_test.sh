@@ -23,6 +23,10 @@ report $? "csv_to_replay converts the log"
 report $? "the converted replay matches the log to its rounding (0.5 mm, 1 mrad)"
 msg=$("$BUILD/bin/sim" --quiet --duration 0.1 --log "$dir/same" --replay-out "$dir/same" 2>&1); rc=$?
 [[ $rc -eq 2 && $msg == *"--replay-out names the same file"* ]]; report $? "--replay-out and --log on one file is refused"
+msg=$("$BUILD/bin/sim" --quiet --duration 0.1 --replay-out "$dir/no/such/dir/x.json" 2>&1); rc=$?
+[[ $rc -eq 1 && $msg == *"cannot write replay file $dir/no/such/dir/x.json"* ]]; report $? "an unwritable replay file is named"
+msg=$("$PYTHON" tools/viewer/csv_to_replay.py "$dir/sim.txt" --out "$dir/x.json" 2>&1); rc=$?
+[[ $rc -ne 0 && $msg == *"missing columns"* ]]; report $? "csv_to_replay refuses a file that is not a sim log"
 msg=$("$PYTHON" tools/viewer/check_replay.py "$dir/run.replay.json" "$dir/run.csv" --pos-tol 1e-9 2>&1); rc=$?
 [[ $rc -eq 1 && $msg == *"from the log's pose"* ]]; report $? "the checker finds differences below its rounding when asked to"
 

@@ -47,7 +47,7 @@ class Browser:
                 # the page loads its replay file with fetch from a file:// URL
                 "--allow-file-access-from-files",
                 "--no-first-run", "--no-default-browser-check", "--disable-extensions", "--disable-background-networking",
-                "--disable-sync", "--mute-audio", "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
+                "--disable-sync", "--mute-audio", "--disable-dev-shm-usage", "--disable-renderer-backgrounding", "--disable-background-timer-throttling",
                 "--disable-backgrounding-occluded-windows", "--hide-scrollbars", "--window-size=%d,%d" % (width, height),
                 "about:blank"]
         self._proc = subprocess.Popen(args, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
@@ -155,9 +155,11 @@ class Browser:
         return r["result"].get("value")
 
     def wait_for(self, expression, timeout_s=60):
-        """Polls expression until it is truthy; returns its value."""
+        """Polls expression until it is truthy; returns its value. A script error ends the wait."""
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
+            if self.errors:
+                raise PageError("script error while waiting for %s: %s" % (expression, "; ".join(self.errors)))
             v = self.evaluate(expression)
             if v:
                 return v

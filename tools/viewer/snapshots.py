@@ -11,9 +11,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import headless  # noqa: E402
 
 
-def strip_url(viewer_dir, replay, frames=None, times=None, panel_w=300, panel_h=420):
-    query = {"replay": pathlib.Path(replay).resolve().as_uri(), "mode": "strip",
-             "panel_w": str(panel_w), "panel_h": str(panel_h)}
+def strip_url(viewer_dir, replay, frames=None, times=None, panel_w=300, panel_h=420, overlays=True, robot=True):
+    query = {"replay": pathlib.Path(replay).resolve().as_uri(), "mode": "strip", "panel_w": str(panel_w),
+             "panel_h": str(panel_h), "overlays": "1" if overlays else "0", "robot": "1" if robot else "0"}
     if times:
         query["times"] = ",".join("%g" % t for t in times)
     else:
@@ -43,6 +43,7 @@ def main():
     ap.add_argument("--frames", type=int, default=6, help="snapshots evenly spread over the run (default 6)")
     ap.add_argument("--times", help="snapshot times in s, comma separated (instead of --frames)")
     ap.add_argument("--panel", default="300x420", help="panel size in pixels, WxH")
+    ap.add_argument("--no-overlays", action="store_true", help="robot and terrain only (no forces, CoM, CoP, steps)")
     a = ap.parse_args()
     if not os.path.isfile(os.path.join(a.viewer, "index.html")):
         sys.exit("snapshots: %s/index.html not found (make viewer assembles it)" % a.viewer)
@@ -55,7 +56,8 @@ def main():
         sys.exit("snapshots: --panel is WxH in pixels and --times numbers separated by commas")
     try:
         with headless.Browser(width=1280, height=720) as b:
-            st = render_strip(b, a.viewer, a.replay, a.out, frames=a.frames, times=times, panel_w=pw, panel_h=ph)
+            st = render_strip(b, a.viewer, a.replay, a.out, frames=a.frames, times=times, panel_w=pw, panel_h=ph,
+                              overlays=not a.no_overlays)
     except headless.PageError as e:
         sys.exit("snapshots: %s" % e)
     print("snapshots: %s (%d frames at t = %s s)" % (a.out, len(st["panels"]),

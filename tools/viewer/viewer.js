@@ -1,6 +1,7 @@
 // viewer.js: the replay viewer's script: loads and checks a fw-replay file (README.md), builds the
 // robot, terrain and overlays with three.js (Debian's libjs-three, r111) and plays the run; with
-// ?mode=strip it renders a strip of snapshots instead (tools/viewer/snapshots.py).
+// ?mode=strip it renders a strip of snapshots instead (tools/viewer/snapshots.py; &overlays=0:
+// robot and terrain alone; &robot=0: terrain alone).
 'use strict';
 
 (function () {
@@ -166,7 +167,7 @@
     return new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts), new THREE.LineBasicMaterial({ color: color }));
   }
 
-  let replay = null;
+  let replay = null, robotGroup = null;
   let linkObjects = [], blockObjects = [], forceArrows = [], pushArrows = [], stepTrail = [];
   const overlays = { forces: new THREE.Group(), com: new THREE.Group(), steps: new THREE.Group() };
   const comBall = new THREE.Mesh(new THREE.SphereBufferGeometry(0.035, 16, 12), new THREE.MeshBasicMaterial({ color: 0xd62728 }));
@@ -175,12 +176,16 @@
   const comLine = new THREE.Line(comLineGeometry, new THREE.LineBasicMaterial({ color: 0xd62728 }));
   const copDisc = disc(0.028, 0x2ca02c);
   overlays.com.add(comBall, comGround, comLine, copDisc);
+  for (const m of overlays.com.children) {  // drawn over the robot: the CoM is inside it, the CoP under a sole
+    m.material.depthTest = false;
+    m.renderOrder = 10;
+  }
   const stepTarget = footprint(0xff7f0e);
   overlays.steps.add(stepTarget);
 
   function build(d) {
     replay = d;
-    const robot = new THREE.Group();
+    const robot = (robotGroup = new THREE.Group());
     linkObjects = d.links.map((l) => {
       const g = new THREE.Group();
       const material = /foot|sole/.test(l.name) ? footMaterial : robotMaterial;
@@ -312,6 +317,10 @@
     renderer.setScissorTest(true);
     renderer.setClearColor(scene.background);
     renderer.clear();
+    if (params.get('overlays') === '0') {  // the robot and the terrain alone
+      for (const k in overlays) overlays[k].visible = false;
+    }
+    if (params.get('robot') === '0') robotGroup.visible = false;  // the terrain alone (the page test's reference)
     camera.aspect = pw / ph;
     camera.updateProjectionMatrix();
     status.panels = [];

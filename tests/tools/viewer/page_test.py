@@ -70,26 +70,31 @@ def main():
     viewer, replay, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
     with headless.Browser(width=960, height=540) as b:
-        # 1. The snapshot strip.
-        png = os.path.join(work, 'strip.png')
+        # 1. The snapshot strip of robot and terrain (no overlays: the CoM marker sits near the
+        #    pelvis), against the same strip without the robot: the robot's pixels must be where
+        #    the page projects the pelvis, and nowhere near the panel corners.
+        png, ref = os.path.join(work, 'strip.png'), os.path.join(work, 'strip_no_robot.png')
         try:
-            st = snapshots.render_strip(b, viewer, replay, png, frames=3, panel_w=240, panel_h=320)
+            st = snapshots.render_strip(b, viewer, replay, png, frames=3, panel_w=240, panel_h=320, overlays=False)
+            snapshots.render_strip(b, viewer, replay, ref, frames=3, panel_w=240, panel_h=320, overlays=False, robot=False)
             report(True, 'strip page renders without a script error')
         except headless.PageError as e:
             report(False, 'strip page renders without a script error', str(e))
             st = None
         if st:
             w, h, px = read_png(png)
+            _, _, bare = read_png(ref)
             report(w == st['width'] and h == st['height'], 'strip PNG is %dx%d' % (w, h))
             for k, panel in enumerate(st['panels']):
-                x0 = k * 240
-                sky, ground = px[40][x0 + 3], px[h - 3][x0 + 3]   # panel corners: background above, ground below
                 x, y = (int(round(v)) for v in panel['pelvis_px'])
                 inside = 0 <= x < w and 0 <= y < h
-                c = px[y][x] if inside else None
-                ok = inside and distance(c, sky) > 30 and distance(c, ground) > 30
-                report(ok, 'snapshot %d (t = %.2f s): robot pixels where the pelvis projects (%d, %d)' % (k, panel['t'], x, y),
-                       'pixel %s, background %s, ground %s' % (c, sky, ground))
+                c, c0 = (px[y][x], bare[y][x]) if inside else (None, None)
+                corners = [(k * 240 + 3, 40), (k * 240 + 236, 40), (k * 240 + 3, h - 3), (k * 240 + 236, h - 3)]
+                same_corners = all(distance(px[cy][cx], bare[cy][cx]) < 3 for cx, cy in corners)
+                # the robot's material is a blue-grey (0x8aa0b8): blue above red under white light
+                ok = inside and distance(c, c0) > 40 and c[2] - c[0] > 10 and same_corners
+                report(ok, 'snapshot %d (t = %.2f s): the robot is drawn where the pelvis projects (%d, %d)' % (k, panel['t'], x, y),
+                       'pixel %s, without the robot %s, corners unchanged %s' % (c, c0, same_corners))
         # 2. The interactive page plays the replay; frames counted over 2 s of playing.
         url = pathlib.Path(viewer, 'index.html').resolve().as_uri() + '?bench=2&replay=' + pathlib.Path(replay).resolve().as_uri()
         b.errors.clear()
