@@ -44,4 +44,10 @@ constexpr bool Ok(Status status) { return status == Status::kOk; }
 // Drops a status on purpose; `reason` documents why at the call site (it is not used).
 constexpr void IgnoreStatus(Status /*status*/, const char* /*reason*/) {}
 
+// Keeps the first failure of a sequence of calls: `Status s = Status::kOk; KeepFirstError(&s, A());
+// KeepFirstError(&s, B());` leaves s at A's code if A failed, else at B's.
+constexpr void KeepFirstError(Status* first, Status status) {
+  if (*first == Status::kOk) *first = status;
+}
+
 }  // namespace fw

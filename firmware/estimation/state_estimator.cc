@@ -17,6 +17,12 @@ Vec3 ToVec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 // A tick counts as plausible between 0 and this many nominal ticks (longer gaps: nominal dt).
 constexpr double kMaxTickGap = 20.0;
 
+// Every foot has a sole frame of the model (the constructor copies them), so the sole frame
+// queries cannot fail.
+static_assert(RobotModel::kNumSoles >= static_cast<int>(hal::kNumFeet),
+              "a foot without a sole frame");
+constexpr const char* kSoleFramesChecked = "every foot has a model sole frame (static_assert)";
+
 }  // namespace
 
 StateEstimator::StateEstimator() {
@@ -189,12 +195,14 @@ void StateEstimator::ComputeRelativeKinematics() {
   v_rel.head<3>().setZero();
   v_rel.segment<3>(3) = omega_base_;
   v_rel.tail<kNumJoints>() = config_.kinematics_use_filtered_rates ? qd_filt_ : qd_raw_;
-  (void)dyn_.ComputeKinematics(q_rel);     // inputs are finite and normalised here
-  (void)dyn_.ComputeVelocityTerms(v_rel);
+  IgnoreStatus(dyn_.ComputeKinematics(q_rel),
+               "inputs are finite and the quaternion normalised here");
+  IgnoreStatus(dyn_.ComputeVelocityTerms(v_rel), "inputs are finite here");
   for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
-    (void)dyn_.FramePlacement(sole_frame_[f], &sole_rot_[f], &sole_rel_pos_[f]);
+    IgnoreStatus(dyn_.FramePlacement(sole_frame_[f], &sole_rot_[f], &sole_rel_pos_[f]),
+                 kSoleFramesChecked);
     Vec6 vel;
-    (void)dyn_.FrameVelocity(sole_frame_[f], &vel);
+    IgnoreStatus(dyn_.FrameVelocity(sole_frame_[f], &vel), kSoleFramesChecked);
     sole_rel_vel_[f] = vel.head<3>();
   }
   com_rel_ = dyn_.CoM();

@@ -69,7 +69,7 @@ Status MakeDefaultCapsulePairs(double margin_m, CapsulePairs* pairs) {
     const int a = FindCapsule(p.a);
     const int b = FindCapsule(p.b);
     if (a < 0 || b < 0) continue;
-    (void)pairs->PushBack(CapsulePair{a, b, margin_m});  // fits: static_assert above
+    IgnoreStatus(pairs->PushBack(CapsulePair{a, b, margin_m}), "fits: static_assert above");
   }
   return Status::kOk;
 }

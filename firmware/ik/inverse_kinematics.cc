@@ -45,6 +45,9 @@ Vec3 Saturate(const Vec3& v, double max_norm) {
 Vec3 ClampComponents(const Vec3& v, double max_abs) { return v.cwiseMax(-max_abs).cwiseMin(max_abs); }
 double NonNegative(double x) { return x > 0.0 ? x : 0.0; }
 
+// The frame queries below cannot fail: ValidateIkParams checked every frame id in Configure.
+constexpr const char* kFramesChecked = "frame ids checked by ValidateIkParams";
+
 }  // namespace
 
 InverseKinematicsQp::InverseKinematicsQp() {
@@ -86,7 +89,8 @@ Status InverseKinematicsQp::Reset(const ConfigVec& q) {
   ComputeKinematicsAtState();
   for (int c = 0; c < 2; ++c) {
     const std::size_t k = static_cast<std::size_t>(c);
-    (void)dyn_.FramePlacement(params_.sole_frames[k], &anchor_rot_[k], &anchor_pos_[k]);
+    IgnoreStatus(dyn_.FramePlacement(params_.sole_frames[k], &anchor_rot_[k], &anchor_pos_[k]),
+                 kFramesChecked);
   }
   consecutive_failures_ = 0;
   solver_.Reset();
@@ -96,7 +100,8 @@ Status InverseKinematicsQp::Reset(const ConfigVec& q) {
 }
 
 void InverseKinematicsQp::ComputeKinematicsAtState() {
-  (void)dyn_.ComputeKinematics(q_);
+  IgnoreStatus(dyn_.ComputeKinematics(q_),
+               "q_ is finite and normalised: checked in Reset, integrated after");
   dyn_.ComputeCentroidalMatrix();
   body_jac_valid_.fill(false);
   // Capsule pair distances at q_ (the next tick's constraint rows and this tick's report).
@@ -110,7 +115,7 @@ void InverseKinematicsQp::ComputeKinematicsAtState() {
     for (int c : {p.capsule_a, p.capsule_b}) {
       const std::size_t k = static_cast<std::size_t>(c);
       if (!have[k]) {
-        (void)CapsuleInWorld(dyn_, c, &caps[k]);
+        IgnoreStatus(CapsuleInWorld(dyn_, c, &caps[k]), "capsule ids checked by ValidateIkParams");
         have[k] = true;
       }
     }
@@ -130,7 +135,8 @@ void InverseKinematicsQp::ComputeKinematicsAtState() {
 const Mat<6, kNv>& InverseKinematicsQp::BodyJacobian(int body) {
   const std::size_t b = static_cast<std::size_t>(body);
   if (!body_jac_valid_[b]) {
-    (void)dyn_.FrameJacobian(body, &body_jac_[b]);  // frame index == body index for body frames
+    // Frame index == body index for body frames; the bodies come from the capsule table.
+    IgnoreStatus(dyn_.FrameJacobian(body, &body_jac_[b]), "body ids of the model's capsules");
     body_jac_valid_[b] = true;
   }
   return body_jac_[b];
@@ -157,7 +163,8 @@ Status InverseKinematicsQp::Assemble(const IkTargets& targets) {
   problem_.n = kNumVariables;
   problem_.me = 0;
   problem_.mi = kNumInequalities;
-  AddCosts(targets);
+  const Status costs = AddCosts(targets);  // a term over the cost's capacity (a build error)
+  if (!Ok(costs)) return assemble_status_ = costs;
   AddBounds();
   AddCollisionRows();
   AddCartesianLimitRows();
@@ -169,7 +176,8 @@ Status InverseKinematicsQp::Assemble(const IkTargets& targets) {
   return assemble_status_ = Status::kOk;
 }
 
-void InverseKinematicsQp::AddCosts(const IkTargets& t) {
+Status InverseKinematicsQp::AddCosts(const IkTargets& t) {
+  Status status = Status::kOk;
   const IkWeights& w = params_.weights;
   const IkGains& g = params_.gains;
   cost_.Reset(kNumVariables);
@@ -179,12 +187,12 @@ void InverseKinematicsQp::AddCosts(const IkTargets& t) {
   // Contact anchors (3.6.1): Eq. 3.37-3.38 with x_d* = x_anchor*, xd_d* = 0.
   for (int c = 0; c < 2; ++c) {
     const std::size_t k = static_cast<std::size_t>(c);
-    (void)dyn_.FramePlacement(params_.sole_frames[k], &r, &p);
-    (void)dyn_.FrameJacobian(params_.sole_frames[k], &jac_);
+    IgnoreStatus(dyn_.FramePlacement(params_.sole_frames[k], &r, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.sole_frames[k], &jac_), kFramesChecked);
     Vec6 xd;
     xd.head<3>() = g.foot_kp * (anchor_pos_[k] - p);
     xd.tail<3>() = g.foot_kp * wbc::RotationError(anchor_rot_[k], r);
-    (void)cost_.Add(c == 0 ? "left_foot" : "right_foot", w.foot, jac_, xd);
+    KeepFirstError(&status, cost_.Add(c == 0 ? "left_foot" : "right_foot", w.foot, jac_, xd));
   }
   // Hands: palm pose, Eq. 3.37-3.38.
   for (int c = 0; c < 2; ++c) {
@@ -192,15 +200,16 @@ void InverseKinematicsQp::AddCosts(const IkTargets& t) {
     const HandTarget& h = t.hand[k];
     if (!h.active) continue;
     const double scale = NonNegative(h.weight_scale);
-    (void)dyn_.FramePlacement(params_.hand_frames[k], &r, &p);
-    (void)dyn_.FrameJacobian(params_.hand_frames[k], &jac_);
+    IgnoreStatus(dyn_.FramePlacement(params_.hand_frames[k], &r, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.hand_frames[k], &jac_), kFramesChecked);
     const Vec3 xd = ClampComponents(g.hand_kp_linear * (h.pos_m - p), g.hand_max_speed_mps) + h.vel_mps;
-    (void)cost_.Add(c == 0 ? "left_hand" : "right_hand", w.hand_linear * scale, jac_.topRows<3>(), xd);
+    KeepFirstError(&status, cost_.Add(c == 0 ? "left_hand" : "right_hand", w.hand_linear * scale,
+                                      jac_.topRows<3>(), xd));
     if (h.track_orientation) {
       const Vec3 wd =
           Saturate(g.hand_kp_angular * wbc::RotationError(h.rot, r), g.hand_max_angular_speed_radps) + h.angvel_radps;
-      (void)cost_.Add(c == 0 ? "left_hand_orientation" : "right_hand_orientation", w.hand_angular * scale,
-                      jac_.bottomRows<3>(), wd);
+      KeepFirstError(&status, cost_.Add(c == 0 ? "left_hand_orientation" : "right_hand_orientation",
+                                        w.hand_angular * scale, jac_.bottomRows<3>(), wd));
     }
   }
   // CoM velocity (Eq. 3.37 with J_com): horizontal rows, height optional.
@@ -209,37 +218,39 @@ void InverseKinematicsQp::AddCosts(const IkTargets& t) {
     const Vec3 cd = g.com_kp * (t.com_pos_m - dyn_.CoM()) + t.com_vel_mps;
     const double wc = w.com * NonNegative(t.com_weight_scale);
     if (t.track_com_height) {
-      (void)cost_.Add("com", wc, jcom_, cd);
+      KeepFirstError(&status, cost_.Add("com", wc, jcom_, cd));
     } else {
-      (void)cost_.Add("com", wc, jcom_.topRows<2>(), cd.head<2>());
+      KeepFirstError(&status, cost_.Add("com", wc, jcom_.topRows<2>(), cd.head<2>()));
     }
   }
   // Pelvis and torso orientation: angular rows of Eq. 3.37.
   const double wo = NonNegative(t.orientation_weight_scale);
   {
-    (void)dyn_.FramePlacement(params_.pelvis_frame, &r, &p);
-    (void)dyn_.FrameJacobian(params_.pelvis_frame, &jac_);
+    IgnoreStatus(dyn_.FramePlacement(params_.pelvis_frame, &r, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.pelvis_frame, &jac_), kFramesChecked);
     const Vec3 wd = g.pelvis_kp * wbc::RotationError(t.pelvis_rot, r) + t.pelvis_angvel_radps;
-    (void)cost_.Add("pelvis", w.pelvis * wo, jac_.bottomRows<3>(), wd);
+    KeepFirstError(&status, cost_.Add("pelvis", w.pelvis * wo, jac_.bottomRows<3>(), wd));
   }
   if (params_.torso_frame >= 0) {
-    (void)dyn_.FramePlacement(params_.torso_frame, &r, &p);
-    (void)dyn_.FrameJacobian(params_.torso_frame, &jac_);
+    IgnoreStatus(dyn_.FramePlacement(params_.torso_frame, &r, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.torso_frame, &jac_), kFramesChecked);
     const Vec3 wd = g.torso_kp * wbc::RotationError(t.torso_rot, r) + t.torso_angvel_radps;
-    (void)cost_.Add("torso", w.torso * wo, jac_.bottomRows<3>(), wd);
+    KeepFirstError(&status, cost_.Add("torso", w.torso * wo, jac_.bottomRows<3>(), wd));
   }
   // Eq. 3.39: qd* = K_p (q_ref - q_ik) + qd_ref on the joints, zero (regularisation) on the base.
   {
     TangentVec target = TangentVec::Zero();
     target.tail<kNumJoints>() =
         g.joint_kp * (t.joint_q_ref_rad - q_.tail<kNumJoints>()) + t.joint_qd_ref_radps;
-    (void)cost_.AddIdentity("joint", w.joint * NonNegative(t.joint_weight_scale), target);
+    KeepFirstError(&status,
+                   cost_.AddIdentity("joint", w.joint * NonNegative(t.joint_weight_scale), target));
   }
   // Eq. 3.40: change in velocity.
-  (void)cost_.AddIdentity("velocity_change", w.velocity_change, v_prev_);
+  KeepFirstError(&status, cost_.AddIdentity("velocity_change", w.velocity_change, v_prev_));
   // Floor.
-  (void)cost_.AddIdentity("floor", w.floor, TangentVec::Zero());
-  (void)cost_.CopyTo(&problem_);
+  KeepFirstError(&status, cost_.AddIdentity("floor", w.floor, TangentVec::Zero()));
+  KeepFirstError(&status, cost_.CopyTo(&problem_));
+  return status;
 }
 
 void InverseKinematicsQp::AddBounds() {
@@ -302,8 +313,8 @@ void InverseKinematicsQp::AddCartesianLimitRows() {
     const CartesianLimit& lim = params_.cartesian_limits[static_cast<std::size_t>(l)];
     Mat3 rot;
     Vec3 p;
-    (void)dyn_.FramePlacement(lim.frame, &rot, &p);
-    (void)dyn_.FrameJacobian(lim.frame, &jac_);
+    IgnoreStatus(dyn_.FramePlacement(lim.frame, &rot, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(lim.frame, &jac_), kFramesChecked);
     // Eq. 3.42 divided by dt: J_k qd + (x_k - x_k^-) / dt >= 0 and -J_k qd + (x_k^+ - x_k) / dt >= 0.
     for (int k = 0; k < 3; ++k) {
       if (std::isfinite(lim.lower_m[k])) {
@@ -387,18 +398,20 @@ void InverseKinematicsQp::WriteOutput(IkOutput* out) const {
   Vec3 p;
   for (int c = 0; c < 2; ++c) {
     const std::size_t k = static_cast<std::size_t>(c);
-    (void)dyn_.FramePlacement(params_.hand_frames[k], &out->hand_rot[k], &out->hand_pos_m[k]);
-    (void)dyn_.FrameJacobian(params_.hand_frames[k], &j);
+    IgnoreStatus(
+        dyn_.FramePlacement(params_.hand_frames[k], &out->hand_rot[k], &out->hand_pos_m[k]),
+        kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.hand_frames[k], &j), kFramesChecked);
     out->hand_vel[k] = j * v_;
     out->anchor_pos_m[k] = anchor_pos_[k];
     out->anchor_rot[k] = anchor_rot_[k];
   }
-  (void)dyn_.FramePlacement(params_.pelvis_frame, &out->pelvis_rot, &p);
-  (void)dyn_.FrameJacobian(params_.pelvis_frame, &j);
+  IgnoreStatus(dyn_.FramePlacement(params_.pelvis_frame, &out->pelvis_rot, &p), kFramesChecked);
+  IgnoreStatus(dyn_.FrameJacobian(params_.pelvis_frame, &j), kFramesChecked);
   out->pelvis_angvel_radps = j.bottomRows<3>() * v_;
   if (params_.torso_frame >= 0) {
-    (void)dyn_.FramePlacement(params_.torso_frame, &out->torso_rot, &p);
-    (void)dyn_.FrameJacobian(params_.torso_frame, &j);
+    IgnoreStatus(dyn_.FramePlacement(params_.torso_frame, &out->torso_rot, &p), kFramesChecked);
+    IgnoreStatus(dyn_.FrameJacobian(params_.torso_frame, &j), kFramesChecked);
     out->torso_angvel_radps = j.bottomRows<3>() * v_;
   }
   out->min_pair_distance_m = min_pair_distance_;
@@ -429,9 +442,9 @@ Status InverseKinematicsQp::Step(const IkTargets& targets, const IkContactMeasur
     assemble_status_ = Status::kInvalidInput;
   } else {
     AdaptAnchors(contacts);
-    (void)Assemble(targets);
+    IgnoreStatus(Assemble(targets), "kept in assemble_status_, which SolveAssembled reports");
   }
-  (void)SolveAssembled();
+  IgnoreStatus(SolveAssembled(), "kept in solve_status_, reported through out->status");
   Advance(out);
   return out->status;
 }

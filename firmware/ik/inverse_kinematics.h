@@ -105,7 +105,8 @@ class InverseKinematicsQp {
  private:
   void ComputeKinematicsAtState();
   const Mat<6, kNv>& BodyJacobian(int body);
-  void AddCosts(const IkTargets& t);
+  Status AddCosts(const IkTargets&
+                      t);  // the first failed term: kInvalidInput (non-finite) or kCapacityExceeded
   void AddBounds();
   void AddCollisionRows();
   void AddCartesianLimitRows();

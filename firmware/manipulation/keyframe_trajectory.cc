@@ -8,6 +8,8 @@ namespace fw::manipulation {
 namespace {
 
 using Model = RobotModel;
+// The frame queries cannot fail: Plan checked every frame id before storing ids_.
+constexpr const char* kFramesChecked = "frame ids checked by Plan";
 
 Mat3 MeanRotation(const Mat3& a, const Mat3& b) {
   const Quat qa(a), qb(b);
@@ -35,10 +37,11 @@ void KeyframeTrajectory::Evaluate(const JointConfig& joints, const std::array<Ve
   // mean anchor pose.
   Vec<Model::kNq> q = model::NeutralConfiguration<Model>();
   q.tail<kNumJoints>() = joints;
-  (void)dyn_.ComputeKinematics(q);
+  IgnoreStatus(dyn_.ComputeKinematics(q), "joints checked finite by Plan, base unit quaternion");
   std::array<Mat3, 2> r;
   std::array<Vec3, 2> p;
-  for (int c = 0; c < 2; ++c) (void)dyn_.FramePlacement(ids_.sole[static_cast<std::size_t>(c)], &r[static_cast<std::size_t>(c)], &p[static_cast<std::size_t>(c)]);
+  for (std::size_t c = 0; c < 2; ++c)
+    IgnoreStatus(dyn_.FramePlacement(ids_.sole[c], &r[c], &p[c]), kFramesChecked);
   const Mat3 r_base = MeanRotation(anchor_rot[0], anchor_rot[1]) * MeanRotation(r[0], r[1]).transpose();
   const Vec3 p_base = 0.5 * (anchor_pos[0] + anchor_pos[1]) - r_base * (0.5 * (p[0] + p[1]));
   const Quat qb(r_base);
@@ -47,16 +50,18 @@ void KeyframeTrajectory::Evaluate(const JointConfig& joints, const std::array<Ve
   q(4) = qb.x();
   q(5) = qb.y();
   q(6) = qb.z();
-  (void)dyn_.ComputeKinematics(q);
+  IgnoreStatus(dyn_.ComputeKinematics(q), "joints checked finite by Plan, base unit quaternion");
   dyn_.ComputeCentroidalMatrix();
   f->q = q;
   f->com = dyn_.CoM();
   Vec3 tmp;
-  (void)dyn_.FramePlacement(ids_.pelvis, &f->pelvis_rot, &tmp);
-  if (ids_.torso >= 0) (void)dyn_.FramePlacement(ids_.torso, &f->torso_rot, &tmp);
+  IgnoreStatus(dyn_.FramePlacement(ids_.pelvis, &f->pelvis_rot, &tmp), kFramesChecked);
+  if (ids_.torso >= 0)
+    IgnoreStatus(dyn_.FramePlacement(ids_.torso, &f->torso_rot, &tmp), kFramesChecked);
   for (int h = 0; h < 2; ++h) {
     const std::size_t k = static_cast<std::size_t>(h);
-    (void)dyn_.FramePlacement(ids_.hand[k], &f->hand_rot[k], &f->hand_pos[k]);
+    IgnoreStatus(dyn_.FramePlacement(ids_.hand[k], &f->hand_rot[k], &f->hand_pos[k]),
+                 kFramesChecked);
   }
 }
 
@@ -71,7 +76,8 @@ double KeyframeTrajectory::MinDuration(const Frame& a, const Frame& b) {
   dv.tail<kNumJoints>() = b.q.tail<kNumJoints>() - a.q.tail<kNumJoints>();
   double t = limits_.min_segment_s;
   for (const Frame* f : {&a, &b}) {
-    (void)dyn_.ComputeKinematics(f->q);
+    IgnoreStatus(dyn_.ComputeKinematics(f->q),
+                 "frame_[] holds Evaluate's finite, normalised configurations");
     dyn_.ComputeCentroidalMatrix();
     const Vec6 h = dyn_.Cmm() * dv;
     t = std::fmax(t, h.head<3>().norm() / limits_.max_linear_momentum_kgmps);

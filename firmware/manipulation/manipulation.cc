@@ -9,6 +9,8 @@ namespace fw::manipulation {
 namespace {
 
 using Model = RobotModel;
+// The frame queries cannot fail: Configure's IK configuration checked every frame id.
+constexpr const char* kFramesChecked = "frame ids checked by ValidateIkParams";
 
 // The outer palm loop integrates only while the IK palm is this close to its target, m.
 constexpr double kServoIkTolerance_m = 0.005;
@@ -92,8 +94,11 @@ Status ManipulationBehaviour::Start(const estimation::EstimatorOutput& est, doub
   ik_.Describe(&ik_out_);
   posture_rad_ = ik_.q().tail<kNumJoints>();
   Vec3 p;
-  (void)ik_.dynamics().FramePlacement(config_.ik.pelvis_frame, &pelvis_rot_, &p);
-  if (config_.ik.torso_frame >= 0) (void)ik_.dynamics().FramePlacement(config_.ik.torso_frame, &torso_rot_, &p);
+  IgnoreStatus(ik_.dynamics().FramePlacement(config_.ik.pelvis_frame, &pelvis_rot_, &p),
+               kFramesChecked);
+  if (config_.ik.torso_frame >= 0)
+    IgnoreStatus(ik_.dynamics().FramePlacement(config_.ik.torso_frame, &torso_rot_, &p),
+                 kFramesChecked);
   fall_.Reset();
   status_ = ManipulationStatus{};
   for (Vec3& o : servo_offset_) o.setZero();
@@ -111,7 +116,7 @@ void ManipulationBehaviour::HoldHere(double t_s) {
     const std::size_t k = static_cast<std::size_t>(h);
     Mat3 r;
     Vec3 p;
-    (void)ik_.dynamics().FramePlacement(config_.ik.hand_frames[k], &r, &p);
+    IgnoreStatus(ik_.dynamics().FramePlacement(config_.ik.hand_frames[k], &r, &p), kFramesChecked);
     hand_[k].Hold(p, r);
     force_[k].Stop();
   }
@@ -230,7 +235,10 @@ void ManipulationBehaviour::FillFallInput(const estimation::EstimatorOutput& est
     for (int c = 0; c < sole.num_contacts && in->num_support_points < safety::kMaxSupportPoints; ++c) {
       Mat3 r;
       Vec3 p;
-      (void)dyn.FramePlacement(Model::kContactFrames[static_cast<std::size_t>(sole.first_contact + c)], &r, &p);
+      IgnoreStatus(
+          dyn.FramePlacement(
+              Model::kContactFrames[static_cast<std::size_t>(sole.first_contact + c)], &r, &p),
+          kFramesChecked);
       in->support_points[static_cast<std::size_t>(in->num_support_points++)] = p.head<2>();
       sole_z += p.z();
       ++feet;
@@ -289,14 +297,15 @@ void ManipulationBehaviour::BuildIkTargets(const RobotDynamics& dyn, const std::
     ht.vel_mps = s.vel_mps;
     ht.angvel_radps = s.angvel_radps;
     if (force_[i].active()) {
-      (void)force_[i].Step(wrist_force_world_N[i], &ht.pos_m);
+      IgnoreStatus(force_[i].Step(wrist_force_world_N[i], &ht.pos_m),
+                   "a non-finite wrist force holds the servo's offset (force_servo.h)");
       ht.vel_mps.setZero();
       moving = true;
     } else if (hand_[i].Finished(t_s) && status_.mode != ManipulationMode::kFrozen) {
       // Outer palm loop while holding: integrate the goal's error on the estimated state.
       Mat3 r;
       Vec3 palm;
-      (void)dyn.FramePlacement(config_.ik.hand_frames[i], &r, &palm);
+      IgnoreStatus(dyn.FramePlacement(config_.ik.hand_frames[i], &r, &palm), kFramesChecked);
       // Anti-windup: only while the IK itself follows its target (a goal the IK cannot reach,
       // blocked by a limit or a capsule pair, is not integrated).
       const bool ik_follows = (ik_out_.hand_pos_m[i] - (hand_[i].goal_pos() + servo_offset_[i])).norm() <
@@ -349,7 +358,8 @@ Status ManipulationBehaviour::Step(const estimation::EstimatorOutput& est, const
   // The corrected capture point is monitored always; only an enabled fall prevention acts on it.
   safety::FallInput in;
   FillFallInput(est, dyn, t_s, &in);
-  (void)fall_.Check(in, &status_.fall);
+  IgnoreStatus(fall_.Check(in, &status_.fall),
+               "on bad input status_.fall keeps reporting the latch");
   if (config_.fall_prevention_enabled && status_.fall.triggered && !status_.frozen) Freeze(est, t_s);
   const Vec3 offset = com_offset_m.allFinite() ? com_offset_m : Vec3::Zero();
   BuildIkTargets(dyn, wrist_force_world_N, offset, t_s);

@@ -35,7 +35,8 @@ Status StepTimingOptimizer::Solve(const StepTimingInput& in, StepTimingOutput& o
     if (!std::isfinite(t) || t < 0.0) t = 0.0;
     if (bounds_ok) t = std::clamp(t, b.min_s, b.max_s);
     out.time_to_touchdown_s = t;
-    (void)qp_.Solve(in.placement, out.placement);  // fills the safe foothold
+    IgnoreStatus(qp_.Solve(in.placement, out.placement),
+                 "the input is invalid: Solve fills the safe foothold");
     return Status::kInvalidInput;
   }
   if (!in.optimise_timing) {

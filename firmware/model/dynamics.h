@@ -176,16 +176,18 @@ Dynamics<ModelT>::Dynamics() {
 
 template <class ModelT>
 void Dynamics<ModelT>::SetNeutral() {
-  (void)ComputeKinematics(NeutralConfiguration<Model>());
+  IgnoreStatus(ComputeKinematics(NeutralConfiguration<Model>()),
+               "the neutral configuration is valid");
   ComputeMassMatrix();
-  (void)ComputeVelocityTerms(TangentVector::Zero());
+  IgnoreStatus(ComputeVelocityTerms(TangentVector::Zero()), "zero velocity is valid");
 }
 
 template <class ModelT>
 Status Dynamics<ModelT>::ComputeKinematics(const ConfigVector& q) {
   const double qnorm = BaseQuaternion(q).norm();
   if (!q.allFinite() || !(std::fabs(qnorm - 1.0) <= kQuaternionNormTolerance)) {
-    (void)ComputeKinematics(NeutralConfiguration<Model>());
+    IgnoreStatus(ComputeKinematics(NeutralConfiguration<Model>()),
+                 "the neutral configuration is valid");
     return Status::kInvalidInput;
   }
   base_pos_ = q.template head<3>();
@@ -394,12 +396,12 @@ Status Dynamics<ModelT>::InverseDynamics(const ConfigVector& q, const TangentVec
   }
   const Status sq = ComputeKinematics(q);
   if (!Ok(sq)) {
-    (void)ComputeVelocityTerms(TangentVector::Zero());
+    IgnoreStatus(ComputeVelocityTerms(TangentVector::Zero()), "zero velocity is valid");
     tau->setZero();
     return sq;
   }
-  (void)ComputeVelocityTerms(v);
-  (void)MassMatrixTimes(a, tau);
+  IgnoreStatus(ComputeVelocityTerms(v), "v was checked finite above");
+  IgnoreStatus(MassMatrixTimes(a, tau), "a was checked finite above");
   *tau += nonlinear_;
   return Status::kOk;
 }

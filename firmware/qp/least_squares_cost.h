@@ -64,7 +64,8 @@ class LeastSquaresCost {
       g_[first_column + j] -= w2 * aj.dot(b.col(0));
     }
     constant_ += 0.5 * w2 * b.squaredNorm();
-    (void)terms_.PushBack(CostTermInfo{name, weight, rows, first_column, cols});
+    IgnoreStatus(terms_.PushBack(CostTermInfo{name, weight, rows, first_column, cols}),
+                 "terms_.full() was checked above");
     return Status::kOk;
   }
 
@@ -84,7 +85,8 @@ class LeastSquaresCost {
       g_[first_column + j] -= w2 * target(j);
     }
     constant_ += 0.5 * w2 * target.squaredNorm();
-    (void)terms_.PushBack(CostTermInfo{name, weight, cols, first_column, cols});
+    IgnoreStatus(terms_.PushBack(CostTermInfo{name, weight, cols, first_column, cols}),
+                 "terms_.full() was checked above");
     return Status::kOk;
   }
 

@@ -511,7 +511,10 @@ class Solver {
         case Kind::kLowerBound: result->z_bound[c.index] += u_[k]; break;
         case Kind::kUpperBound: result->z_bound[c.index] -= u_[k]; break;
       }
-      if (c.kind != Kind::kEquality) (void)result->active.PushBack(c);
+      if (c.kind != Kind::kEquality) {
+        IgnoreStatus(result->active.PushBack(c),
+                     "the active list holds every constraint the working set can");
+      }
     }
     result->objective = EvalObjective(p, result->x);
     warm_ = result->active;

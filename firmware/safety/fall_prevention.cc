@@ -46,7 +46,10 @@ Status FallPrevention::Check(const FallInput& in, FallCheck* out) {
   c.omega_per_s = std::sqrt(config_.gravity_mps2 / std::fmax(in.lipm_height_m, config_.min_lipm_height_m));
   c.capture_point_m = in.com_m.head<2>() + in.com_vel_mps.head<2>() / c.omega_per_s;
   c.corrected_capture_point_m = c.capture_point_m + in.com_offset_m;
-  if (in.num_support_points > 0) (void)ConvexHull(in.support_points.data(), in.num_support_points, &c.hull);
+  if (in.num_support_points > 0) {
+    IgnoreStatus(ConvexHull(in.support_points.data(), in.num_support_points, &c.hull),
+                 "on failure the hull is empty, which reads as outside the support");
+  }
   c.ccp_distance_m = SignedDistance(c.hull, c.corrected_capture_point_m);
   c.near_fall = c.ccp_distance_m < config_.margin_m;
   near_run_ = c.near_fall ? near_run_ + 1 : 0;

@@ -10,6 +10,9 @@ namespace {
 
 using Model = RobotModel;
 constexpr double kMass_kg = Model::kTotalMass_kg;
+// The frame queries cannot fail: Assemble runs only on IdParams that ValidateIdParams accepted,
+// which checks every frame id.
+constexpr const char* kFramesChecked = "frame ids checked by ValidateIdParams";
 // A support factor this close to its target snaps onto it (the low-pass never gets there).
 constexpr double kSupportSnap = 1e-3;
 // Below this normal force (N) a sole's CoP is reported as 0.
@@ -166,13 +169,13 @@ Status InverseDynamicsQp::Assemble(const RobotDynamics& dyn, const ConfigVec& q,
     const std::size_t k = static_cast<std::size_t>(c);
     const int frame = params_.contacts[k].frame;
     Mat<6, kNv> j;
-    (void)dyn.FrameJacobian(frame, &j);
+    IgnoreStatus(dyn.FrameJacobian(frame, &j), kFramesChecked);
     Jc_.middleRows<6>(6 * c) = j;
     Vec6 jdv;
-    (void)dyn.FrameJdotV(frame, &jdv);
+    IgnoreStatus(dyn.FrameJdotV(frame, &jdv), kFramesChecked);
     jdv_c_.segment<6>(6 * c) = jdv;
-    (void)dyn.FramePlacement(frame, &rot_c_[k], &pos_c_[k]);
-    (void)dyn.FrameVelocity(frame, &vel_c_[k]);
+    IgnoreStatus(dyn.FramePlacement(frame, &rot_c_[k], &pos_c_[k]), kFramesChecked);
+    IgnoreStatus(dyn.FrameVelocity(frame, &vel_c_[k]), kFramesChecked);
   }
   dyn.CoMJacobian(&jcom_);
   h_mod_ = dyn.h();
@@ -214,10 +217,10 @@ void InverseDynamicsQp::AddCosts(const RobotDynamics& dyn, const ConfigVec& q, c
     Mat3 r;
     Vec3 p;
     Vec6 vel, jdv;
-    (void)dyn.FramePlacement(frame, &r, &p);
-    (void)dyn.FrameVelocity(frame, &vel);
-    (void)dyn.FrameJdotV(frame, &jdv);
-    (void)dyn.FrameJacobian(frame, &jframe_);
+    IgnoreStatus(dyn.FramePlacement(frame, &r, &p), kFramesChecked);
+    IgnoreStatus(dyn.FrameVelocity(frame, &vel), kFramesChecked);
+    IgnoreStatus(dyn.FrameJdotV(frame, &jdv), kFramesChecked);
+    IgnoreStatus(dyn.FrameJacobian(frame, &jframe_), kFramesChecked);
     const Vec3 alpha = AngularPd(ft.rot, r, ft.angvel_radps, vel.tail<3>(), ft.angacc_radps2, kp, kd);
     AddTerm(term, weight, jframe_.bottomRows<3>(), alpha - jdv.tail<3>(), 0);
   };
@@ -316,7 +319,8 @@ void InverseDynamicsQp::AddCosts(const RobotDynamics& dyn, const ConfigVec& q, c
   AddIdentityTerm(IdTerm::kFloorQdd, w.floor_qdd, TangentVec::Zero(), 0);
   AddIdentityTerm(IdTerm::kFloorWrench, w.floor_wrench, WrenchVec::Zero(), kFirstLambda);
 
-  (void)cost_.CopyTo(&problem_);
+  IgnoreStatus(cost_.CopyTo(&problem_),
+               "cost_ was Reset to kNumVariables columns, the size of problem_");
 }
 
 void InverseDynamicsQp::AddConstraints(const RobotDynamics& dyn) {
@@ -448,7 +452,8 @@ Status InverseDynamicsQp::SolveAssembled(IdOutput* out) {
 
 Status InverseDynamicsQp::Solve(const RobotDynamics& dyn, const ConfigVec& q, const TangentVec& v,
                                 const IdTargets& targets, IdOutput* out) {
-  (void)Assemble(dyn, q, v, targets);
+  IgnoreStatus(Assemble(dyn, q, v, targets),
+               "kept in assemble_status_, which SolveAssembled reports");
   return SolveAssembled(out);
 }
 
