@@ -1,6 +1,7 @@
 // replay_writer.cc: streaming JSON replay file of a simulation run (see replay_writer.h).
 #include "sim_host/replay_writer.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
