@@ -76,15 +76,15 @@ HandSample HandTrajectory::Sample(double t_s) const {
   const double t = t_s - t0_s_;
   for (int k = 0; k < 3; ++k) {
     const QuinticSample q = axis_[static_cast<std::size_t>(k)].At(t);
-    out.pos_m[k] = q.x;
-    out.vel_mps[k] = q.xd;
-    out.acc_mps2[k] = q.xdd;
+    out.pos_m[k] = q.p;
+    out.vel_mps[k] = q.v;
+    out.acc_mps2[k] = q.a;
   }
   if (rot_angle_ > 0.0) {
     const QuinticSample s = blend_.At(t);
     // slerp(q_start, q_goal, s) = exp(s angle axis) q_start; angular velocity angle s' axis.
-    out.rot = (Quat(Eigen::AngleAxisd(s.x * rot_angle_, rot_axis_)) * q_start_).toRotationMatrix();
-    out.angvel_radps = (rot_angle_ * s.xd) * rot_axis_;
+    out.rot = (Quat(Eigen::AngleAxisd(s.p * rot_angle_, rot_axis_)) * q_start_).toRotationMatrix();
+    out.angvel_radps = (rot_angle_ * s.v) * rot_axis_;
   } else {
     out.rot = q_goal_.toRotationMatrix();
   }

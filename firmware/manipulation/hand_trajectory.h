@@ -9,7 +9,7 @@
 
 #include "hal/status.h"
 #include "firmware/core/types.h"
-#include "firmware/manipulation/quintic.h"
+#include "firmware/core/quintic.h"
 
 namespace fw::manipulation {
 

@@ -13,7 +13,7 @@
 
 #include "hal/status.h"
 #include "firmware/core/types.h"
-#include "firmware/walking/quintic.h"
+#include "firmware/core/quintic.h"
 #include "firmware/wbc/id_targets.h"
 
 namespace fw::walking {

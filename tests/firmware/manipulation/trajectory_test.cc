@@ -1,6 +1,5 @@
-// trajectory_test.cc: the quintic spline (boundary states, derivatives against finite
-// differences), hand trajectories (arrival, speed limits, slerp, continuity through a nudge) and
-// the force servo against a spring environment.
+// trajectory_test.cc: hand trajectories (arrival, speed limits, slerp, continuity through a
+// nudge) and the force servo against a spring environment.
 #include <cmath>
 #include <random>
 
@@ -8,34 +7,9 @@
 
 #include "firmware/manipulation/force_servo.h"
 #include "firmware/manipulation/hand_trajectory.h"
-#include "firmware/manipulation/quintic.h"
 
 namespace fw::manipulation {
 namespace {
-
-TEST(Quintic, MeetsBothBoundaryStatesAndItsDerivativesAreConsistent) {
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  for (int trial = 0; trial < 200; ++trial) {
-    const double x0 = u(rng), v0 = u(rng), a0 = u(rng), x1 = u(rng), v1 = u(rng), a1 = u(rng);
-    const double T = 0.2 + std::fabs(u(rng));
-    const Quintic q(x0, v0, a0, x1, v1, a1, T);
-    // Just inside the ends (At holds the end states outside [0, T]).
-    const QuinticSample s0 = q.At(1e-12), s1 = q.At(T - 1e-12);
-    EXPECT_NEAR(s0.x, x0, 1e-9);
-    EXPECT_NEAR(s0.xd, v0, 1e-9);
-    EXPECT_NEAR(s0.xdd, a0, 1e-7);  // the jerk times 1e-12 s
-    EXPECT_NEAR(s1.x, x1, 1e-9);
-    EXPECT_NEAR(s1.xd, v1, 1e-9);
-    EXPECT_NEAR(s1.xdd, a1, 1e-7);
-    const double t = T * 0.37, h = 1e-6;
-    EXPECT_NEAR((q.At(t + h).x - q.At(t - h).x) / (2 * h), q.At(t).xd, 1e-6);
-    EXPECT_NEAR((q.At(t + h).xd - q.At(t - h).xd) / (2 * h), q.At(t).xdd, 1e-5);
-  }
-  const Quintic hold(1, 2, 3, 4, 0, 0, 0.0);
-  EXPECT_EQ(hold.At(0.5).x, 4.0);
-  EXPECT_EQ(hold.At(0.5).xd, 0.0);
-}
 
 Mat3 Rot(double angle, const Vec3& axis) { return Mat3(Eigen::AngleAxisd(angle, axis.normalized())); }
 

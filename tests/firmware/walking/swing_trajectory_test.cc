@@ -1,6 +1,5 @@
-// swing_trajectory_test.cc: the quintic segment's boundary conditions and derivatives, and the
-// swing foot trajectory: ends, clearance, continuity, derivatives against finite differences,
-// vertical landing, the heel-strike pitch.
+// swing_trajectory_test.cc: the swing foot trajectory: ends, clearance, continuity, derivatives
+// against finite differences, vertical landing, the heel-strike pitch.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,29 +8,6 @@
 
 namespace fw::walking {
 namespace {
-
-TEST(Quintic, MeetsItsBoundaryConditions) {
-  const Quintic q(0.1, -0.5, 2.0, 0.7, 0.3, -1.0, 0.6);
-  const double h = 1e-9;
-  QuinticSample a = q.At(h), b = q.At(0.6 - h);
-  EXPECT_NEAR(a.p, 0.1, 1e-8);
-  EXPECT_NEAR(a.v, -0.5, 1e-7);
-  EXPECT_NEAR(a.a, 2.0, 1e-6);
-  EXPECT_NEAR(b.p, 0.7, 1e-8);
-  EXPECT_NEAR(b.v, 0.3, 1e-7);
-  EXPECT_NEAR(b.a, -1.0, 1e-6);
-  // Derivatives against central differences inside.
-  for (double t : {0.05, 0.2, 0.33, 0.51}) {
-    const double d = 1e-6;
-    const QuinticSample m = q.At(t), lo = q.At(t - d), hi = q.At(t + d);
-    EXPECT_NEAR(m.v, (hi.p - lo.p) / (2 * d), 1e-6);
-    EXPECT_NEAR(m.a, (hi.v - lo.v) / (2 * d), 1e-5);
-  }
-  // Outside: the ends held.
-  EXPECT_EQ(q.At(-1.0).p, 0.1);
-  EXPECT_NEAR(q.At(5.0).p, 0.7, 1e-12);
-  EXPECT_EQ(q.At(5.0).v, 0.0);
-}
 
 struct SwingCase {
   Vec3 p0, p1;
