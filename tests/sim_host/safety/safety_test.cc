@@ -4,7 +4,8 @@
 // the runtime damps; in both cases the robot comes down and the simulation stays finite; the
 // run's verdict says FELL (exit status 1). Faults given as `sim --fault` reach the firmware only
 // through the simulated wire: a silent actuator trips the monitor as stale within its limit, an
-// IMU sending NaN takes the controller out of whole-body control; neither resumes by itself.
+// IMU sending NaN takes the controller out of whole-body control; neither resumes by itself. The
+// same reactions while walking and while reaching.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,6 +153,88 @@ TEST(SimSafety, FaultOptionImuSendingNaNEndsWholeBodyControlAndItDoesNotResume) 
   EXPECT_NE(r.controller().mode(), controller::ControllerMode::kBalance) << "the IMU is back, motion is not";
   EXPECT_EQ(r.faults().switches(), 2);
   EXPECT_EQ(r.faults().active(), 0);
+  ExpectFinitePlant(r);
+}
+
+// The fault reactions do not depend on the behaviour: while walking (in single support, one foot
+// in the air) a bus-off damps every actuator in the cycle that saw it, and an IMU sending NaN ends
+// whole-body control within 50 ticks; while reaching, a silent arm actuator trips as stale.
+TEST(SimSafety, BusOffWhileWalkingDampsEveryActuatorInTheSameCycle) {
+  const SimOptions o = Parsed({"--scenario", "walk", "--walk-speed", "0.4", "--duration", "5", "--quiet"});
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  std::uint64_t fault_cycle = 0;
+  std::uint32_t steps_before = 0;
+  while (!r.finished()) {
+    const walking::WalkingBehaviour& w = r.controller().walking();
+    // Two steps into the walk, in single support.
+    if (fault_cycle == 0 && w.gait().counters().steps >= 2 && w.mode() == walking::WalkMode::kWalking &&
+        w.gait().swinging()) {
+      steps_before = w.gait().counters().steps;
+      ASSERT_EQ(r.network().SetBusOff(1, true), Status::kOk);  // the right leg's bus
+      fault_cycle = r.runtime().cycle();
+    }
+    r.Tick();
+    if (fault_cycle > 0 && r.runtime().cycle() == fault_cycle + 1) {
+      EXPECT_TRUE(r.runtime().safety().tripped()) << "tripped in the cycle that saw the bus-off";
+      EXPECT_TRUE(AllDamping(r.last_commands()));
+    }
+  }
+  ASSERT_GT(fault_cycle, 0u) << "the robot never walked two steps: the test cannot check the walk";
+  EXPECT_GE(steps_before, 2u);
+  const app::TripInfo& trip = r.runtime().safety().trip();
+  EXPECT_EQ(trip.reason, app::TripReason::kBusOff) << app::TripReasonName(trip.reason);
+  EXPECT_EQ(trip.index, 1);
+  EXPECT_EQ(trip.cycle, fault_cycle);
+  EXPECT_TRUE(AllDamping(r.last_commands())) << "latched: never resumes by itself";
+  ExpectFinitePlant(r);
+}
+
+TEST(SimSafety, ImuSendingNaNWhileWalkingEndsWholeBodyControlWithin50Ticks) {
+  // The walk starts at 1.8 s, its first touchdown is at about 4.5 s.
+  const SimOptions o = Parsed({"--scenario", "walk", "--walk-speed", "0.4", "--duration", "5.6", "--quiet",
+                               "--fault", "t=5,kind=sensor_nan,target=imu"});
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  double left_balance_t = -1.0;
+  std::uint32_t steps_at_fault = 0;
+  while (!r.finished()) {
+    r.Tick();
+    if (r.time_s() < 5.0) steps_at_fault = r.controller().walking().gait().counters().steps;
+    if (left_balance_t < 0.0 && r.time_s() > 2.0 && r.controller().mode() != controller::ControllerMode::kBalance) {
+      left_balance_t = r.time_s();
+    }
+  }
+  ASSERT_GE(steps_at_fault, 1u) << "not walking when the fault came: the test cannot check the walk";
+  ASSERT_GT(left_balance_t, 0.0) << "the controller kept walking on a NaN IMU";
+  EXPECT_GE(left_balance_t, 5.0);
+  EXPECT_LT(left_balance_t, 5.0 + 0.05) << "within 50 ticks";
+  ExpectFinitePlant(r);
+}
+
+TEST(SimSafety, SilentArmActuatorWhileReachingTripsAsStaleWithinItsLimit) {
+  const SimOptions o = Parsed({"--scenario", "reach", "--hand", "left", "--target", "0.45,0.25,1.0",
+                               "--duration", "3.5", "--quiet", "--fault", "t=2.5,kind=silent,target=l_arm_elx"});
+  LockstepRunner r;
+  std::string error;
+  ASSERT_TRUE(r.Init(o, &error)) << error;
+  bool reaching_at_fault = false;
+  while (!r.finished()) {
+    if (r.runtime().cycle() == 2499) {
+      reaching_at_fault = r.controller().manipulation().status().mode == manipulation::ManipulationMode::kHands;
+    }
+    r.Tick();
+  }
+  EXPECT_TRUE(reaching_at_fault) << "the hand was not moving when the fault came";
+  const app::TripInfo& trip = r.runtime().safety().trip();
+  ASSERT_EQ(trip.reason, app::TripReason::kStaleActuator) << app::TripReasonName(trip.reason);
+  EXPECT_EQ(trip.index, FirmwareJoint(r, "l_arm_elx"));
+  const std::uint64_t silent_cycle = 2500;  // stale_cycles = 5 in the configuration
+  EXPECT_GT(trip.cycle, silent_cycle + 5);
+  EXPECT_LE(trip.cycle, silent_cycle + 8);
+  EXPECT_TRUE(AllDamping(r.last_commands()));
   ExpectFinitePlant(r);
 }
 
