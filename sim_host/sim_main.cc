@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/run_verdict.h"
 #include "sim_host/sim_options.h"
+#include "sim_host/summary_kv.h"
 
 namespace {
 
@@ -54,12 +56,17 @@ int main(int argc, char** argv) {
               options.log_path.empty() ? "" : (", log " + options.log_path).c_str());
   std::fflush(stdout);
 
+  std::unique_ptr<fw::sim::PushRecoveryMonitor> push_monitor;  // --summary-kv with a --push
+  if (options.summary_kv && !options.pushes.empty()) {
+    push_monitor = std::make_unique<fw::sim::PushRecoveryMonitor>(runner, options.pushes.front().t_s);
+  }
   const bool tty = isatty(STDERR_FILENO) != 0;
   const Clock::time_point start = Clock::now();
   const double cpu_start = CpuSeconds();
   double next_report_s = 1.0;
   while (!runner.finished()) {
     runner.Tick();
+    if (push_monitor) push_monitor->Observe(runner);
     const double t = runner.time_s();
     if (options.realtime) {
       std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
@@ -167,5 +174,8 @@ int main(int argc, char** argv) {
   }
   std::printf("  result: %s\n", verdict.text.c_str());
   if (!options.log_path.empty()) std::printf("  log: %s\n", options.log_path.c_str());
+  if (options.summary_kv) {
+    std::printf("%s\n", fw::sim::SummaryKvLine(options, runner, verdict, push_monitor.get(), wall, cpu).c_str());
+  }
   return verdict.exit_status;
 }

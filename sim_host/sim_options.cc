@@ -180,6 +180,9 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
       ->group("run");
   app->add_flag("--realtime", o->realtime, "pace the run to the wall clock (default: as fast as possible)")->group("run");
   app->add_flag("--quiet", o->quiet, "no progress line")->group("run");
+  app->add_flag("--summary-kv", o->summary_kv,
+                "also print the summary as one line 'sim-kv: key=value ...' (sweeps, tools/sweep/)")
+      ->group("run");
 
   app->add_option("--slope-deg", o->slope_deg, "ramp angle, degrees (10)")->check(RealIn(-45, 45, "degrees"))->group("terrain");
   app->add_option("--slope-start", o->slope_start_m, "ramp start, m (1.0)")->check(RealIn(0.3, 100, "metres"))->group("terrain");

@@ -45,6 +45,7 @@ struct SimOptions {
   std::string config_path;        // robot configuration (fw-robot's file); empty: the default
   bool realtime = false;          // pace to the wall clock
   bool quiet = false;             // no progress line
+  bool summary_kv = false;        // print the "sim-kv: key=value ..." line (sim_host/summary_kv.h)
 
   // Terrain.
   double slope_deg = 10.0, slope_start_m = 1.0, slope_length_m = 4.0;
