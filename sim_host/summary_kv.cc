@@ -1,8 +1,8 @@
 // summary_kv.cc: the push-recovery monitor and the "sim-kv:" summary line of `sim --summary-kv`.
 #include "sim_host/summary_kv.h"
 
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace fw::sim {
 
@@ -50,9 +50,10 @@ class KvLine {
  public:
   void Text(const char* key, const std::string& value) { line_ += std::string(" ") + key + "=" + value; }
   void Real(const char* key, double value) {
-    char buf[48];
-    std::snprintf(buf, sizeof(buf), "%.10g", value);  // 10 digits: 0.1 um on metres, 0.1 ns on seconds
-    Text(key, buf);
+    // The shortest text that reads back as the same double: a sweep's numbers are the run's.
+    char buf[64];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof(buf), value);
+    Text(key, std::string(buf, r.ptr));
   }
   void Int(const char* key, long long value) { Text(key, std::to_string(value)); }
   const std::string& line() const { return line_; }

@@ -31,21 +31,46 @@ bool RunToNextTouchdown(LipmWalkingSim& sim, double limit_s) {
 
 }  // namespace
 
-BasinMap RunBasin(const BasinOptions& o) {
-  BasinMap map;
-  const WalkingConfig cfg = Section611Config(o.gait, o.strategy);
-  const int axis = o.gait == Gait::kForwardX ? 0 : 1;
-  LipmWalkingSim warm(cfg);
+BasinStart::BasinStart(const BasinOptions& o)
+    : config(Section611Config(o.gait, o.strategy)), warm(config) {
   // Start near the periodic gait's touchdown state (CoM midway between the feet, moving on).
   const fw::Vec4 start = o.gait == Gait::kForwardX ? fw::Vec4(-0.3, 0.0, 1.47, 0.0)
                                                    : fw::Vec4(0.0, 0.0, 0.0, 0.38);
   (void)warm.Start(start);
   for (int k = 0; k < o.warmup_steps; ++k) (void)RunToNextTouchdown(warm, 60.0);
   const std::size_t w = warm.steps().size();
-  const StepShape ref = ShapeOf(warm.steps(), w - 1, o.gait);
-  map.warmup_periodic = w >= 3 && ShapesClose(ref, ShapeOf(warm.steps(), w - 2, o.gait));
+  reference = ShapeOf(warm.steps(), w - 1, o.gait);
+  warmup_periodic = w >= 3 && ShapesClose(reference, ShapeOf(warm.steps(), w - 2, o.gait));
+}
 
-  for (int i = 0; i < o.phase_points; ++i) map.phases_s.push_back(cfg.cycle_s * i / o.phase_points);
+int RunBasinCell(const BasinStart& start, const BasinOptions& o, double phase_s, double dv_mps) {
+  const int axis = o.gait == Gait::kForwardX ? 0 : 1;
+  LipmWalkingSim sim(start.warm);
+  const double t_push = start.warm.stance().touchdown_s + phase_s;
+  (void)sim.RunUntil(t_push);
+  fw::Vec2 dv = fw::Vec2::Zero();
+  dv(axis) = dv_mps;
+  sim.Push(dv);
+  const std::size_t first = sim.steps().size();  // steps before the push
+  int close_run = 0;
+  for (int s = 0; s < o.max_steps; ++s) {
+    if (!RunToNextTouchdown(sim, t_push + 2.0 * start.config.stepping.timing_cap_s * o.max_steps)) break;
+    const std::size_t idx = sim.steps().size() - 1;
+    if (ShapesClose(ShapeOf(sim.steps(), idx, o.gait), start.reference)) {
+      ++close_run;
+      if (close_run == 2) return static_cast<int>(idx - first) - 1;  // steps until the first periodic one
+    } else {
+      close_run = 0;
+    }
+  }
+  return -1;
+}
+
+BasinMap RunBasin(const BasinOptions& o) {
+  BasinMap map;
+  const BasinStart start(o);
+  map.warmup_periodic = start.warmup_periodic;
+  for (int i = 0; i < o.phase_points; ++i) map.phases_s.push_back(start.config.cycle_s * i / o.phase_points);
   for (int j = 0; j < o.dv_points; ++j) {
     map.dvs_mps.push_back(o.dv_points == 1 ? 0.0
                                            : -o.dv_max_mps + 2.0 * o.dv_max_mps * j / (o.dv_points - 1));
@@ -53,28 +78,8 @@ BasinMap RunBasin(const BasinOptions& o) {
   int recovered = 0;
   for (int i = 0; i < o.phase_points; ++i) {
     for (int j = 0; j < o.dv_points; ++j) {
-      LipmWalkingSim sim(warm);
-      const double t_push = warm.stance().touchdown_s + map.phases_s[static_cast<std::size_t>(i)];
-      (void)sim.RunUntil(t_push);
-      fw::Vec2 dv = fw::Vec2::Zero();
-      dv(axis) = map.dvs_mps[static_cast<std::size_t>(j)];
-      sim.Push(dv);
-      const std::size_t first = sim.steps().size();  // steps before the push
-      int result = -1;
-      int close_run = 0;
-      for (int s = 0; s < o.max_steps; ++s) {
-        if (!RunToNextTouchdown(sim, t_push + 2.0 * cfg.stepping.timing_cap_s * o.max_steps)) break;
-        const std::size_t idx = sim.steps().size() - 1;
-        if (ShapesClose(ShapeOf(sim.steps(), idx, o.gait), ref)) {
-          ++close_run;
-          if (close_run == 2) {
-            result = static_cast<int>(idx - first) - 1;  // steps until the first periodic one
-            break;
-          }
-        } else {
-          close_run = 0;
-        }
-      }
+      const int result =
+          RunBasinCell(start, o, map.phases_s[static_cast<std::size_t>(i)], map.dvs_mps[static_cast<std::size_t>(j)]);
       map.steps.push_back(result);
       if (result >= 0) ++recovered;
     }

@@ -35,4 +35,17 @@ struct BasinMap {
 WalkingConfig Section611Config(Gait gait, fw::middle::SteppingStrategy strategy);
 BasinMap RunBasin(const BasinOptions& options);
 
+// The periodic gait every cell of a basin map starts from (RunBasin's warm-up), for running one
+// cell alone (tools/sweep/basin_cell_main.cc: a sweep job per cell).
+struct BasinStart {
+  explicit BasinStart(const BasinOptions& options);
+  WalkingConfig config;
+  LipmWalkingSim warm;
+  StepShape reference;           // the last warm-up step
+  bool warmup_periodic = false;
+};
+// One cell: perturb the warmed-up gait by dv_mps (along the gait's axis) phase_s after its last
+// touchdown; the steps until it is periodic again, or -1 (see BasinMap::steps).
+int RunBasinCell(const BasinStart& start, const BasinOptions& options, double phase_s, double dv_mps);
+
 }  // namespace experiments
