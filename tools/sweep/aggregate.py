@@ -179,7 +179,5 @@ def aggregate(out, pictures=True):
                 for k, n, rate, mean, lo, hi in t:
                     f.write('| %s | %d | %s | %.6g | %.6g | %.6g |\n' %
                             (k, n, '%.0f %%' % (100 * rate) if rate is not None else '-', mean, lo, hi))
-            with open(base + '.md') as f:
-                print(f.read(), end='')
             written += [base + '.csv', base + '.md']
     return written

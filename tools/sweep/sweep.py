@@ -260,7 +260,11 @@ def cmd_aggregate(a):
     import aggregate
     if not os.path.exists(os.path.join(a.dir, 'jobs.tsv')):
         die('%s: no jobs.tsv (not a sweep folder)' % a.dir)
-    aggregate.aggregate(a.dir)
+    for path in aggregate.aggregate(a.dir):
+        print('  wrote %s' % path)
+        if path.endswith('.md'):
+            with open(path) as f:
+                print(f.read(), end='')
     done, failed, missing = report(a.dir)
     return 0 if done > 0 else 1
 
