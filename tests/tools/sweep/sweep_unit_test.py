@@ -117,6 +117,8 @@ class Expansion(unittest.TestCase):
         ex = os.path.join(ROOT, 'tools', 'sweep', 'examples')
         push, _ = specmod.load_spec(os.path.join(ex, 'push_map_stand.sweep'))
         self.assertEqual(len(specmod.expand(push)), 80)  # 8 directions x 10 impulses
+        walk, _ = specmod.load_spec(os.path.join(ex, 'push_map_walk.sweep'))
+        self.assertEqual(len(specmod.expand(walk)), 4 * 8 * 6)  # push times x directions x impulses
         basin, _ = specmod.load_spec(os.path.join(ex, 'basin_x_both.sweep'))
         jobs = specmod.expand(basin)
         self.assertEqual(len(jobs), 20 * 41)
