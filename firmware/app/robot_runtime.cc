@@ -182,6 +182,10 @@ Status RobotRuntime::Work() {
     stats_.trip_onset_cycle = stale_since_[static_cast<std::size_t>(safety_.trip().index)];
   }
   const hal::TimeNs t_ns = options_.free_run ? static_cast<hal::TimeNs>(cycle_) * period_ns_ : start - t0_ns_;
+  if (operator_ != nullptr) {
+    operator_->Poll(cycle_, t_ns, op::RobotSafety{safety_.tripped(), static_cast<std::uint8_t>(safety_.trip().reason),
+                                                  static_cast<std::uint8_t>(state_)});
+  }
   const Status controller_status = controller_->Step(sensors_, t_ns, &cmd_);
   if (controller_status != Status::kOk) ++stats_.controller_errors;
   if (controller_->mode() == controller::ControllerMode::kStopped && state_ == StartupState::kRunning) {
@@ -191,7 +195,8 @@ Status RobotRuntime::Work() {
   cmd_.num_joints = static_cast<std::uint16_t>(num_joints_);
   if (safety_.tripped() && state_ == StartupState::kWaitingForActuators) state_ = StartupState::kRefused;
   cmd_.motors_enabled = state_ == StartupState::kRunning;
-  if (safety_.tripped() && state_ == StartupState::kRunning) {
+  const bool operator_estop = operator_ != nullptr && operator_->damping_requested();
+  if ((safety_.tripped() || operator_estop) && state_ == StartupState::kRunning) {
     safety_.ApplyDamping(&cmd_);
     ++stats_.damping_cycles;
     if (stats_.first_damping_cycle == 0) stats_.first_damping_cycle = cycle_;

@@ -16,6 +16,7 @@
 #include "firmware/app/safety_monitor.h"
 #include "firmware/app/staging_bus.h"
 #include "firmware/controller/controller.h"
+#include "firmware/operator/operator_channel.h"
 #include "hal/status.h"
 #include "hal/can_bus.h"
 #include "hal/clock.h"
@@ -121,6 +122,10 @@ class RobotRuntime {
 
   // Installs (or with nullptr removes) the observer of every later cycle.
   void set_observer(CycleObserver* observer) { observer_ = observer; }
+  // Installs (or with nullptr removes) the operator channel (firmware/operator/operator_channel.h):
+  // polled each cycle after the safety check and before the controller step; while its e-stop
+  // latch holds, the cycle's commands are the damping command (counted in damping_cycles).
+  void set_operator(op::OperatorChannel* channel) { operator_ = channel; }
 
   const RuntimeStats& stats() const { return stats_; }
   const ScheduleStats& schedule_stats() const { return schedule_.stats(); }
@@ -145,6 +150,7 @@ class RobotRuntime {
   ActivityWaiter* waiter_ = nullptr;
   controller::Controller* controller_ = nullptr;
   CycleObserver* observer_ = nullptr;
+  op::OperatorChannel* operator_ = nullptr;
   RuntimeOptions options_;
   std::size_t num_buses_ = 0;
   std::size_t num_joints_ = 0;
