@@ -33,6 +33,7 @@
 #include "firmware/app/robot_runtime.h"
 #include "firmware/app/run_report.h"
 #include "firmware/app/socketcan_waiter.h"
+#include "firmware/app/operator_setup.h"
 #include "firmware/app/state_region.h"
 #include "firmware/app/static_state.h"
 #include "firmware/app/tick_record.h"
@@ -63,6 +64,7 @@ BusArray& g_buses = g_buses_slot.Construct();
 fw::controller::Controller& g_controller = g_controller_slot.Construct();
 fw::controller::ControllerConfig& g_controller_config = g_controller_config_slot.Construct();
 fw::app::RobotRuntime& g_runtime = g_runtime_slot.Construct();
+FW_STATE_SECTION("buffers") StaticSlot<fw::app::OperatorStack> g_operator_slot;
 fw::app::MonotonicClock g_clock;
 fw::app::SocketCanWaiter g_waiter;
 std::array<const char*, fw::RobotModel::kNumJoints> g_joint_names{};
@@ -303,6 +305,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fw-robot: start-up failed: %s\n", fw::StatusName(init));
     return 4;
   }
+  fw::app::OperatorStack* op = nullptr;
+  if (g_config.operator_link.enabled) {
+    op = &g_operator_slot.Construct(&g_controller);
+    char why[320];
+    const fw::Status os = fw::app::SetUpOperatorChannel(g_config.operator_link, g_config.loop.rate_hz, op, why, sizeof why);
+    if (os != fw::Status::kOk) {
+      std::fprintf(stderr, "fw-robot: %s\n", why);
+      return os == fw::Status::kUnavailable ? 3 : 2;
+    }
+    g_runtime.set_operator(&op->channel);
+    std::fprintf(stderr, "fw-robot: operator channel on UDP port %u (heartbeat %.0f ms)\n", op->link.local_port(),
+                 g_config.operator_link.heartbeat_ms);
+  }
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
   std::fprintf(stderr, "fw-robot: running %s at %.0f Hz, %zu buses, %zu joints%s\n",
@@ -337,6 +352,7 @@ int main(int argc, char** argv) {
   g_runtime.Settle(50 * fw::hal::kNsPerMs);  // count the replies to the last commands
   const std::span<const fw::hal::socketcan::SocketCanBus* const> sc(sc_ptrs.data(), g_config.num_buses);
   fw::app::WriteRunReport(stdout, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);
+  if (op != nullptr) fw::app::WriteOperatorReport(stdout, op->channel, op->link.Counters());
   int rc = 0;
   if (report != nullptr) {
     fw::app::WriteRunReport(report, g_config, g_runtime, g_joint_names, sc, args.rt ? &rt : nullptr);

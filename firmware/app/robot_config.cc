@@ -77,6 +77,7 @@ class Parser {
   bool ReplyId(const Line& l);
   bool Bus(const Line& l);
   bool Device(const Line& l, drivers::DeviceKind kind);
+  bool OperatorLine(const Line& l);
 
   RobotConfig* out_;
   ConfigError* error_;
@@ -84,6 +85,7 @@ class Parser {
   bool seen_loop_ = false;
   bool seen_rt_ = false;
   bool seen_reply_id_ = false;
+  bool seen_operator_ = false;
 };
 
 // std::string_view::substr may throw (out_of_range); this never does (pos is clamped).
@@ -453,6 +455,37 @@ bool Parser::Device(const Line& l, drivers::DeviceKind kind) {
   return true;
 }
 
+bool Parser::OperatorLine(const Line& l) {
+  if (seen_operator_) return Fail("second 'operator' line");
+  seen_operator_ = true;
+  Attrs a;
+  if (!SplitAttrs(l, 1, &a)) return false;
+  OperatorLinkConfig& c = out_->operator_link;
+  c.enabled = true;
+  std::string_view v;
+  for (const char* key : {"bind", "peer"}) {
+    if (!Get(a, key, false, &v)) return false;
+    hal::udp::UdpEndpoint& e = key[0] == 'b' ? c.bind : c.peer;
+    if (!v.empty() && hal::udp::ParseUdpEndpoint(v, &e) != Status::kOk) {
+      return Fail("operator %s: expected A.B.C.D:PORT (port 1..65535), got '%.*s'", key, static_cast<int>(v.size()),
+                  v.data());
+    }
+  }
+  if (!Get(a, "key_file", true, &v)) return false;
+  if (!Name("operator key_file", v, c.key_file.data(), c.key_file.size())) return false;
+  if (!Get(a, "heartbeat_ms", false, &v)) return false;
+  if (!v.empty()) {
+    if (!Real("heartbeat_ms", v, &c.heartbeat_ms)) return false;
+    if (c.heartbeat_ms < 10.0 || c.heartbeat_ms > 10000.0) return Fail("heartbeat_ms must lie in [10, 10000]");
+  }
+  if (!Get(a, "status_hz", false, &v)) return false;
+  if (!v.empty()) {
+    if (!Real("status_hz", v, &c.status_hz)) return false;
+    if (c.status_hz < 0.0 || c.status_hz > 1000.0) return Fail("status_hz must lie in [0, 1000]");
+  }
+  return Leftover(a);
+}
+
 bool Parser::ParseLine(const Line& l) {
   const std::string_view k = l.tokens[0];
   if (k == "loop") return Loop(l);
@@ -465,7 +498,9 @@ bool Parser::ParseLine(const Line& l) {
   if (k == "actuator") return Device(l, drivers::DeviceKind::kActuator);
   if (k == "imu") return Device(l, drivers::DeviceKind::kImu);
   if (k == "ft") return Device(l, drivers::DeviceKind::kFootFt);
-  return Fail("unknown line kind '%.*s' (loop, rt, reply_id, bus, actuator, imu, ft)", static_cast<int>(k.size()), k.data());
+  if (k == "operator") return OperatorLine(l);
+  return Fail("unknown line kind '%.*s' (loop, rt, reply_id, bus, actuator, imu, ft, operator)",
+              static_cast<int>(k.size()), k.data());
 }
 
 bool Parser::Finish() {
@@ -484,6 +519,7 @@ bool Parser::Finish() {
 void Reset(RobotConfig* c) {
   c->loop = LoopConfig{};
   c->rt = RtConfig{};
+  c->operator_link = OperatorLinkConfig{};
   c->reply_id = 0;
   c->num_buses = 0;
   c->num_devices = 0;

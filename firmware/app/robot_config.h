@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "drivers/wiring.h"
+#include "firmware/app/operator_config.h"
 #include "hal/status.h"
 #include "hal/can_frame.h"
 #include "hal/robot_io_limits.h"
@@ -51,6 +52,7 @@ struct RobotConfig {
 
   LoopConfig loop;
   RtConfig rt;
+  OperatorLinkConfig operator_link;  // the optional `operator` line (operator_config.h)
   std::uint16_t reply_id = 0;
   std::size_t num_buses = 0;
   std::array<drivers::BusConfig, hal::kMaxBuses> buses{};
@@ -88,7 +90,9 @@ struct ConfigError {
 //   actuator JOINT bus=LABEL id=1 q=-12.5:12.5 qd=-30:30 kp_max=4000 kd_max=100 tau=-300:300 damping_kd=15
 //   imu NAME bus=LABEL id=0x010
 //   ft NAME bus=LABEL id=0x020 foot=left|right
+//   operator bind=127.0.0.1:47100 peer=127.0.0.1:47101 key_file=PATH heartbeat_ms=200 status_hz=50
 //
+// operator is optional (operator_config.h; key_file required, the rest default as shown).
 // loop, rt and reply_id are optional (defaults above); every attribute of bus/actuator/imu/ft
 // lines is required except fd (default no) and data_bps (default nominal_bps). Numbers are
 // decimal or 0x-hex integers and decimal reals with at most one sign (fw::ParseInteger,
