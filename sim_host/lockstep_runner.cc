@@ -140,6 +140,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   if (cs == Status::kOk && options.scenario == "walk") {
     walk_ = std::make_unique<WalkScenario>();
     if (!walk_->Init(options.walk, error) || !walk_->Configure(controller_config_.get(), error)) return false;
+    // With an operator channel the operator gives the walking commands.
+    if (options.operator_link.port != 0) controller_config_->walk_command = walking::MotionCommand{};
   }
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
@@ -221,7 +223,7 @@ bool LockstepRunner::LoadConfig(std::string* error) {
     *error = "--config " + path + ": " + e.message.data();
     return false;
   }
-  return true;
+  return ApplyOperatorOptions(options_.operator_link, &config_->operator_link, error);
 }
 
 bool LockstepRunner::FindSoles(const std::string& urdf, std::string* error) {
@@ -274,6 +276,17 @@ bool LockstepRunner::BuildDevices(std::string* error) {
     return false;
   }
   runtime_->set_observer(this);
+  operator_.reset();
+  if (config_->operator_link.enabled) {
+    operator_ = std::make_unique<app::OperatorStack>(controller_.get());
+    char why[320];
+    if (app::SetUpOperatorChannel(config_->operator_link, config_->loop.rate_hz, operator_.get(), why, sizeof why) !=
+        Status::kOk) {
+      *error = why;
+      return false;
+    }
+    runtime_->set_operator(&operator_->channel);
+  }
   device_ports_.clear();
   for (std::size_t b = 0; b < wiring.buses.size(); ++b) {
     device_ports_.push_back(network_->Port(static_cast<hal::BusId>(b), hal::sim::Side::kDevices));

@@ -12,6 +12,7 @@
 
 #include "drivers/robot_io.h"
 #include "firmware/app/robot_config.h"
+#include "firmware/app/operator_setup.h"
 #include "firmware/app/robot_runtime.h"
 #include "firmware/app/tick_record.h"
 #include "firmware/behaviour/hold_posture.h"
@@ -114,6 +115,8 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   // The in-memory network (fault injection: bus-off, dropped frames).
   hal::sim::SimCanNetwork& network() { return *network_; }
   const FaultSchedule& faults() const { return faults_; }
+  // The operator channel (--operator-port or the --config operator line), else null.
+  const app::OperatorStack* operator_stack() const { return operator_.get(); }
 
  private:
   void StepTick() override;
@@ -143,6 +146,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   controller::ControllerVariant variant_;
   std::unique_ptr<WalkScenario> walk_;  // scenario walk
   std::unique_ptr<app::RobotRuntime> runtime_;
+  std::unique_ptr<app::OperatorStack> operator_;
   std::vector<std::string> joint_names_;   // firmware order
   std::vector<const char*> joint_name_ptrs_;
   std::vector<int> fw_to_plant_;

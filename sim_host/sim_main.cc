@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
                 options.force_compensation ? "on" : "off");
   }
   if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
+  if (const fw::app::OperatorStack* op = runner.operator_stack()) {
+    fw::app::WriteOperatorReport(stdout, op->channel, op->link.Counters());
+  }
   std::printf("  bus load (worst-case frame times, measured):");
   const fw::drivers::Wiring w = runner.config().wiring();
   for (std::size_t b = 0; b < s.num_buses; ++b) std::printf(" %s %.1f%%", w.buses[b].name, 100.0 * s.bus_load[b]);

@@ -244,6 +244,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
       ->group("devices");
   AddManipulationOptions(app.get(), &raw->manipulation);
   AddWalkOptions(app.get(), &o->walk);
+  AddOperatorOptions(app.get(), &o->operator_link);
   return app;
 }
 

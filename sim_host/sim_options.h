@@ -9,6 +9,7 @@
 #include "firmware/core/types.h"
 #include "sim_host/fault_spec.h"
 #include "sim_host/manipulation_options.h"
+#include "sim_host/operator_options.h"
 #include "sim_host/walk_options.h"
 
 namespace fw::sim {
@@ -74,6 +75,9 @@ struct SimOptions {
 
   // Manipulation scenarios (sim_host/manipulation_options.h).
   ManipulationOptions manipulation;
+
+  // The operator channel (sim_host/operator_options.h; applied to the --config operator line).
+  OperatorOptions operator_link;
 
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
