@@ -52,6 +52,7 @@ void OperatorChannel::Reset() {
   state_ = ChannelState::kNoOperator;
   stop_reason_ = StopReason::kNone;
   last_seq_ = 0;
+  last_command_seq_ = 0;
   last_heard_cycle_ = 0;
   status_seq_ = 0;
   last_type_ = 0;
@@ -120,13 +121,18 @@ void OperatorChannel::Handle(const std::uint8_t* data, std::size_t n, std::uint6
   r = DecodeCommand(frame, &c);
   if (r != RejectReason::kNone) return Reject(r);
   ++stats_.authenticated;
-  last_type_ = frame.type;
-  last_status_ = Status::kOk;
-  last_result_ = Act(c, t_s, safety);
-  ++stats_.results[static_cast<std::size_t>(last_result_)];
+  const CommandResult result = Act(c, t_s, safety);
+  ++stats_.results[static_cast<std::size_t>(result)];
+  // The status reports the last command other than a heartbeat (heartbeats would hide it).
+  if (c.type != MessageType::kHeartbeat) {
+    last_command_seq_ = frame.seq;
+    last_type_ = frame.type;
+    last_result_ = result;
+  }
 }
 
 CommandResult OperatorChannel::Act(const Command& c, double t_s, const RobotSafety& safety) {
+  if (c.type != MessageType::kHeartbeat) last_status_ = Status::kOk;  // Motion() replaces it
   switch (c.type) {
     case MessageType::kHeartbeat: return CommandResult::kAccepted;
     case MessageType::kEstop:
@@ -199,7 +205,7 @@ void OperatorChannel::SendStatus(std::uint64_t cycle, hal::TimeNs t_ns, const Ro
   target_->Summarise(&r);
   r.cycle = cycle;
   r.t_ns = t_ns;
-  r.last_command_seq = last_seq_;
+  r.last_command_seq = last_command_seq_;
   r.startup = safety.startup;
   r.channel_state = static_cast<std::uint8_t>(state_);
   r.stop_reason = static_cast<std::uint8_t>(stop_reason_);

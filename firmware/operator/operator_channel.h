@@ -128,7 +128,8 @@ class OperatorChannel {
   bool configured_ = false;
   ChannelState state_ = ChannelState::kNoOperator;
   StopReason stop_reason_ = StopReason::kNone;
-  std::uint64_t last_seq_ = 0;
+  std::uint64_t last_seq_ = 0;          // last accepted sequence (any command)
+  std::uint64_t last_command_seq_ = 0;  // ... of the last command other than a heartbeat
   std::uint64_t last_heard_cycle_ = 0;
   std::uint64_t status_seq_ = 0;
   std::uint8_t last_type_ = 0;

@@ -92,7 +92,7 @@ struct Command {
 struct StatusReport {
   std::uint64_t cycle = 0;
   std::int64_t t_ns = 0;                 // controller time
-  std::uint64_t last_command_seq = 0;    // sequence of the last authenticated command
+  std::uint64_t last_command_seq = 0;    // sequence of the last authenticated command except heartbeats
   std::uint8_t controller_mode = 0;      // controller::ControllerMode
   std::uint8_t behaviour = 0;            // controller::BehaviourKind
   std::uint8_t startup = 0;              // app::StartupState
@@ -100,7 +100,7 @@ struct StatusReport {
   std::uint8_t stop_reason = 0;          // op::StopReason (why motion is locked)
   std::uint8_t trip_reason = 0;          // app::TripReason of the safety monitor
   std::uint8_t walk_mode = 0;            // walking::WalkMode
-  std::uint8_t last_command_type = 0;    // MessageType
+  std::uint8_t last_command_type = 0;    // MessageType (of last_command_seq)
   std::uint8_t last_command_result = 0;  // op::CommandResult
   std::uint8_t last_command_status = 0;  // fw::Status of the behaviour's check
   bool estimate_valid = false;
