@@ -129,6 +129,32 @@ bool ParseTeleopCommand(const std::vector<std::string>& t, TeleopStep* step, std
     }
     return true;
   }
+  if (name == "until") {
+    if (t.size() != 2 && t.size() != 3) {
+      *error = "until: expected FIELD=VALUE [TIMEOUT_S]";
+      return false;
+    }
+    const std::size_t eq = t[1].find('=');
+    const std::string field = eq == std::string::npos ? t[1] : t[1].substr(0, eq);
+    bool known = false;
+    for (const char* known_field : {"mode", "behaviour", "walk", "startup", "channel", "stop", "trip", "estimate"}) known = known || field == known_field;
+    if (!known || eq == std::string::npos || eq + 1 == t[1].size()) {
+      *error = "until: '" + t[1] + "' is not FIELD=VALUE with FIELD one of mode, behaviour, walk, startup, channel, stop, trip, estimate";
+      return false;
+    }
+    step->is_until = true;
+    step->until_field = field;
+    step->until_value = t[1].substr(eq + 1);
+    step->wait_s = 30.0;
+    if (t.size() == 3) {
+      if (!Number("until", "timeout", t[2], &step->wait_s, error)) return false;
+      if (step->wait_s <= 0.0 || step->wait_s > 3600.0) {
+        *error = "until: timeout: '" + t[2] + "' outside (0, 3600]";
+        return false;
+      }
+    }
+    return true;
+  }
   if (name == "walk") {
     c.type = MessageType::kWalkVelocity;
     if (!Fields(t, {"vx", "vy", "wz", "step_time", "distance"}, {}, &f, error)) return false;
@@ -190,7 +216,7 @@ bool ParseTeleopCommand(const std::vector<std::string>& t, TeleopStep* step, std
     }
     return true;
   }
-  *error = "unknown command '" + name + "' (heartbeat, stand, stop, estop, reset, walk, footsteps, reach, wait)";
+  *error = "unknown command '" + name + "' (heartbeat, stand, stop, estop, reset, walk, footsteps, reach, wait, until)";
   return false;
 }
 

@@ -6,6 +6,8 @@
 //   footsteps SIDE:X:Y[:YAW[:DURATION[:Z]]] ...                       (SIDE left|right, m, rad, s)
 //   reach hand=left|right x= y= z= [qw=1 qx=0 qy=0 qz=0] [orient=no] [duration=0]
 //   wait SECONDS                                                      (heartbeats and status go on)
+//   until FIELD=VALUE [TIMEOUT_S]   wait for a status showing it (FIELD: mode, behaviour, walk,
+//                                   startup, channel, stop, trip, estimate; timeout default 30 s)
 //   # comment, blank lines ignored
 #pragma once
 
@@ -18,7 +20,9 @@ namespace fw::teleop {
 
 struct TeleopStep {
   bool is_wait = false;
-  double wait_s = 0.0;
+  double wait_s = 0.0;  // wait: the time; until: the timeout
+  bool is_until = false;
+  std::string until_field, until_value;
   op::Command command;  // type and fields (seq is set when sent)
   int line = 0;
 };

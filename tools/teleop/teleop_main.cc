@@ -8,8 +8,8 @@
 //   fw-teleop --key FILE --decode-hex HEX                  (verify and print a datagram)
 //
 // Exit status: 0 done; 2 bad command line, script or key file; 3 the socket cannot be opened;
-// 4 --require-status and no authenticated status arrived, or a command the robot refused while
-// --require-accepted.
+// 4 --require-status and no authenticated status arrived, a command the robot refused while
+// --require-accepted, or an `until` that timed out.
 #include <CLI/CLI.hpp>
 
 #include <time.h>
@@ -191,12 +191,21 @@ struct Session {
     }
   }
 
-  // Heartbeats at `hz` and status for `seconds`.
-  bool Hold(double seconds, double hz) {
+  // Heartbeats at `hz` and status for `seconds`; with `until`, only until a status shows
+  // FIELD=VALUE (*reached says whether it did).
+  bool Hold(double seconds, double hz, const TeleopStep* until = nullptr, bool* reached = nullptr) {
     const double end = WallNow() + seconds;
     double next_beat = WallNow();
+    const std::string want = until != nullptr ? " " + until->until_field + "=" + until->until_value + " " : "";
+    const std::uint64_t first = statuses;
     while (true) {
       const double now = WallNow();
+      if (until != nullptr && statuses > first && (StatusLine(last) + " ").find(want) != std::string::npos) {
+        *reached = true;
+        std::printf("reached %s=%s: %s\n", until->until_field.c_str(), until->until_value.c_str(), StatusLine(last).c_str());
+        std::fflush(stdout);
+        return true;
+      }
       if (now >= end) break;
       if (hz > 0 && now >= next_beat) {
         Command hb;
@@ -241,7 +250,7 @@ int main(int argc, char** argv) {
   app.footer(
       "commands: heartbeat | stand | stop | estop | reset | walk vx= [vy= wz= step_time= distance=] |\n"
       "  footsteps SIDE:X:Y[:YAW[:DURATION[:Z]]] ... | reach hand=left|right x= y= z= [qw= qx= qy= qz= orient=yes|no duration=] |\n"
-      "  wait SECONDS (script only)");
+      "  wait SECONDS | until FIELD=VALUE [TIMEOUT_S] (script only; FIELD: mode, behaviour, walk, startup, channel, stop, trip, estimate)");
   if (const int rc = tools_cli::Parse(app, argc, argv); rc >= 0) return rc;
 
   Session s;
@@ -305,8 +314,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "fw-teleop: %s\n", error.c_str());
       return 2;
     }
-    if (step.is_wait) {
-      std::fprintf(stderr, "fw-teleop: wait belongs in a --script\n");
+    if (step.is_wait || step.is_until) {
+      std::fprintf(stderr, "fw-teleop: wait and until belong in a --script\n");
       return 2;
     }
     steps.push_back(step);
@@ -315,7 +324,7 @@ int main(int argc, char** argv) {
 
   if (print_hex) {
     for (const TeleopStep& st : steps) {
-      if (st.is_wait) continue;
+      if (st.is_wait || st.is_until) continue;
       Command c = st.command;
       c.seq = ++s.seq;
       std::uint8_t buf[fw::op::kMaxMessageBytes];
@@ -344,7 +353,16 @@ int main(int argc, char** argv) {
     return 3;
   }
   for (const TeleopStep& st : steps) {
-    if (st.is_wait) {
+    if (st.is_until) {
+      bool reached = false;
+      if (!s.Hold(st.wait_s, heartbeat_hz, &st, &reached)) return 3;
+      if (!reached) {
+        std::fprintf(stderr, "fw-teleop: line %d: until %s=%s: not reached within %g s (last: %s)\n", st.line,
+                     st.until_field.c_str(), st.until_value.c_str(), st.wait_s,
+                     s.have_status ? StatusLine(s.last).c_str() : "no status");
+        return 4;
+      }
+    } else if (st.is_wait) {
       if (!s.Hold(st.wait_s, heartbeat_hz)) return 3;
     } else {
       if (!s.Send(st.command)) return 3;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "tests/firmware/operator/operator_fakes.h"
+#include "tests/support/alloc_counter.h"
 
 namespace fw::op {
 namespace {
@@ -295,6 +296,55 @@ TEST(OperatorChannel, OversizedDatagramsFromTheLinkAreCountedTooLong) {
   r.link.inbox.push_back(std::vector<std::uint8_t>(4000, 0));
   r.Run(1);
   EXPECT_EQ(r.Rejects(RejectReason::kTooLong), 1u);
+}
+
+// A link over fixed storage (the fake link's deque would allocate): replays `count` datagrams
+// from `pool` in a ring.
+class RingLink final : public hal::OperatorLink {
+ public:
+  Status Receive(std::uint8_t* buf, std::size_t cap, std::size_t* n) override {
+    if (remaining == 0) return Status::kWouldBlock;
+    --remaining;
+    const auto& d = pool[next++ % pool_size];
+    *n = d.second;
+    if (d.second > cap) return Status::kCapacityExceeded;
+    for (std::size_t i = 0; i < d.second; ++i) buf[i] = d.first[i];
+    return Status::kOk;
+  }
+  Status Send(const std::uint8_t*, std::size_t) override { return Status::kOk; }
+  hal::OperatorLinkCounters Counters() const override { return {}; }
+  std::array<std::pair<std::array<std::uint8_t, kMaxMessageBytes>, std::size_t>, 64> pool{};
+  std::size_t pool_size = 0, next = 0, remaining = 0;
+};
+
+TEST(OperatorChannel, PollAllocatesNothingWithCommandsGarbageAndStatus) {
+  RingLink link;
+  FakeTarget target;
+  OperatorChannel ch;
+  ChannelConfig c;
+  c.key = TestKey();
+  c.heartbeat_timeout_cycles = kTimeout;
+  c.status_period_cycles = 1;
+  ASSERT_EQ(ch.Configure(c, &link, &target), Status::kOk);
+  const MessageType types[] = {MessageType::kHeartbeat, MessageType::kWalkVelocity, MessageType::kFootsteps,
+                               MessageType::kReach, MessageType::kStop, MessageType::kStand};
+  for (std::size_t i = 0; i < link.pool.size(); ++i) {
+    Command cmd = Make(types[i % 6], 1 + i);
+    cmd.num_steps = 3;
+    std::vector<std::uint8_t> d = Encode(cmd, i % 3 == 2 ? TestKey(0x33) : TestKey());  // a third wrong-keyed
+    ASSERT_FALSE(d.empty());
+    std::copy(d.begin(), d.end(), link.pool[i].first.begin());
+    link.pool[i].second = d.size();
+  }
+  link.pool_size = link.pool.size();
+  link.remaining = 10000;
+  test_support::AllocationCounter counter;
+  for (std::uint64_t cycle = 1; cycle <= 2000; ++cycle) ch.Poll(cycle, static_cast<hal::TimeNs>(cycle) * 1000000, {});
+  EXPECT_EQ(counter.allocations(), 0);
+  EXPECT_EQ(ch.stats().datagrams, 10000u);
+  EXPECT_GT(ch.stats().authenticated, 0u);
+  EXPECT_GT(ch.stats().rejects[static_cast<std::size_t>(RejectReason::kBadMac)], 0u);
+  EXPECT_EQ(ch.stats().status_sent, 2000u);
 }
 
 }  // namespace

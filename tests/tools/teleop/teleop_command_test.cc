@@ -32,6 +32,11 @@ TEST(TeleopCommand, CommandsBecomeMessageFields) {
   EXPECT_EQ(s.command.reach.hand, 1);
   EXPECT_TRUE(s.command.reach.track_orientation);
   for (const char* c : {"heartbeat", "stand", "stop", "estop", "reset"}) EXPECT_TRUE(ParseTeleopCommand({c}, &s, &e)) << c;
+  ASSERT_TRUE(ParseTeleopCommand({"until", "walk=standing", "12"}, &s, &e)) << e;
+  EXPECT_TRUE(s.is_until);
+  EXPECT_EQ(s.until_field, "walk");
+  EXPECT_EQ(s.until_value, "standing");
+  EXPECT_EQ(s.wait_s, 12.0);
   ASSERT_TRUE(ParseTeleopCommand({"wait", "1.5"}, &s, &e));
   EXPECT_TRUE(s.is_wait);
   EXPECT_EQ(s.wait_s, 1.5);
@@ -49,7 +54,10 @@ TEST(TeleopCommand, ErrorsNameTheField) {
   EXPECT_EQ(Error({"footsteps", "up:1:2"}), "footsteps: step 1: side: 'up' is neither left nor right");
   EXPECT_EQ(Error({"footsteps", "left:1:2", "right:1"}), "footsteps: step 2: expected SIDE:X:Y[:YAW[:DURATION[:Z]]], got 'right:1'");
   EXPECT_EQ(Error({"stop", "now"}), "stop: takes no fields, got 'now'");
-  EXPECT_EQ(Error({"jump"}), "unknown command 'jump' (heartbeat, stand, stop, estop, reset, walk, footsteps, reach, wait)");
+  EXPECT_EQ(Error({"jump"}), "unknown command 'jump' (heartbeat, stand, stop, estop, reset, walk, footsteps, reach, wait, until)");
+  EXPECT_EQ(Error({"until", "speed=1"}),
+            "until: 'speed=1' is not FIELD=VALUE with FIELD one of mode, behaviour, walk, startup, channel, stop, trip, estimate");
+  EXPECT_EQ(Error({"until", "mode=balance", "0"}), "until: timeout: '0' outside (0, 3600]");
   EXPECT_EQ(Error({"wait", "-1"}), "wait: seconds: '-1' outside [0, 3600]");
 }
 
