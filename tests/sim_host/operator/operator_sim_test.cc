@@ -1,5 +1,6 @@
 // operator_sim_test.cc: the operator channel over real UDP loopback against the simulated robot
-// (the robot's own runtime, controller and plant): heartbeat loss while walking -> the robot
+// (the robot's own runtime, controller and plant): a reach driven by the operator, and heartbeat
+// loss holding the hand where it is; heartbeat loss while walking -> the robot
 // finishes its step and stands (the stop in the cycle the timeout passes, standing within the
 // stated bound), motion refused until a reset; e-stop -> every actuator damped in the cycle the
 // message is polled in, latched; a flood of malformed, wrong-key and misdirected datagrams far
@@ -60,7 +61,7 @@ bool AllDamping(const hal::CommandFrame& c) {
 
 // A simulated robot with its operator channel and the operator's end of the link.
 struct Rig {
-  explicit Rig(const char* scenario, double duration_s) : key_file(KeyFile()) {
+  Rig(const char* scenario, double duration_s, std::vector<const char*> extra = {}) : key_file(KeyFile()) {
     const std::uint16_t robot_port = FreePort();
     int err = 0;
     EXPECT_EQ(op_link.Open({kLoopback, 0}, {kLoopback, robot_port}, &err), Status::kOk);
@@ -69,6 +70,7 @@ struct Rig {
     std::vector<const char*> args = {"sim", "--scenario", scenario, "--duration", dur.c_str(), "--quiet",
                                      "--operator-port", port.c_str(), "--operator-peer-port", peer.c_str(),
                                      "--operator-key", key_file.c_str(), "--operator-heartbeat-ms", hb.c_str()};
+    args.insert(args.end(), extra.begin(), extra.end());
     std::string error, help;
     EXPECT_EQ(ParseSimArgs(static_cast<int>(args.size()), args.data(), &options, &error, &help), 0) << error;
     EXPECT_TRUE(runner.Init(options, &error)) << error;
@@ -78,8 +80,11 @@ struct Rig {
   void Send(op::MessageType type, double vx = 0.0) {
     op::Command c;
     c.type = type;
-    c.seq = ++seq;
     c.vx_mps = vx;
+    Send(c);
+  }
+  void Send(op::Command c) {
+    c.seq = ++seq;
     std::uint8_t b[op::kMaxMessageBytes];
     std::size_t n = 0;
     ASSERT_EQ(op::EncodeCommand(c, key, b, sizeof b, &n), Status::kOk);
@@ -89,8 +94,14 @@ struct Rig {
   // practice; the bound only keeps a broken link from hanging the test). Returns the cycle it was
   // polled in.
   std::uint64_t SendAndTick(op::MessageType type, double vx = 0.0) {
+    op::Command c;
+    c.type = type;
+    c.vx_mps = vx;
+    return SendAndTick(c);
+  }
+  std::uint64_t SendAndTick(const op::Command& c) {
     const std::uint64_t before = channel().stats().authenticated;
-    Send(type, vx);
+    Send(c);
     for (int k = 0; k < 100; ++k) {
       const std::uint64_t cycle = runner.runtime().cycle();
       runner.Tick();
@@ -184,6 +195,44 @@ TEST(OperatorSim, EstopDampsEveryActuatorInTheCycleItIsPolledAndLatches) {
   EXPECT_TRUE(r.channel().damping_requested());
   EXPECT_EQ(r.runner.runtime().stats().damping_cycles, r.runner.runtime().cycle() - polled);
   EXPECT_EQ(r.channel().stats().results[static_cast<std::size_t>(op::CommandResult::kRefusedLocked)], 5u);
+}
+
+TEST(OperatorSim, ReachDrivenByTheOperatorThenHeartbeatLossHoldsTheHand) {
+  // The reach scenario's own command is put off (--start-after 1000 s): the operator drives.
+  Rig r("reach", 7.0, {"--target", "0.45,-0.25,1.10", "--start-after", "1000"});
+  r.TickUntilWholeBody();
+  for (int k = 0; k < 100; ++k) r.runner.Tick();
+  op::Command reach;
+  reach.type = op::MessageType::kReach;
+  reach.reach.hand = 1;
+  reach.reach.pos_m = {0.45, -0.25, 1.10};
+  reach.reach.duration_s = 1.5;
+  r.SendAndTick(reach);
+  ASSERT_EQ(r.channel().stats().results[static_cast<std::size_t>(op::CommandResult::kAccepted)], 1u);
+  const manipulation::ManipulationBehaviour& m = r.runner.controller().manipulation();
+  for (int k = 0; k < 50; ++k) {  // 2.5 s with heartbeats
+    for (int i = 0; i < 49; ++i) r.runner.Tick();
+    r.SendAndTick(op::MessageType::kHeartbeat);
+  }
+  const double err_m = (m.ik_output().hand_pos_m[1] - Vec3(0.45, -0.25, 1.10)).norm();
+  std::printf("operator reach: IK palm %.1f mm from the goal after 2.5 s\n", 1e3 * err_m);
+  EXPECT_LT(err_m, 0.02);
+  // A second reach, then silence: the heartbeat stop holds the hand where it is.
+  reach.reach.pos_m = {0.45, -0.40, 0.95};
+  reach.reach.duration_s = 2.0;
+  r.SendAndTick(reach);
+  while (r.channel().stats().heartbeat_stops == 0) r.runner.Tick();
+  EXPECT_EQ(m.mode(), manipulation::ManipulationMode::kHold);
+  const Vec3 held = m.ik_output().hand_pos_m[1];
+  for (int k = 0; k < 1000; ++k) r.runner.Tick();
+  // It settles where it was (measured: within 1 cm) and does not go on to the goal 0.21 m away.
+  const double moved_m = (m.ik_output().hand_pos_m[1] - held).norm();
+  const double left_m = (m.ik_output().hand_pos_m[1] - Vec3(0.45, -0.40, 0.95)).norm();
+  std::printf("operator reach: after the heartbeat stop the palm moved %.1f mm, %.0f mm short of the goal\n",
+              1e3 * moved_m, 1e3 * left_m);
+  EXPECT_LT(moved_m, 0.02);
+  EXPECT_GT(left_m, 0.15);
+  EXPECT_FALSE(r.runner.runtime().safety().tripped());
 }
 
 // The garbage a flood sends: random bytes, truncated and bit-flipped copies of a valid command,
