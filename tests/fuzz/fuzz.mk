@@ -10,7 +10,8 @@ FUZZ_BIN := $(FUZZ_DIR)/fuzz_inputs
 FUZZ_ITERATIONS ?= 200000
 FUZZ_SRCS := tests/fuzz/fuzz_inputs.cc firmware/app/robot_config.cc firmware/app/tick_record.cc \
   firmware/core/number_parse.cc hal/status.cc drivers/wiring.cc drivers/mit_protocol.cc \
-  drivers/imu_codec.cc drivers/foot_ft_codec.cc hal/can_frame.cc tools/qpsolve/qps_reader.cc
+  drivers/imu_codec.cc drivers/foot_ft_codec.cc hal/can_frame.cc hal/udp/udp_operator_link.cc \
+  tools/qpsolve/qps_reader.cc
 FUZZ_OBJS := $(patsubst %.cc,$(FUZZ_DIR)/obj/%.o,$(FUZZ_SRCS))
 SANITIZE := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 ifeq ($(IS_HOST),1)
