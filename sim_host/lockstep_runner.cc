@@ -80,6 +80,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     }
   }
 
+  if (!ApplyModelErrorToPlant(urdf, error)) return false;
+
   // Joint order: the firmware's (generated model); the plant must have exactly those joints.
   using Model = ::fw::RobotModel;
   joint_names_.clear();
@@ -141,6 +143,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     walk_ = std::make_unique<WalkScenario>();
     if (!walk_->Init(options.walk, error) || !walk_->Configure(controller_config_.get(), error)) return false;
   }
+  controller_config_->model_error_compensation = options.model_error.compensation;
+  controller_config_->model_error_start_s = options.model_error.compensation_start_s;
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);
@@ -206,6 +210,36 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     LogRow();
   }
   if (!options.record_path.empty() && !OpenRecording(error)) return false;
+  return true;
+}
+
+// --mass-add on the plant's links; --torque-offset / --torque-sensor-offset name moving joints
+// (the devices apply them, ode_devices.cc).
+bool LockstepRunner::ApplyModelErrorToPlant(const std::string& urdf, std::string* error) {
+  const ModelErrorOptions& me = options_.model_error;
+  for (const LinkMassAdd& m : me.mass_adds) {
+    const int l = robot_.FindLink(m.link);
+    const double mass = l < 0 ? 0.0 : robot_.links()[static_cast<std::size_t>(l)].mass_kg;
+    if (l < 0 || !(mass > 0.0) || !(mass + m.mass_kg > 1e-3) ||
+        !robot_.ScaleLinkMass(m.link, (mass + m.mass_kg) / mass)) {
+      *error = l < 0 ? "--mass-add: no link '" + m.link + "' in " + urdf
+                     : "--mass-add " + m.link + "=" + std::to_string(m.mass_kg) + ": link '" + m.link + "' has " +
+                           std::to_string(mass) + " kg; the result must keep at least 1 g (and a frame has no mass)";
+      usage_error_ = true;
+      return false;
+    }
+  }
+  for (const auto* list : {&me.command_offsets, &me.sensor_offsets}) {
+    for (const JointTorqueOffset& o : *list) {
+      const int j = robot_.FindJoint(o.joint);
+      if (j < 0 || !robot_.joints()[static_cast<std::size_t>(j)].moving()) {
+        *error = std::string(list == &me.command_offsets ? "--torque-offset" : "--torque-sensor-offset") +
+                 ": no moving joint '" + o.joint + "' in " + urdf;
+        usage_error_ = true;
+        return false;
+      }
+    }
+  }
   return true;
 }
 
@@ -297,6 +331,10 @@ bool LockstepRunner::OpenRecording(std::string* error) {
              ": a walk recording replays --walk-speed V (>= 0) alone; other walking options are not in the recording header";
     return false;
   }
+  if (options_.model_error.compensation) {
+    *error = options_.record_path + ": --model-error-comp is not in the recording header (a replay would run without it)";
+    return false;
+  }
   if (!controller::FormatControllerVariant(variant_, h.controller.data(), h.controller.size())) {
     *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
     return false;
@@ -325,6 +363,10 @@ std::vector<std::string> LockstepRunner::LogColumns() const {
   for (const std::string& j : joint_names_) c.push_back("qd_" + j);
   for (const std::string& j : joint_names_) c.push_back("tau_" + j);
   AppendControllerColumns(&c);
+  if (options_.model_error.compensation) {
+    for (const char* n : {"me_healthy", "me_fx", "me_fy", "me_fz", "me_mx", "me_my", "me_mz", "me_applied_fz", "me_r_fz"}) c.push_back(n);
+    for (const std::string& j : joint_names_) c.push_back("me_" + j);
+  }
   if (manipulation_) manipulation_->AppendColumns(&c);
   if (walk_) {
     for (const std::string& n : WalkScenario::LogColumns()) c.push_back(n);
@@ -375,6 +417,20 @@ void LockstepRunner::PutControllerColumns(std::size_t* k) {
                          ctl.estimate().com_offset.cop_world_m.x(),
                          ctl.estimate().com_offset.cop_world_m.y()};
   for (double v : vals) row_[(*k)++] = v;
+}
+
+// The Eq. 6.4 estimate (thesis Fig. 6.3 (g)): health, the base rows in world axes (force N,
+// moment N m; the model's base rows are in pelvis axes), the z force applied, this tick's raw z
+// residual, and every joint's entry (N m).
+void LockstepRunner::PutModelErrorColumns(std::size_t* k) {
+  const controller::Controller& ctl = *controller_;
+  const estimation::ModelErrorForceEstimator& me = ctl.model_error();
+  const Mat3& r = ctl.estimate().base_rot_world;
+  const Vec3 f = r * me.tau_err().head<3>(), m = r * me.tau_err().segment<3>(3);
+  const double vals[] = {me.healthy() ? 1.0 : 0.0, f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
+                         (r * ctl.applied_h_offset().head<3>()).z(), (r * me.residual().head<3>()).z()};
+  for (double v : vals) row_[(*k)++] = v;
+  for (int j = 0; j < RobotModel::kNumJoints; ++j) row_[(*k)++] = me.tau_err()[6 + j];
 }
 
 void LockstepRunner::ApplyPushes(double t_s, double h) {
@@ -544,6 +600,7 @@ void LockstepRunner::LogRow() {
   for (int j : fw_to_plant_) put(world_->JointVelocity(j));
   for (int a : actuator_of_fw_joint_) put(a >= 0 ? devices().actuators()[static_cast<std::size_t>(a)].applied_torque_Nm() : 0.0);
   PutControllerColumns(&k);
+  if (options_.model_error.compensation) PutModelErrorColumns(&k);
   if (manipulation_) manipulation_->PutColumns(&row_, &k);
   if (walk_) WalkScenario::PutLogValues(*controller_, &row_, &k);
   log_.Row(row_);

@@ -119,6 +119,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   void StepTick() override;
   void AfterController(std::uint64_t cycle, hal::TimeNs t_ns, const hal::SensorFrame& sensors, Status status,
                        const hal::CommandFrame& command) override;
+  bool ApplyModelErrorToPlant(const std::string& urdf, std::string* error);
   bool LoadConfig(std::string* error);
   bool FindSoles(const std::string& urdf, std::string* error);
   bool BuildDevices(std::string* error);
@@ -130,6 +131,7 @@ class LockstepRunner final : private PlantClock::Plant, private app::CycleObserv
   std::vector<std::string> LogColumns() const;
   void AppendControllerColumns(std::vector<std::string>* columns) const;
   void PutControllerColumns(std::size_t* k);
+  void PutModelErrorColumns(std::size_t* k);
 
   SimOptions options_;
   bool usage_error_ = false;

@@ -106,6 +106,12 @@ bool OdeDevices::Build(const drivers::Wiring& wiring, const RobotDescription& ro
       ac.latency_ticks = options.latency_ticks;
       ac.encoder_bits = options.encoder_bits;
       ac.fault_seed = fault_seed;
+      for (const JointTorqueOffset& o : options.model_error.command_offsets) {
+        if (o.joint == dw.name) ac.command_offset_Nm += o.tau_Nm;
+      }
+      for (const JointTorqueOffset& o : options.model_error.sensor_offsets) {
+        if (o.joint == dw.name) ac.sensor_offset_Nm += o.tau_Nm;
+      }
       JointFriction friction;
       friction.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
       friction.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;

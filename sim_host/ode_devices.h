@@ -84,7 +84,7 @@ class OdeFootWrench final : public devices::FootWrenchSource {
 };
 
 // The devices of `wiring` on the world: an actuator for every wired joint the robot has (law,
-// latency, encoder, friction from the options, effort limit from the URDF), the IMU on
+// latency, encoder, friction and torque offsets from the options, effort limit from the URDF), the IMU on
 // `imu_link`, an F/T sensor under each sole, with per-device seeds derived from options.seed.
 class OdeDevices {
  public:

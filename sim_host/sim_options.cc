@@ -119,6 +119,7 @@ in space); 1 it was not (fell, left the ground, drifted), or the run could not s
 
 struct RawOptions {
   ManipulationArgs manipulation;
+  ModelErrorArgs model_error;
   std::vector<std::string> pushes, mass_scales, faults;
   std::string force_comp = "on";
   std::string seed = "1";
@@ -242,6 +243,7 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
   app->add_option("--sensor-noise", o->sensor_noise, "scale of IMU/F-T noise and bias (default 1; 0 = ideal)")
       ->check(RealIn(0, 1000, "a scale"))
       ->group("devices");
+  AddModelErrorOptions(app.get(), &raw->model_error);
   AddManipulationOptions(app.get(), &raw->manipulation);
   AddWalkOptions(app.get(), &o->walk);
   return app;
@@ -387,6 +389,7 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
     }
     opt.mass_scales.push_back(m);
   }
+  if (!ApplyModelErrorOptions(raw.model_error, &opt.model_error, error)) return -1;
   for (const std::string& t : OldTerrainScenarios()) {
     if (opt.scenario != t) continue;
     if (app->count("--terrain") > 0) {

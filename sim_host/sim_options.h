@@ -9,6 +9,7 @@
 #include "firmware/core/types.h"
 #include "sim_host/fault_spec.h"
 #include "sim_host/manipulation_options.h"
+#include "sim_host/model_error_options.h"
 #include "sim_host/walk_options.h"
 
 namespace fw::sim {
@@ -59,6 +60,7 @@ struct SimOptions {
   std::vector<PushSpec> pushes;
   std::vector<MassScale> mass_scales;
   std::vector<FaultSpec> faults;  // --fault (sim_host/fault_spec.h)
+  ModelErrorOptions model_error;  // --torque-offset, --mass-add, --model-error-comp (model_error_options.h)
 
   // Timing and solver.
   double rate_Hz = 1000.0;        // control (bus cycle) rate

@@ -17,7 +17,10 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = MakeDefaultJointStageConfig(&c.joint);
   if (Ok(s)) s = manipulation::MakeDefaultManipulationConfig(&c.manipulation);
   if (Ok(s)) s = walking::MakeDefaultWalkingConfig(&c.walking);
+  if (Ok(s)) s = estimation::MakeDefaultModelErrorForceConfig(&c.model_error);
   if (!Ok(s)) return s;
+  c.model_error.dt_s = c.estimator.dt_s;
+  for (std::size_t k = 0; k < c.model_error.sole_frames.size(); ++k) c.model_error.sole_frames[k] = c.id.contacts[k].frame;
   c.id.dt_s = c.estimator.dt_s;
   c.joint.dt_s = c.estimator.dt_s;
   c.manipulation.ik.dt_s = c.estimator.dt_s;
@@ -52,7 +55,7 @@ const char* ControllerModeName(ControllerMode mode) {
 Status Controller::Configure(const ControllerConfig& config) {
   configured_ = false;
   mode_ = ControllerMode::kUnconfigured;
-  const double times[] = {config.startup_hold_s, config.handover_s, config.comp_ramp_s};
+  const double times[] = {config.startup_hold_s, config.handover_s, config.comp_ramp_s, config.model_error_start_s};
   for (double t : times) {
     if (!std::isfinite(t) || t < 0.0) return Status::kInvalidInput;
   }
@@ -80,6 +83,7 @@ Status Controller::Configure(const ControllerConfig& config) {
     s = std::isfinite(config.walk_command_t_s) ? Status::kOk : Status::kInvalidInput;
   }
   if (Ok(s)) s = fall_.Configure(config.fall, config.id);
+  if (Ok(s)) s = model_error_.Configure(config.model_error);
   if (!Ok(s)) return s;
   config_ = config;
   joint_stage_.Configure(config.joint);
@@ -112,6 +116,9 @@ void Controller::Reset() {
   walk_command_result_ = WalkCommandResult{};
   applied_force_.setZero();
   applied_offset_.setZero();
+  model_error_.Reset();
+  model_error_since_s_ = -1.0;
+  applied_h_offset_.setZero();
 }
 
 Status Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
@@ -133,6 +140,8 @@ Status Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   id_.Reset();
   id_.Seed(tau, wrench, {1.0, 1.0});
   fall_.Reset();  // the pelvis height of the first whole-body tick is the reference
+  model_error_.Reset();
+  model_error_since_s_ = -1.0;
   joint_stage_.Reset(est_.v.tail<wbc::kNumJoints>());
   const Status bs = active_->Start(Context(t_s));
   if (Ok(s)) s = bs;
@@ -180,6 +189,24 @@ void Controller::ApplyCompensation(double t_s) {
   targets_.com_pos_m -= applied_offset_;
 }
 
+// Thesis 6.2.3: the Eq. 6.4 residual force, filtered and health-checked by the estimator, added
+// to h (IdTargets::h_offset), ramped in like the 3.7 compensation. dyn_ is at (est_.q, est_.v).
+void Controller::ApplyModelErrorCompensation(const hal::SensorFrame& sensors, double t_s) {
+  applied_h_offset_.setZero();
+  if (!config_.model_error_compensation) return;
+  IgnoreStatus(model_error_.Update(dyn_, est_, sensors), "healthy() says whether the estimate may be applied");
+  if (model_error_.healthy() && t_s >= config_.model_error_start_s) {
+    if (model_error_since_s_ < 0.0) model_error_since_s_ = t_s;
+  } else {
+    model_error_since_s_ = -1.0;
+  }
+  if (model_error_since_s_ < 0.0) return;
+  const double ramp =
+      config_.comp_ramp_s > 0.0 ? std::fmin(1.0, (t_s - model_error_since_s_) / config_.comp_ramp_s) : 1.0;
+  applied_h_offset_ = ramp * model_error_.tau_err();
+  targets_.h_offset = applied_h_offset_;
+}
+
 Status Controller::SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check) {
   const bool whole_body = mode_ == ControllerMode::kHandover || mode_ == ControllerMode::kBalance;
   if (!configured_ || config_.behaviour != BehaviourKind::kWalk || !whole_body) {
@@ -201,7 +228,7 @@ bool Controller::RunPlannerWork() {
 }
 
 // Model terms, behaviour targets, ID QP (assembly and solve); the joint law follows in Step.
-Status Controller::WholeBodyTick(double t_s) {
+Status Controller::WholeBodyTick(const hal::SensorFrame& sensors, double t_s) {
   Status model = Status::kOk;
   {
     const probe::Scope mark(probe_, probe::Component::kModelTerms);
@@ -215,6 +242,7 @@ Status Controller::WholeBodyTick(double t_s) {
   {
     const probe::Scope mark(probe_, probe::Component::kCostAssembly);
     ApplyCompensation(t_s);
+    ApplyModelErrorCompensation(sensors, t_s);
     // Assemble's failure (non-finite targets or state) is returned again by SolveAssembled.
     IgnoreStatus(id_.Assemble(dyn_, est_.q, est_.v, targets_), "SolveAssembled returns the assembly's failure");
   }
@@ -267,7 +295,7 @@ Status Controller::ModeTick(const hal::SensorFrame& sensors, double t_s, hal::Co
         IgnoreStatus(walking_.SetCommand(config_.walk_command, &walk_command_result_.check),
                      "the outcome is in walk_command_result(); a rejected command leaves the robot standing");
       }
-      status = WholeBodyTick(t_s);
+      status = WholeBodyTick(sensors, t_s);
       const probe::Scope mark(probe_, probe::Component::kJointLaw);
       const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,
                                           est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),

@@ -38,6 +38,7 @@
 #include "firmware/behaviour/standing_balance.h"
 #include "firmware/controller/fall_detector.h"
 #include "firmware/controller/joint_stage.h"
+#include "firmware/estimation/model_error_force.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/manipulation/manipulation.h"
 #include "firmware/model/robot.h"
@@ -81,6 +82,15 @@ struct ControllerConfig {
   bool force_compensation = true;
   bool offset_com_target = true;
   double comp_ramp_s = 1.0;
+  // Generalised modelling-error force (thesis 6.2.3, Eq. 6.4; estimation/model_error_force.h):
+  // when enabled it is estimated in every whole-body tick and added to h in the ID QP
+  // (IdTargets::h_offset), ramped in over comp_ramp_s from model_error_start_s (s, controller
+  // time) or from when the estimate turns healthy, whichever is later; an unhealthy estimate is
+  // not applied (the ramp restarts). Off by default: with force_compensation on, the 3.7 force
+  // explains part of the same error (use one of the two).
+  bool model_error_compensation = false;
+  double model_error_start_s = 0.0;
+  estimation::ModelErrorForceConfig model_error;
 };
 
 // Defaults of every part for fw::RobotModel and the given balance task.
@@ -166,12 +176,17 @@ class Controller {
   // The compensation actually applied in the last whole-body tick (after the ramp).
   const Vec3& applied_force_N() const { return applied_force_; }
   const Vec3& applied_com_offset_m() const { return applied_offset_; }
+  // The Eq. 6.4 estimator (runs in whole-body ticks when model_error_compensation is on) and
+  // the generalised force the last whole-body tick added to h (after the ramp).
+  const estimation::ModelErrorForceEstimator& model_error() const { return model_error_; }
+  const wbc::TangentVec& applied_h_offset() const { return applied_h_offset_; }
 
  private:
   behaviour::BehaviourContext Context(double t_s) const { return {dyn_, est_, t_s, probe_}; }
   Status BeginHandover(const hal::SensorFrame& sensors, double t_s);
   void ApplyCompensation(double t_s);
-  Status WholeBodyTick(double t_s);
+  void ApplyModelErrorCompensation(const hal::SensorFrame& sensors, double t_s);
+  Status WholeBodyTick(const hal::SensorFrame& sensors, double t_s);
   Status ModeTick(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out);
   void EnterFallback(FallbackReason reason, double t_s);
   void StopCommand(hal::CommandFrame* out) const;
@@ -182,6 +197,7 @@ class Controller {
   ControllerStats stats_;
   double holding_since_s_ = -1.0;
   double comp_valid_since_s_ = -1.0;
+  double model_error_since_s_ = -1.0;
   int estimator_invalid_run_ = 0;
 
   estimation::StateEstimator estimator_;
@@ -202,6 +218,8 @@ class Controller {
   hal::CommandFrame wbc_cmd_;
   Vec3 applied_force_ = Vec3::Zero();
   Vec3 applied_offset_ = Vec3::Zero();
+  estimation::ModelErrorForceEstimator model_error_;
+  wbc::TangentVec applied_h_offset_ = wbc::TangentVec::Zero();
   probe::Probe probe_;
 };
 

@@ -62,6 +62,9 @@ struct IdTargets {
   // Modelling-error / external force at the model CoM, world, N (Eq. 3.44): the QP uses
   // h' = h - J_com' F_err (Eq. 3.45).
   Vec3 external_force_N = Vec3::Zero();
+  // Generalised modelling-error force (Eq. 6.4's tau_err; firmware/estimation/model_error_force.h),
+  // model convention (N on the base's linear rows, N m else): the QP uses h' = h - J_com' F_err + h_offset.
+  TangentVec h_offset = TangentVec::Zero();
 };
 
 }  // namespace fw::wbc

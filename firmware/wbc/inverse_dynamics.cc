@@ -31,7 +31,7 @@ bool TargetsFinite(const IdTargets& t) {
             t.angular_momentum_rate_Nm.allFinite() && frame_ok(t.pelvis) && frame_ok(t.torso) &&
             std::isfinite(t.weight_left) && t.joint_q_ref_rad.allFinite() && t.joint_qd_ref_radps.allFinite() &&
             t.joint_qdd_ref_radps2.allFinite() && t.tau_ref_Nm.allFinite() && t.value_sqrt.allFinite() &&
-            t.value_setpoint.allFinite() && t.external_force_N.allFinite();
+            t.value_setpoint.allFinite() && t.external_force_N.allFinite() && t.h_offset.allFinite();
   for (int c = 0; c < kNumContacts; ++c) {
     ok = ok && frame_ok(t.foot[static_cast<std::size_t>(c)]) && t.cop_sole_m[static_cast<std::size_t>(c)].allFinite();
   }
@@ -177,6 +177,7 @@ Status InverseDynamicsQp::Assemble(const RobotDynamics& dyn, const ConfigVec& q,
   dyn.CoMJacobian(&jcom_);
   h_mod_ = dyn.h();
   h_mod_.noalias() -= jcom_.transpose() * targets.external_force_N;
+  h_mod_ += targets.h_offset;  // Eq. 6.4's tau_err ("directly added to h", thesis 6.2.3)
   T_.leftCols<kNv>() = dyn.M().bottomRows<kNumJoints>();
   T_.rightCols<kNumWrench>() = -Jc_.rightCols<kNumJoints>().transpose();
   t0_ = h_mod_.tail<kNumJoints>();

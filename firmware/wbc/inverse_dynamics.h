@@ -121,7 +121,7 @@ class InverseDynamicsQp {
   std::array<Mat3, kNumContacts> rot_c_{{Mat3::Identity(), Mat3::Identity()}};  // sole axes in the world
   std::array<Vec3, kNumContacts> pos_c_{{Vec3::Zero(), Vec3::Zero()}};
   std::array<Vec6, kNumContacts> vel_c_{{Vec6::Zero(), Vec6::Zero()}};
-  TangentVec h_mod_;                        // h' = h - J_com' F_err (Eq. 3.45)
+  TangentVec h_mod_;                        // h' = h - J_com' F_err (Eq. 3.45) + h_offset (Eq. 6.4)
   Mat<kNumJoints, kNumVariables> T_;        // Eq. 3.15: tau = T X + t0
   JointVec t0_;
   Mat<3, kNv> jcom_;

@@ -17,6 +17,7 @@ std::string CheckMitActuatorConfig(const MitActuatorConfig& c) {
     return "effort limit must be finite and > 0";
   if (c.latency_ticks != 0 && c.latency_ticks != 1) return "latency must be 0 or 1 ticks";
   if (c.encoder_bits < 0 || c.encoder_bits > 52) return "encoder bits must be 0 (ideal) or 1..52";
+  if (!std::isfinite(c.command_offset_Nm) || !std::isfinite(c.sensor_offset_Nm)) return "torque offsets must be finite";
   return "";
 }
 
@@ -95,16 +96,17 @@ void MitActuator::BeforeStep(double h) {
   double tau = 0.0;
   if (motor_on_ && active_valid_) {
     const hal::JointCommand& c = active_;
+    const double tau_ff = c.tau_ff_Nm + config_.command_offset_Nm;
     if (config_.implicit_law && c.kd_Nms_per_rad + h * c.kp_Nm_per_rad > 1e-9) {
       const double kd_eff = c.kd_Nms_per_rad + h * c.kp_Nm_per_rad;
       const double v_target =
-          (c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * c.qd_radps + c.tau_ff_Nm) / kd_eff;
+          (c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * c.qd_radps + tau_ff) / kd_eff;
       plant_->DriveImplicit(v_target, kd_eff, config_.effort_limit_Nm);
       implicit_step = true;
     } else {
       const double qd = (q - q_enc_prev_step_) / h;
       tau = Clamp(
-          c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm,
+          c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * (c.qd_radps - qd) + tau_ff,
           config_.effort_limit_Nm);
     }
   }
@@ -123,7 +125,7 @@ void MitActuator::Reply(double tick_dt_s, FrameOutbox* out) {
     std::array<std::uint8_t, drivers::kMitReplyLen> payload{};
     IgnoreStatus(drivers::EncodeMitReply(
                      drivers::MitReply{static_cast<std::uint8_t>(config_.wiring.can_id), q, qd,
-                                       tau_applied_},
+                                       tau_applied_ + config_.sensor_offset_Nm},
                      config_.wiring.ranges, &payload),
                  "a non-finite plant state goes out as the range-middle codes the codec defines");
     hal::CanFrame f = drivers::FrameForBus(config_.bus, config_.reply_id, drivers::kMitReplyLen);

@@ -25,6 +25,10 @@ struct MitActuatorConfig {
   int latency_ticks = 0;         // 0 or 1: a command acts in the tick it arrives or the next
   int encoder_bits = 18;         // 2^bits counts per revolution, 1..52; 0: an ideal encoder
   std::uint64_t fault_seed = 1;  // the wire-fault generator's seed
+  // Modelling errors (thesis 6.2.3, sim --torque-offset / --torque-sensor-offset), N m, finite:
+  // added to every active command's feed-forward torque, and to the torque each reply reports.
+  double command_offset_Nm = 0.0;
+  double sensor_offset_Nm = 0.0;
 };
 
 // "" when the configuration is usable, else what is wrong with it.
@@ -37,11 +41,11 @@ enum class FrameUse : std::uint8_t { kNotAddressed, kAccepted, kMalformed };
 // BeginTick; commands at the next BeginTick, or one tick later with latency_ticks = 1. Out of
 // motor mode it holds no command (entering motor mode starts limp until a command arrives).
 // The law tau = kp (q_d - q) + kd (qd_d - qd) + tau_ff, saturated at effort_limit_Nm, with q
-// the encoder position. Implicit (default): as JointPlant::DriveImplicit with gain kd' = kd +
+// the encoder position and tau_ff the command's plus command_offset_Nm. Implicit (default): as JointPlant::DriveImplicit with gain kd' = kd +
 // h kp and target (kp (q_d - q) + kd qd_d + tau_ff) / kd'; explicit: a torque from the state at
 // the start of the step with the finite-difference encoder velocity. Reported: the encoder
 // position at the end of the tick, its finite-difference velocity over the tick, the torque
-// the last step applied.
+// the last step applied plus sensor_offset_Nm.
 class MitActuator {
  public:
   // `plant` must outlive the actuator. The configuration must pass CheckMitActuatorConfig.
