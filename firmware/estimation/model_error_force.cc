@@ -33,6 +33,7 @@ Status MakeDefaultModelErrorForceConfig(ModelErrorForceConfig* config) {
 Status ModelErrorForceEstimator::Configure(const ModelErrorForceConfig& c) {
   configured_ = false;
   const bool ok = std::isfinite(c.alpha) && c.alpha >= 0.0 && c.alpha < 1.0 && std::isfinite(c.dt_s) && c.dt_s > 0.0 &&
+                  std::isfinite(c.acc_alpha) && c.acc_alpha >= 0.0 && c.acc_alpha < 1.0 &&
                   c.bound.allFinite() && (c.bound.array() >= 0.0).all() && std::isfinite(c.reject_factor) &&
                   c.reject_factor >= 1.0 && c.max_rejected_ticks >= 0 && c.min_healthy_ticks >= 0;
   if (!ok) return Status::kInvalidInput;
@@ -46,7 +47,7 @@ Status ModelErrorForceEstimator::Configure(const ModelErrorForceConfig& c) {
 }
 
 void ModelErrorForceEstimator::Reset() {
-  have_prev_ = false;
+  have_prev_ = have_qdd_ = false;
   t_prev_ns_ = 0;
   v_prev_.setZero();
   qdd_.setZero();
@@ -75,17 +76,23 @@ Status ModelErrorForceEstimator::Update(const RobotDynamics& dyn, const Estimato
   const double dt = have_prev_ ? static_cast<double>(est.t_ns - t_prev_ns_) * 1e-9 : 0.0;
   const bool step_ok = have_prev_ && dt >= 0.5 * config_.dt_s && dt <= 2.0 * config_.dt_s;
   if (!inputs_ok) {
-    have_prev_ = false;
+    have_prev_ = have_qdd_ = false;
     ++stats_.skipped_ticks;
     return Status::kInvalidInput;
   }
-  const bool first = !step_ok;
-  if (step_ok) qdd_ = (est.v - v_prev_) / dt;
+  const bool first_difference = step_ok && !have_qdd_;
+  if (step_ok) {
+    // The first difference starts the acceleration filter; later ones are low-passed.
+    const double beta = first_difference ? 0.0 : config_.acc_alpha;
+    qdd_ = beta * qdd_ + (1.0 - beta) * (est.v - v_prev_) / dt;
+    have_qdd_ = true;
+  }
   v_prev_ = est.v;
   t_prev_ns_ = est.t_ns;
   have_prev_ = true;
-  if (first) {
+  if (!step_ok) {
     qdd_.setZero();
+    have_qdd_ = false;
     return Status::kNotReady;
   }
 
@@ -111,7 +118,7 @@ Status ModelErrorForceEstimator::Update(const RobotDynamics& dyn, const Estimato
   }
   if (!residual_.allFinite()) {
     residual_.setZero();
-    have_prev_ = false;
+    have_prev_ = have_qdd_ = false;
     ++stats_.skipped_ticks;
     return Status::kInvalidInput;
   }

@@ -7,8 +7,8 @@
 //
 // M, h and the sole Jacobians J_c are the model's at the estimated state (RobotDynamics, Update()d
 // by the caller at est.q, est.v); qdd_m is the backward difference of the estimated v over the
-// tick (the Butterworth-filtered joint rates and the Kalman pelvis velocity, so already filtered;
-// filtering r with alpha is filtering qdd_m with alpha since M changes slowly); tau_m the
+// tick (the Butterworth-filtered joint rates and the Kalman pelvis velocity), low-pass filtered
+// with acc_alpha (filtering r with alpha is also filtering qdd_m, M changes slowly); tau_m the
 // reported joint torques; lambda_c = [R_c f_c; R_c m_c] the measured sole wrenches (sole axes
 // about the sole origin) in world axes, as the ID QP's lambda. All vectors in the model's
 // convention (v = [pelvis linear, angular in base axes; joints]): N on the first three entries,
@@ -39,6 +39,11 @@ namespace fw::estimation {
 struct ModelErrorForceConfig {
   static constexpr int kNv = RobotModel::kNv;
   double alpha = 0.99;        // Eq. 6.4 filter coefficient per tick (thesis 6.2.3: 0.99 at 1 kHz, ~0.1 s)
+  // First-order low-pass of the finite-differenced acceleration per tick (0: none). The 18-bit
+  // encoders' rate quantisation differenced at 1 kHz puts ~230 N (1 sigma) into r's vertical row
+  // unfiltered (standing, ideal sensors: model_error_sim_test); 0.95 (20 ms) keeps single ticks
+  // below the rejection level.
+  double acc_alpha = 0.95;
   double dt_s = 1e-3;         // nominal tick
   std::array<int, hal::kNumFeet> sole_frames{{-1, -1}};  // model frames of the F/T measurements (sole origins)
   // |tau_err_i| <= bound_i (N on the base's linear rows, N m else). MakeDefaultModelErrorForceConfig:
@@ -79,7 +84,7 @@ class ModelErrorForceEstimator {
 
   const Vec<kNv>& tau_err() const { return tau_err_; }   // filtered, bounded
   const Vec<kNv>& residual() const { return residual_; } // this tick's r (0 when not computed)
-  const Vec<kNv>& qdd() const { return qdd_; }           // this tick's measured acceleration
+  const Vec<kNv>& qdd() const { return qdd_; }           // this tick's measured acceleration (filtered)
   bool healthy() const { return healthy_; }
   const ModelErrorForceStats& stats() const { return stats_; }
   const ModelErrorForceConfig& config() const { return config_; }
@@ -88,6 +93,7 @@ class ModelErrorForceEstimator {
   ModelErrorForceConfig config_;
   bool configured_ = false;
   bool have_prev_ = false;
+  bool have_qdd_ = false;
   hal::TimeNs t_prev_ns_ = 0;
   Vec<kNv> v_prev_ = Vec<kNv>::Zero();
   Vec<kNv> qdd_ = Vec<kNv>::Zero();
