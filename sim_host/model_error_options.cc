@@ -42,6 +42,9 @@ void AddModelErrorOptions(CLI::App* app, ModelErrorArgs* a) {
                   "LINK=KG: add KG (negative: remove) to LINK's mass in the plant, inertia scaled alike; the firmware "
                   "keeps the nominal model (repeatable)")
       ->group(group);
+  app->add_option("--imu-gyro-bias", a->imu_gyro_bias,
+                  "X,Y,Z: rad/s added to the IMU's gyro bias (IMU axes; the drawn one has sigma 1e-3 x --sensor-noise)")
+      ->group(group);
   app->add_option("--model-error-comp", a->compensation,
                   "on|off: the generalised modelling-error force (thesis Eq. 6.4) added to h in the ID QP (default off)")
       ->check(CLI::Validator(
@@ -79,6 +82,22 @@ bool ApplyModelErrorOptions(const ModelErrorArgs& a, ModelErrorOptions* o, std::
       return false;
     }
     r.mass_adds.push_back(m);
+  }
+  if (!a.imu_gyro_bias.empty()) {
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::size_t comma = a.imu_gyro_bias.find(',', start);
+      const bool last = i == 2;
+      const std::string part = a.imu_gyro_bias.substr(start, last ? std::string::npos : comma - start);
+      double v = 0.0;
+      // 1 rad/s is far beyond any gyro's bias (and the estimator's stillness limit).
+      if ((!last && comma == std::string::npos) || !Ok(ParseFiniteReal(part, &v)) || std::fabs(v) > 1.0) {
+        *error = "--imu-gyro-bias: expected X,Y,Z in rad/s, each finite within +-1, got '" + a.imu_gyro_bias + "'";
+        return false;
+      }
+      r.imu_gyro_bias_radps[i] = v;
+      start = comma + 1;
+    }
   }
   r.compensation = a.compensation == "on";
   if (!a.compensation_start.empty()) {

@@ -3,6 +3,7 @@
 // added to plant links, and the firmware's generalised modelling-error force (Eq. 6.4) on/off.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct ModelErrorOptions {
   std::vector<JointTorqueOffset> sensor_offsets;
   // --mass-add LINK=KG (repeatable).
   std::vector<LinkMassAdd> mass_adds;
+  // --imu-gyro-bias X,Y,Z: rad/s added to the IMU's drawn gyro bias (IMU axes).
+  std::array<double, 3> imu_gyro_bias_radps{};
   // --model-error-comp on|off: the firmware's Eq. 6.4 estimate added to h in the ID QP (off:
   // not estimated). Default off.
   bool compensation = false;
@@ -47,6 +50,7 @@ struct ModelErrorArgs {
   std::vector<std::string> command_offsets, sensor_offsets, mass_adds;
   std::string compensation = "off";
   std::string compensation_start;
+  std::string imu_gyro_bias;
 };
 
 // Adds the options above to `app` (group "disturbances and model mismatch").

@@ -85,7 +85,9 @@ bool OdeDevices::Build(const drivers::Wiring& wiring, const RobotDescription& ro
   joints_.clear();
   imu_.reset();
   feet_.clear();
-  const devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
+  devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
+  const auto& gb = options.model_error.imu_gyro_bias_radps;
+  noise.gyro_bias_offset_radps = Vec3(gb[0], gb[1], gb[2]);
   for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
     const drivers::DeviceWiring& dw = wiring.devices[d];
     const drivers::BusConfig& bus = wiring.buses[dw.bus];

@@ -9,6 +9,7 @@
 #include "firmware/core/types.h"
 #include "firmware/estimation/com_offset_estimator.h"
 #include "firmware/estimation/contact_state.h"
+#include "firmware/estimation/gyro_bias.h"
 #include "firmware/estimation/pelvis_kalman_filter.h"
 #include "firmware/estimation/plausibility.h"
 #include "hal/robot_io_limits.h"
@@ -44,6 +45,8 @@ struct EstimatorConfig {
   ComOffsetNoise com_noise;
   double lipm_height_m = 0.85;    // CoM height the offset gain is designed for, m
   double com_offset_settle_s = 1.0;  // contact time before ComOffsetOutput::valid
+  // Gyro bias, estimated while both feet are planted (gyro_bias.h; reported, not subtracted).
+  GyroBiasConfig gyro_bias;
 
   // Start-up: the world origin is placed so that the midpoint of the two soles is at
   // (initial_soles_xy_m, initial_ground_z_m) in the first initialised tick, yaw from the IMU.

@@ -12,6 +12,7 @@
 #include "hal/status.h"
 #include "firmware/core/types.h"
 #include "firmware/estimation/contact_state.h"
+#include "firmware/estimation/gyro_bias.h"
 #include "firmware/model/robot.h"
 #include "hal/robot_io_limits.h"
 #include "hal/time.h"
@@ -101,6 +102,7 @@ struct EstimatorOutput {
   std::array<Vec3, hal::kNumFeet> sole_anchor_world_m{};   // touchdown position (valid in contact)
 
   ComOffsetOutput com_offset;
+  GyroBiasOutput gyro_bias;   // estimated while standing (gyro_bias.h); not subtracted from v
   EstimatorHealth health;
 };
 

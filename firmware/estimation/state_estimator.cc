@@ -62,6 +62,8 @@ Status StateEstimator::Configure(const EstimatorConfig& config) {
   if (!Ok(s)) return s;
   s = com_.Design(config.com_noise, config.lipm_height_m, config.gravity_mps2, config.dt_s);
   if (!Ok(s)) return s;
+  s = gyro_bias_.Configure(config.gyro_bias);
+  if (!Ok(s)) return s;
   detector_.Configure(config.contact);
   dyn_.SetGravity(Vec3(0.0, 0.0, -config.gravity_mps2));
   configured_ = true;
@@ -78,6 +80,7 @@ void StateEstimator::Reset() {
   joint_seen_.fill(false);
   for (Butterworth2& f : rate_filters_) f.Reset();
   detector_.Reset();
+  gyro_bias_.Reset();
   contact_ = ContactState::kNone;
   contact_time_s_ = 0.0;
   tick_ = 0;
@@ -381,6 +384,14 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
   if (contact_ == ContactState::kNone) flags |= kFlagNoContact;
 
   UpdateComOffset(s, dt_s);
+  {
+    std::array<Mat3, hal::kNumFeet> sole_in_base;
+    for (std::size_t f = 0; f < hal::kNumFeet; ++f) sole_in_base[f] = base_rot_.transpose() * sole_rot_[f];
+    const bool joints_fresh = (flags & (kFlagJointInvalid | kFlagJointStale)) == 0;
+    gyro_bias_.Update(omega_base_, sole_in_base, imu_ok && joints_fresh && contact_ == ContactState::kDouble,
+                      qd_filt_.cwiseAbs().maxCoeff(), dt_s, config_.imu_rot_in_base);
+    out_.gyro_bias = gyro_bias_.output();
+  }
   WriteOutput(s, flags);
   *out = out_;
   return out->health.status;

@@ -84,6 +84,7 @@ class StateEstimator {
   RobotDynamics dyn_;
   PelvisKalmanFilter pelvis_;
   ComOffsetEstimator com_;
+  GyroBiasEstimator gyro_bias_;
   ContactDetector detector_;
   std::array<Butterworth2, kNumJoints> rate_filters_{};
   std::array<int, hal::kNumFeet> sole_frame_{{-1, -1}};

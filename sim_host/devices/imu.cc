@@ -7,7 +7,7 @@ namespace fw::sim::devices {
 
 ImuDevice::ImuDevice(const SensorConfig& config, ImuSource* source)
     : SensorDevice(config, source), rng_(config.seed) {
-  gyro_bias_ = NoiseVec(rng_, config_.noise.gyro_bias_radps);
+  gyro_bias_ = NoiseVec(rng_, config_.noise.gyro_bias_radps) + config_.noise.gyro_bias_offset_radps;
   accel_bias_ = NoiseVec(rng_, config_.noise.accel_bias_mps2);
 }
 

@@ -22,6 +22,8 @@ struct SensorNoise {
   // filter before output; it also tames the contact solver's step-to-step jitter), Hz; <= 0:
   // no filter.
   double imu_bandwidth_Hz = 100.0;
+  // A gyro bias added to the drawn one (sim --imu-gyro-bias), IMU axes, rad/s; not scaled.
+  Vec3 gyro_bias_offset_radps = Vec3::Zero();
 
   // Every noise and bias figure times s (the bandwidth stays).
   SensorNoise Scaled(double s) const {
