@@ -85,7 +85,9 @@ bool OdeDevices::Build(const drivers::Wiring& wiring, const RobotDescription& ro
   joints_.clear();
   imu_.reset();
   feet_.clear();
-  const devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
+  devices::SensorNoise noise = devices::SensorNoise{}.Scaled(options.sensor_noise);
+  const auto& gb = options.model_error.imu_gyro_bias_radps;
+  noise.gyro_bias_offset_radps = Vec3(gb[0], gb[1], gb[2]);
   for (std::size_t d = 0; d < wiring.devices.size(); ++d) {
     const drivers::DeviceWiring& dw = wiring.devices[d];
     const drivers::BusConfig& bus = wiring.buses[dw.bus];
@@ -106,6 +108,12 @@ bool OdeDevices::Build(const drivers::Wiring& wiring, const RobotDescription& ro
       ac.latency_ticks = options.latency_ticks;
       ac.encoder_bits = options.encoder_bits;
       ac.fault_seed = fault_seed;
+      for (const JointTorqueOffset& o : options.model_error.command_offsets) {
+        if (o.joint == dw.name) ac.command_offset_Nm += o.tau_Nm;
+      }
+      for (const JointTorqueOffset& o : options.model_error.sensor_offsets) {
+        if (o.joint == dw.name) ac.sensor_offset_Nm += o.tau_Nm;
+      }
       JointFriction friction;
       friction.coulomb_Nm = options.coulomb_Nm >= 0 ? options.coulomb_Nm : jd.friction;
       friction.viscous_Nms = options.viscous_Nms >= 0 ? options.viscous_Nms : jd.damping;
