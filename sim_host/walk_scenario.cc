@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace fw::sim {
@@ -19,6 +20,16 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
   c->walking.planner_model =
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
+  walking::MiddleLevelConfig& m = c->walking.middle;
+  m.strategy = options_.middle == "placement"          ? walking::MiddleStrategy::kPlacement
+               : options_.middle == "timing"           ? walking::MiddleStrategy::kTiming
+               : options_.middle == "placement_timing" ? walking::MiddleStrategy::kPlacementAndTiming
+                                                       : walking::MiddleStrategy::kOff;
+  if (std::getenv("FW_RFE")) c->walking.replan_from_estimate = true;
+  if (options_.middle != "off" && m.strategy == walking::MiddleStrategy::kOff) {
+    *error = "--middle: unknown strategy '" + options_.middle + "'";
+    return false;
+  }
   walking::MotionCommand& cmd = c->walk_command;
   cmd = walking::MotionCommand{};
   if (!footsteps_.empty()) {
@@ -41,7 +52,7 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
 bool WalkScenario::PlainForwardWalk() const {
   return footsteps_.empty() && options_.lateral_mps == 0.0 && options_.turn_radps == 0.0 &&
          options_.step_time_s == 0.0 && options_.distance_m == 0.0 && options_.planner == "point_mass" &&
-         options_.value_weight < 0.0 && options_.command_t_s == 0.0 && options_.speed_mps >= 0.0;
+         options_.value_weight < 0.0 && options_.command_t_s == 0.0 && options_.middle == "off" && options_.speed_mps >= 0.0;
 }
 
 void WalkScenario::Report(const controller::Controller& c) {
@@ -114,7 +125,7 @@ std::vector<std::string> WalkScenario::LogColumns() {
   return {"walk_mode",  "walk_phase", "walk_steps", "com_plan_x", "com_plan_y", "com_plan_z", "cop_plan_x",
           "cop_plan_y", "step_x",     "step_y",     "step_yaw",   "l_foot_ref_x", "l_foot_ref_y", "l_foot_ref_z",
           "r_foot_ref_x", "r_foot_ref_y", "r_foot_ref_z", "plan_off_x", "plan_off_y", "plan_alpha", "plans",
-          "plan_misses"};
+          "plan_misses", "step_adj_x", "step_adj_y", "step_td"};
 }
 
 void WalkScenario::PutLogValues(const controller::Controller& c, std::vector<double>* row, std::size_t* k) {
@@ -140,7 +151,10 @@ void WalkScenario::PutLogValues(const controller::Controller& c, std::vector<dou
                       w.plan_offset().y(),
                       w.offset_alpha(),
                       static_cast<double>(w.planner().stats().published),
-                      static_cast<double>(w.planner().stats().missed)};
+                      static_cast<double>(w.planner().stats().missed),
+                      w.placement_adjustment().x(),
+                      w.placement_adjustment().y(),
+                      w.middle_output().touchdown_s};
   for (double x : v) (*row)[(*k)++] = x;
 }
 

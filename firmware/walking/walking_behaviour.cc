@@ -36,7 +36,7 @@ Status WalkingBehaviour::Configure(const WalkingConfig& config, const wbc::IdPar
   configured_ = false;
   started_ = false;
   if (!Ok(ValidateWalkingConfig(config)) || !Ok(wbc::ValidateIdParams(id_params))) return Status::kInvalidInput;
-  if (!Ok(gait_.Configure(config.gait))) return Status::kInvalidInput;
+  if (!Ok(gait_.Configure(config.gait)) || !Ok(adjuster_.Configure(config.middle))) return Status::kInvalidInput;
   config_ = config;
   id_params_ = id_params;
   dt_s_ = id_params.dt_s;
@@ -171,6 +171,9 @@ double WalkingBehaviour::DoubleSupportOf(double step_time_s) const {
 }
 
 bool WalkingBehaviour::Stable(const RobotDynamics& dyn, const WalkingInput& in) const {
+  // With the middle level the swing is how a disturbance is answered: liftoffs are not held back
+  // by the CoM error or the external force (a paused robot in double support cannot step).
+  if (config_.middle.strategy != MiddleStrategy::kOff) return true;
   const Vec3 offset = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
   const double com_error = (dyn.CoM() + offset - com_target_).head<2>().norm();
   const bool force_ok = !in.estimate_valid || !in.external_force_N.allFinite() ||
@@ -414,6 +417,8 @@ void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
                "poses from the model and the checked footstep, at least two ticks long, shapes validated in Configure");
   step_target_ = s.target.pose;
   replanned_this_step_ = false;
+  adjuster_.BeginSwing(t_s, s.touchdown_s, s.target.pose.pos_m.head<2>());
+  placement_m_.setZero();
 }
 
 void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed) {
@@ -427,10 +432,15 @@ void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool mi
   feet_[i] = FootPose{p, YawOf(r)};
   feet_rot_[i] = r;
   last_step_side_ = s.target.side;
-  const double err = (p - s.target.pose.pos_m).head<2>().norm();
+  // The foothold aimed at: the footstep, moved by the middle level's adjustment when it runs
+  // (the Eq. 4.3 offset is then the error against the adjusted foothold: the adjustment was
+  // chosen to bring the CoM back to the plan, so it must not shift the plan with it).
+  Vec3 aim = s.target.pose.pos_m;
+  if (config_.middle.strategy != MiddleStrategy::kOff) aim.head<2>() += placement_m_;
+  const double err = (p - aim).head<2>().norm();
   stats_.last_placement_error_m = err;
   stats_.max_placement_error_m = std::fmax(stats_.max_placement_error_m, err);
-  offset_ = p - s.target.pose.pos_m;
+  offset_ = p - aim;
   offset_t0_s_ = t_s;
   walked_distance_m_ += s.frame_distance_m;
   PopFront(&steps_);
@@ -521,7 +531,53 @@ void WalkingBehaviour::PlanTargets(double t_s, const RobotDynamics& dyn, const W
   }
 }
 
+void WalkingBehaviour::UpdateMiddle(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {
+  if (gait_.phase() != GaitPhase::kSwing || steps_.empty()) {
+    if (!gait_.swinging()) placement_m_.setZero();
+    return;
+  }
+  const probe::Scope mark(*probe_, probe::Component::kMiddleLevel);
+  const ScheduledStep& s = steps_[0];
+  const FootSide stance_side = OtherSide(s.target.side);
+  const FootPose& stance = feet_[static_cast<std::size_t>(SideIndex(stance_side))];
+  // Everything in the frame the plan is followed in: the estimate (model CoM plus the estimated
+  // offset) minus the Eq. 4.3 offset (alpha is 1 by the swing: the ramp ends in the double
+  // support before it).
+  const Vec3 off = in.estimate_valid && in.com_offset_m.allFinite() ? in.com_offset_m : Vec3::Zero();
+  const Vec3 com = dyn.CoM() + off - alpha_ * offset_;
+  const Vec3 vel = dyn.CoMVelocity();
+  StepAdjusterInput a;
+  a.t_s = t_s;
+  a.com << com.x(), com.y(), vel.x(), vel.y();
+  a.stance_xy_m = (stance.pos_m - alpha_ * offset_).head<2>();
+  a.stance_yaw_rad = stance.yaw_rad;
+  a.stance_side = stance_side;
+  a.planned_xy_m = s.target.pose.pos_m.head<2>();
+  a.planned_touchdown_s = gait_.touchdown_s();
+  a.swing_liftoff_s = gait_.actual_liftoff_s();
+  if (steps_.size() > 1) {
+    a.double_support_s = std::fmax(steps_[1].liftoff_s - s.touchdown_s, 0.0);
+    a.next_stance_s = std::fmax(steps_[1].touchdown_s - steps_[1].liftoff_s, 2.0 * dt_s_);
+  } else {
+    a.double_support_s = DoubleSupportOf(config_.default_step_time_s);
+    a.next_stance_s = config_.default_step_time_s - a.double_support_s;
+  }
+  a.omega_radps = std::sqrt(-dyn.gravity().z() / com_height_m_);
+  IgnoreStatus(adjuster_.Update(planner_, a, &middle_out_),
+               "a failed solve holds the last good foothold of this swing (p* at its start); counted in the adjuster");
+  // The adjusted step must still be a valid step from the stance foot (feet never cross).
+  FootPose want = s.target.pose;
+  want.pos_m.head<2>() += middle_out_.adjustment_m;
+  CommandCheck check;
+  const FootPose got = SaturateStep(stance, s.target.side, want, config_.limits, &check);
+  placement_m_ = got.pos_m.head<2>() - s.target.pose.pos_m.head<2>();
+}
+
 void WalkingBehaviour::UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {
+  if (config_.middle.strategy != MiddleStrategy::kOff) {
+    UpdateMiddle(t_s, dyn, in);
+    return;
+  }
   if (!(config_.placement_gain > 0.0) || gait_.phase() != GaitPhase::kSwing || steps_.empty()) {
     if (!gait_.swinging()) placement_m_.setZero();
     return;
@@ -559,6 +615,11 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
       const double swing_s = swing_.end_s() - swing_.start_s();
       const double a = swing_s > 0.0 ? Clamp((t_s - swing_.start_s()) / swing_s, 0.0, 1.0) : 1.0;
       f.pos_m.head<2>() += a * placement_m_;
+      // With the middle level the blend's own rate is fed forward (the foot PD otherwise damps
+      // the re-targeting towards the spline's velocity and the foot lands short).
+      if (config_.middle.strategy != MiddleStrategy::kOff && swing_s > 0.0 && a < 1.0) {
+        f.vel_mps.head<2>() += placement_m_ / swing_s;
+      }
     } else if (swinging) {
       // 4.2.1 late touchdown: straight down, fast.
       Vec3 p;
@@ -636,7 +697,15 @@ void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
   gi.stable = stable;
   const std::uint32_t ev = gait_.Update(gi);
   if (ev & kEventLiftoff) OnLiftoff(t_s, dyn);
-  if (ev & kEventTouchdown) OnTouchdown(t_s, dyn, (ev & kEventMissed) != 0);
+  if (ev & kEventTouchdown) {
+    OnTouchdown(t_s, dyn, (ev & kEventMissed) != 0);
+    // Thesis 5.2.3: with the middle level the CoM plan is made again at every touchdown, from
+    // the estimated state and the actual stance foot (the once-per-swing replan stays too).
+    if (config_.middle.strategy != MiddleStrategy::kOff && mode_ == WalkMode::kWalking && !steps_.empty()) {
+      Replan(t_s, dyn, in);
+      replanned_this_step_ = false;
+    }
+  }
   if (ev & kEventPause) {
     mode_ = WalkMode::kPaused;
     steps_.Clear();

@@ -35,6 +35,7 @@
 #include "firmware/walking/footstep_generator.h"
 #include "firmware/walking/gait_state_machine.h"
 #include "firmware/walking/motion_command.h"
+#include "firmware/walking/step_adjuster.h"
 #include "firmware/walking/swing_trajectory.h"
 #include "firmware/walking/walk_planner.h"
 #include "firmware/walking/walking_config.h"
@@ -119,6 +120,9 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   const FootPose& foot(int side) const { return feet_[static_cast<std::size_t>(side)]; }
   const Vec3& plan_offset() const { return offset_; }
   const Vec2& placement_adjustment() const { return placement_m_; }
+  // The middle level (config().middle): its last answer and counters.
+  const StepAdjuster& step_adjuster() const { return adjuster_; }
+  const StepAdjusterOutput& middle_output() const { return middle_out_; }
   double offset_alpha() const { return alpha_; }
   const StepQueue& steps() const { return steps_; }
   // The command in force (what was accepted last).
@@ -141,6 +145,7 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   void PlanTargets(double t_s, const RobotDynamics& dyn, const WalkingInput& in, wbc::IdTargets* t);
   void FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t);
   void UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
+  void UpdateMiddle(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
   double DoubleSupportOf(double step_time_s) const;
 
   WalkingConfig config_;
@@ -188,6 +193,8 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   double alpha_ = 0.0;
 
   Vec2 placement_m_ = Vec2::Zero();  // foot placement feedback of the current swing (world xy)
+  StepAdjuster adjuster_;             // the middle level (config_.middle)
+  StepAdjusterOutput middle_out_;
   Vec3 com_target_ = Vec3::Zero();
   Vec3 com_vel_target_ = Vec3::Zero();
   Vec2 cop_target_ = Vec2::Zero();

@@ -31,7 +31,7 @@ void ApplyWalkingIdWeights(wbc::IdParams* params) {
 
 Status ValidateWalkingConfig(const WalkingConfig& c) {
   if (!Ok(ValidateWalkLimits(c.limits)) || !Ok(ValidateGaitConfig(c.gait)) || !Ok(ValidateSwingShape(c.swing)) ||
-      !Ok(ValidateSwingShape(c.swing_stairs)) || !std::isfinite(c.step_height_threshold_m) ||
+      !Ok(ValidateSwingShape(c.swing_stairs)) || !Ok(ValidateMiddleLevelConfig(c.middle)) || !std::isfinite(c.step_height_threshold_m) ||
       c.step_height_threshold_m < 0.0 ||
       c.handoff.latency_ticks < 1 || c.ddp.max_iterations < 1 || c.ddp.max_iterations > planner::kMaxDdpIterations) {
     return Status::kInvalidInput;

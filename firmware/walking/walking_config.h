@@ -10,6 +10,7 @@
 #include "firmware/walking/gait_state_machine.h"
 #include "firmware/walking/motion_command.h"
 #include "firmware/walking/plan_handoff.h"
+#include "firmware/walking/step_adjuster.h"
 #include "firmware/walking/swing_trajectory.h"
 #include "firmware/wbc/id_params.h"
 #include "firmware/wbc/id_sizes.h"
@@ -68,6 +69,10 @@ struct WalkingConfig {
   // saturated as any step. 0 turns it off (pure thesis 4.2: the plan offset of Eq. 4.3 alone).
   double placement_gain = 0.0;
   double placement_max_m = 0.15;
+  // The middle level (thesis 5.2, 6.1.1; step_adjuster.h): the swing's foothold (and touchdown
+  // time) re-optimised from the estimated CoM with the plan's value function. Off by default.
+  // When on it replaces placement_gain's feedback.
+  MiddleLevelConfig middle;
   // Eq. 4.3: alpha ramps from 0 to 1 over this after each touchdown.
   double offset_ramp_s = 0.1;
   // 4.2.1 late touchdown: the swing foot is driven down at this speed and acceleration.
