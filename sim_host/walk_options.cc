@@ -75,15 +75,23 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
           "", ""))
       ->group(group);
   app->add_option("--middle", w->middle,
-                  "middle level while walking (thesis 5.2, 6.1.1): off (default), placement (foothold re-optimised "
-                  "every tick), timing (touchdown time only), placement_timing (both); flywheel and all are not built")
+                  "middle level while walking (thesis 5.2): off (default) or placement (the swing's foothold "
+                  "re-optimised every tick from the estimated CoM with the plan's value function); timing, "
+                  "flywheel and all are not built yet")
       ->check(CLI::Validator(
           [](std::string& v) {
-            if (v == "off" || v == "placement" || v == "timing" || v == "placement_timing") return std::string();
-            if (v == "flywheel" || v == "all") return "'" + v + "' is not built yet (the flywheel QP is not in the walking loop)";
-            return "needs off, placement, timing or placement_timing, got '" + v + "'";
+            if (v == "off" || v == "placement") return std::string();
+            if (v == "timing" || v == "flywheel" || v == "all") {
+              return "'" + v + "' is not built yet (the walking loop re-optimises the foothold only)";
+            }
+            return "needs off or placement, got '" + v + "'";
           },
           "", ""))
+      ->group(group);
+  app->add_option("--middle-weight", w->middle_weight,
+                  "w of Eq. 5.3, the foothold's pull towards the planned footstep (default: the firmware's, "
+                  "walking::MiddleLevelConfig)")
+      ->check(RealIn(0, 1e9, "a weight"))
       ->group(group);
   app->add_option("--value-function", w->value_weight, "weight of the ID QP's value-function term (Eq. 3.22; default 0: off)")
       ->check(RealIn(0, 1e6, "a weight"))

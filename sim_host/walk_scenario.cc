@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace fw::sim {
@@ -21,11 +20,8 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
   walking::MiddleLevelConfig& m = c->walking.middle;
-  m.strategy = options_.middle == "placement"          ? walking::MiddleStrategy::kPlacement
-               : options_.middle == "timing"           ? walking::MiddleStrategy::kTiming
-               : options_.middle == "placement_timing" ? walking::MiddleStrategy::kPlacementAndTiming
-                                                       : walking::MiddleStrategy::kOff;
-  if (std::getenv("FW_RFE")) c->walking.replan_from_estimate = true;
+  m.strategy = options_.middle == "placement" ? walking::MiddleStrategy::kPlacement : walking::MiddleStrategy::kOff;
+  if (options_.middle_weight >= 0.0) m.placement_weight = options_.middle_weight;
   if (options_.middle != "off" && m.strategy == walking::MiddleStrategy::kOff) {
     *error = "--middle: unknown strategy '" + options_.middle + "'";
     return false;
@@ -52,7 +48,7 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
 bool WalkScenario::PlainForwardWalk() const {
   return footsteps_.empty() && options_.lateral_mps == 0.0 && options_.turn_radps == 0.0 &&
          options_.step_time_s == 0.0 && options_.distance_m == 0.0 && options_.planner == "point_mass" &&
-         options_.value_weight < 0.0 && options_.command_t_s == 0.0 && options_.middle == "off" && options_.speed_mps >= 0.0;
+         options_.value_weight < 0.0 && options_.command_t_s == 0.0 && options_.middle == "off" && options_.middle_weight < 0.0 && options_.speed_mps >= 0.0;
 }
 
 void WalkScenario::Report(const controller::Controller& c) {

@@ -55,8 +55,9 @@ Status ValidateMiddleLevelConfig(const MiddleLevelConfig& c) {
                      c.strategy == MiddleStrategy::kTiming || c.strategy == MiddleStrategy::kPlacementAndTiming;
   if (!known || c.period_ticks < 1 || c.period_ticks > 1000) return Status::kInvalidInput;
   const middle::SteppingRegion& r = c.region;
-  const double values[] = {r.lateral_min_m,    r.lateral_max_m,     c.placement_weight, c.timing_window_s,
-                           c.timing_min_s,     c.timing_max_extra_s, c.max_adjustment_m};
+  const double values[] = {r.lateral_min_m,    r.lateral_max_m,      c.placement_weight, c.timing_window_s,
+                           c.timing_min_s,     c.timing_max_extra_s, c.max_adjustment_m, c.max_rate_mps,
+                           c.freeze_s};
   for (double v : values) {
     if (!std::isfinite(v) || v < 0.0) return Status::kInvalidInput;
   }
@@ -85,6 +86,7 @@ void StepAdjuster::BeginSwing(double t_s, double planned_touchdown_s, const Vec2
   held_.touchdown_s = planned_touchdown_s;
   held_.status = Status::kNotReady;
   ticks_since_solve_ = config_.period_ticks;  // the first tick of the swing solves
+  last_solve_s_ = t_s;
 }
 
 Status StepAdjuster::Solve(const WalkPlanner& planner, const StepAdjusterInput& in) {
@@ -149,6 +151,10 @@ Status StepAdjuster::Solve(const WalkPlanner& planner, const StepAdjusterInput& 
   Vec2 d = timing_out_.placement.foot_xy_m - in.planned_xy_m;
   const double n = d.norm();
   if (n > config_.max_adjustment_m) d *= config_.max_adjustment_m / n;
+  // Rate limit from the held answer (the step's p* at the start of the swing).
+  const double step_max = config_.max_rate_mps * dt_since_solve_s_;
+  const Vec2 change = d - held_.adjustment_m;
+  if (change.norm() > step_max) d = held_.adjustment_m + change * (step_max / change.norm());
   held_.foot_xy_m = in.planned_xy_m + d;
   held_.adjustment_m = d;
   held_.touchdown_s = in.t_s + timing_out_.time_to_touchdown_s;
@@ -164,7 +170,10 @@ Status StepAdjuster::Update(const WalkPlanner& planner, const StepAdjusterInput&
     *out = held_;
     return Status::kNotReady;
   }
-  if (++ticks_since_solve_ >= config_.period_ticks) {
+  const bool frozen = in.planned_touchdown_s - in.t_s < config_.freeze_s && held_.status != Status::kNotReady;
+  if (++ticks_since_solve_ >= config_.period_ticks && !frozen) {
+    dt_since_solve_s_ = std::isfinite(in.t_s - last_solve_s_) ? std::max(in.t_s - last_solve_s_, 0.0) : 0.0;
+    last_solve_s_ = in.t_s;
     ticks_since_solve_ = 0;
     const Status s = planner.has_plan() ? Solve(planner, in) : Status::kNotReady;
     held_.solved = true;

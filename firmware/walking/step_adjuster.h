@@ -48,14 +48,22 @@ struct MiddleLevelConfig {
   // lateral). Here forward [-0.35, 0.5] (WalkLimits::max_step_backward_m 0.35) and lateral
   // [0.18, 0.5] m (0.18: sole width 0.134 + 0.03 gap + margin; 0.5 < max_step_width_m 0.55).
   middle::SteppingRegion region{-0.35, 0.5, 0.18, 0.5};
-  // w of Eq. 5.3 [cost units / m^2]; the plan's V is in DDP cost units (walk_planner's
-  // point-mass cost), so w is relative to those (evidence: sim push tests, README).
-  double placement_weight = 1.0;
+  // w of Eq. 5.3 [cost units / m^2], relative to the walk plan's V (DDP cost units). 3000:
+  // with w = 1 to 300 the foothold followed every CoM error of the full robot, also the ones
+  // the ID's CoP was already correcting, and backward pushes of 60 N s that the walk absorbs
+  // with --middle off fell; 1000 to 10000 recovered all of the README's scan cases that w = 1 did.
+  double placement_weight = 3000.0;
   double timing_window_s = 0.05;  // 6.1.1 per-solve window around the previous optimum
   double timing_min_s = 0.3;      // shortest single support a re-timed swing may have [s]
   double timing_max_extra_s = 0.3;  // at most this much later than planned [s]
   // Largest |p - p*| the adjustment may have [m] (the region bounds it too).
   double max_adjustment_m = 0.4;
+  // Smoothing (thesis 5.2.4: the optimised foothold oscillates with the CoM velocity estimate
+  // and needs "a large amount of smoothing"): the held foothold moves towards the new optimum
+  // at most max_rate_mps, and is frozen once the planned touchdown is nearer than freeze_s
+  // (the foot is coming down and cannot follow). Evidence: sim push runs, README.
+  double max_rate_mps = 1.0;
+  double freeze_s = 0.1;
 };
 
 // kOk when the strategy is known, period_ticks in [1, 1000], the region non-empty (min < max,
@@ -111,6 +119,8 @@ class StepAdjuster {
   double planned_touchdown_s_ = 0.0;
   double touchdown_prev_s_ = 0.0;
   int ticks_since_solve_ = 0;
+  double last_solve_s_ = 0.0;      // time of the last solve (the swing's liftoff before the first)
+  double dt_since_solve_s_ = 0.0;
   std::uint32_t solves_ = 0;
   std::uint32_t failures_ = 0;
 };

@@ -66,9 +66,11 @@ struct Fixture {
   }
 };
 
+// No smoothing (the optimum itself) unless a test asks for it.
 MiddleLevelConfig Config(MiddleStrategy s) {
   MiddleLevelConfig c;
   c.strategy = s;
+  c.max_rate_mps = 1e6;
   return c;
 }
 
@@ -137,7 +139,8 @@ TEST(StepAdjuster, ACoMErrorMovesTheFootholdToTheMinimumOfEq53) {
       }
     }
     // Brute force over a 2 mm grid around the answer: nothing cheaper.
-    const double best = DirectCost(*f.planner, in, out.foot_xy_m, 1.0);
+    const double w = MiddleLevelConfig{}.placement_weight;
+    const double best = DirectCost(*f.planner, in, out.foot_xy_m, w);
     for (int i = -20; i <= 20; ++i) {
       for (int j = -20; j <= 20; ++j) {
         const Vec2 p = out.foot_xy_m + 0.002 * Vec2(i, j);
@@ -146,7 +149,7 @@ TEST(StepAdjuster, ACoMErrorMovesTheFootholdToTheMinimumOfEq53) {
         const bool allowed = p.x() >= -0.35 && p.x() <= 0.5 && p.y() >= 0.11 - 0.5 && p.y() <= 0.11 - 0.18 &&
                              (p - in.planned_xy_m).norm() <= MiddleLevelConfig{}.max_adjustment_m;
         if (!allowed) continue;
-        EXPECT_GE(DirectCost(*f.planner, in, p, 1.0), best - 1e-9 * (1.0 + best)) << p.transpose();
+        EXPECT_GE(DirectCost(*f.planner, in, p, w), best - 1e-9 * (1.0 + best)) << p.transpose();
       }
     }
   }
@@ -198,6 +201,30 @@ TEST(StepAdjuster, HoldsBetweenSolvesAndOnBadInput) {
   StepAdjuster off;
   ASSERT_EQ(off.Configure(Config(MiddleStrategy::kOff)), Status::kOk);
   EXPECT_EQ(off.Update(*f.planner, f.Input(1.3, Vec2::Zero(), Vec2::Zero()), &out), Status::kNotReady);
+}
+
+TEST(StepAdjuster, TheFootholdMovesAtMostAtItsRateAndFreezesBeforeTouchdown) {
+  Fixture f;
+  ASSERT_TRUE(f.Make());
+  StepAdjuster a;
+  MiddleLevelConfig c = Config(MiddleStrategy::kPlacement);
+  c.max_rate_mps = 0.5;
+  ASSERT_EQ(a.Configure(c), Status::kOk);
+  a.BeginSwing(1.1, 1.8, Vec2(0.3, -0.11));
+  StepAdjusterOutput out;
+  Vec2 prev = Vec2::Zero();
+  double t = 1.1;
+  for (int k = 0; k < 100; ++k) {
+    t = 1.101 + 1e-3 * k;
+    ASSERT_EQ(a.Update(*f.planner, f.Input(t, Vec2::Zero(), Vec2(0.3, 0.0)), &out), Status::kOk);
+    EXPECT_LE((out.adjustment_m - prev).norm(), 0.5e-3 + 1e-12) << "m per 1 ms tick at 0.5 m/s";
+    prev = out.adjustment_m;
+  }
+  EXPECT_GT(out.adjustment_m.x(), 0.04) << "still moving forward";
+  // Within freeze_s (0.1 s) of the planned touchdown: held, whatever the estimate says.
+  ASSERT_EQ(a.Update(*f.planner, f.Input(1.75, Vec2::Zero(), Vec2(-0.3, 0.0)), &out), Status::kOk);
+  EXPECT_FALSE(out.solved);
+  EXPECT_EQ(out.adjustment_m, prev);
 }
 
 TEST(StepAdjuster, TimingStaysInItsWindowAndSpeedsUpAFallingStep) {
