@@ -57,8 +57,8 @@ TEST(WalkPush, LateralPushTowardsTheStanceFootIsRecoveredByFootPlacement) {
 
 TEST(WalkPush, SagittalPushIsRecoveredByFootPlacement) {
   Pair r;
-  RunPair("t=5.0,body=pelvis,fx=700,dur=0.1", &r);
-  EXPECT_TRUE(r.off.figures.fell) << "70 N s forward: falls without the middle level";
+  RunPair("t=5.0,body=pelvis,fx=800,dur=0.1", &r);
+  EXPECT_TRUE(r.off.figures.fell) << "80 N s forward: falls without the middle level";
   ExpectRecovered(r.placement);
 }
 
