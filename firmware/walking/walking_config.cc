@@ -31,7 +31,7 @@ void ApplyWalkingIdWeights(wbc::IdParams* params) {
 
 Status ValidateWalkingConfig(const WalkingConfig& c) {
   if (!Ok(ValidateWalkLimits(c.limits)) || !Ok(ValidateGaitConfig(c.gait)) || !Ok(ValidateSwingShape(c.swing)) ||
-      !Ok(ValidateSwingShape(c.swing_stairs)) || !std::isfinite(c.step_height_threshold_m) ||
+      !Ok(ValidateSwingShape(c.swing_stairs)) || !Ok(ValidateMiddleLevelConfig(c.middle)) || !std::isfinite(c.step_height_threshold_m) ||
       c.step_height_threshold_m < 0.0 ||
       c.handoff.latency_ticks < 1 || c.ddp.max_iterations < 1 || c.ddp.max_iterations > planner::kMaxDdpIterations) {
     return Status::kInvalidInput;
@@ -54,6 +54,9 @@ Status ValidateWalkingConfig(const WalkingConfig& c) {
       c.plan_steps < 1 || c.plan_steps > 8 || !c.joint_posture_rad.allFinite()) {
     return Status::kInvalidInput;
   }
+  // The behaviour applies the foothold only: re-timing the swing (6.1.1) is not built, so the
+  // strategies that choose a touchdown time are refused rather than computed and ignored.
+  if (MiddleOptimisesTiming(c.middle.strategy)) return Status::kInvalidInput;
   if (c.default_step_time_s < c.limits.min_step_time_s || c.default_step_time_s > c.limits.max_step_time_s) {
     return Status::kInvalidInput;
   }
