@@ -100,8 +100,7 @@ std::string SummaryKvLine(const SimOptions& o, const LockstepRunner& runner, con
     // push is recovered when the robot neither fell nor left whole-body control.
     const bool recovered = walk != nullptr
                                ? !push->fell() && !fallback && verdict.exit_status == 0
-                               : !push->fell() && !push->stepped() && !fallback && push->recover_time_s() >= 0.0 &&
-                                     push->recover_time_s() <= PushRecoveryMonitor::kBackBy_s;
+                               : push->RecoveredStanding(fallback);
     kv.Real("push_t_s", push->push_t_s());
     kv.Real("push_max_pelvis_dev_m", push->max_pelvis_dev_m());
     kv.Real("push_recover_time_s", push->recover_time_s());

@@ -11,11 +11,11 @@
 
 namespace fw::sim {
 
-// Push recovery after the first --push, by the criterion of issue 6 (the one tools/push_sweep
-// applies, tools/push_sweep/push_recovery.h): no fall (pelvis below 60 % of its start height),
-// no step (a sole moves less than 1 cm), no fallback from whole-body control, and the pelvis
-// back within 2 cm (horizontal) of its pre-push position within 3 s and staying there to the
-// end of the run. tests/tools/sweep checks that both give the same numbers.
+// Push recovery after the first --push, by the criterion of issue 6 (tools/push_sweep judges
+// its trials with this class too): no fall (pelvis below 60 % of its start height), no step (a
+// sole moves less than 1 cm), no fallback from whole-body control, and the pelvis back within
+// 2 cm (horizontal) of its pre-push position within 3 s and staying there to the end of the
+// run. tests/tools/sweep checks that the sweep and push_sweep give the same numbers.
 class PushRecoveryMonitor {
  public:
   static constexpr double kBackWithin_m = 0.02;
@@ -35,6 +35,11 @@ class PushRecoveryMonitor {
   bool stepped() const { return max_sole_m_ > kStepLimit_m; }
   // Time after the push start when the pelvis came back for good, s; -1 when it did not.
   double recover_time_s() const { return back_since_s_ >= 0.0 ? back_since_s_ - push_t_s_ : -1.0; }
+  // The standing criterion (issue 6): no fall, no step, no fallback (the controller left
+  // whole-body control), the pelvis back within kBackWithin_m by kBackBy_s after the push.
+  bool RecoveredStanding(bool fallback) const {
+    return !fell_ && !stepped() && !fallback && recover_time_s() >= 0.0 && recover_time_s() <= kBackBy_s;
+  }
 
  private:
   double push_t_s_ = 0.0;

@@ -1,6 +1,7 @@
 // push_recovery.h: runs one push in the whole-body standing scenario and judges the recovery by
-// the criterion: no fall, no step, pelvis back within 2 cm of its pre-push position
-// within 3 s (and staying there to the end of the run).
+// the criterion (sim::PushRecoveryMonitor, the same judge as `sim --summary-kv`): no
+// fall, no step, pelvis back within 2 cm of its pre-push position within 3 s (and staying there
+// to the end of the run).
 #pragma once
 
 #include <cmath>
@@ -8,6 +9,7 @@
 
 #include "sim_host/lockstep_runner.h"
 #include "sim_host/sim_options.h"
+#include "sim_host/summary_kv.h"
 
 namespace fw::tools {
 
@@ -29,9 +31,6 @@ struct PushTrial {
   double push_t_s = 3.0;
   double push_dur_s = 0.1;
   double settle_s = 3.5;            // run time after the push start
-  double back_within_m = 0.02;
-  double back_by_s = 3.0;
-  double step_limit_m = 0.01;
 };
 
 inline PushOutcome RunPushTrial(const sim::SimOptions& base, const PushTrial& trial, std::string* error) {
@@ -49,39 +48,19 @@ inline PushOutcome RunPushTrial(const sim::SimOptions& base, const PushTrial& tr
   sim::LockstepRunner r;
   if (!r.Init(o, error)) return out;
   out.ran = true;
-  const int pelvis = r.robot().root_link();
-  const int soles[2] = {r.robot().FindLink("l_sole"), r.robot().FindLink("r_sole")};
-  Vec2 pelvis0 = Vec2::Zero();
-  Vec3 sole0[2] = {Vec3::Zero(), Vec3::Zero()};
-  const double z0 = r.world().LinkPose(pelvis).translation().z();
-  double back_since = -1.0;
+  sim::PushRecoveryMonitor monitor(r, trial.push_t_s);
   while (!r.finished()) {
     r.Tick();
-    const double t = r.time_s();
-    const Vec3 pp = r.world().LinkPose(pelvis).translation();
-    if (t < trial.push_t_s - 1e-9) {
-      pelvis0 = pp.head<2>();
-      for (int f2 = 0; f2 < 2; ++f2) sole0[f2] = r.world().LinkPose(soles[f2]).translation();
-      continue;
-    }
-    const double d = (pp.head<2>() - pelvis0).norm();
-    out.max_pelvis_dev_m = std::fmax(out.max_pelvis_dev_m, d);
-    for (int f2 = 0; f2 < 2; ++f2) {
-      out.max_sole_move_m = std::fmax(out.max_sole_move_m, (r.world().LinkPose(soles[f2]).translation() - sole0[f2]).norm());
-    }
-    if (pp.z() < 0.6 * z0) out.fell = true;
-    if (d > trial.back_within_m) {
-      back_since = -1.0;
-    } else if (back_since < 0.0) {
-      back_since = t;
-    }
+    monitor.Observe(r);
   }
   out.applied_impulse_Ns = r.stats().push_impulse_Ns.norm();
-  out.stepped = out.max_sole_move_m > trial.step_limit_m;
+  out.fell = monitor.fell();
+  out.stepped = monitor.stepped();
+  out.max_pelvis_dev_m = monitor.max_pelvis_dev_m();
+  out.max_sole_move_m = monitor.max_sole_move_m();
+  out.recover_time_s = monitor.recover_time_s();
   out.fallback = r.controller().mode() != controller::ControllerMode::kBalance;
-  out.recover_time_s = back_since >= 0.0 ? back_since - trial.push_t_s : -1.0;
-  out.recovered = !out.fell && !out.stepped && !out.fallback && back_since >= 0.0 &&
-                  out.recover_time_s <= trial.back_by_s;
+  out.recovered = monitor.RecoveredStanding(out.fallback);
   return out;
 }
 

@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   }
   std::printf("push_sweep: scenario stand, push at the pelvis at t = %.1f s for %.3f s, criterion: no fall, "
               "no step (soles < %.0f mm), pelvis back within %.0f mm within %.1f s\n",
-              trial.push_t_s, trial.push_dur_s, 1e3 * trial.step_limit_m, 1e3 * trial.back_within_m, trial.back_by_s);
+              trial.push_t_s, trial.push_dur_s, 1e3 * fw::sim::PushRecoveryMonitor::kStepLimit_m,
+              1e3 * fw::sim::PushRecoveryMonitor::kBackWithin_m, fw::sim::PushRecoveryMonitor::kBackBy_s);
   struct Row {
     std::string name;
     double recovered, failed;
