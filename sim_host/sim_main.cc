@@ -137,6 +137,21 @@ int main(int argc, char** argv) {
                 cs.max_consecutive_qp_failures, cs.fallbacks,
                 cs.fallbacks ? (" (first at t = " + std::to_string(cs.fallback_t_s) + " s)").c_str() : "",
                 options.force_compensation ? "on" : "off");
+    if (cs.stop_reason != fw::controller::FallReason::kNone) {
+      std::printf("  fall detector: %s at t = %.3f s (the controller stopped into damping)\n",
+                  fw::controller::FallReasonName(cs.stop_reason), cs.stop_t_s);
+    }
+    if (cs.foot_sensor_stop_t_s >= 0.0) {
+      std::printf("  foot F/T fault: the walk was stopped at t = %.3f s\n", cs.foot_sensor_stop_t_s);
+    }
+    const fw::estimation::EstimatorHealth& h = c.estimate().health;
+    std::printf("  estimator: %llu invalid / %llu stale ticks; samples rejected: %llu implausible joint, %llu "
+                "implausible IMU, %llu frozen IMU, %llu frozen foot F/T\n",
+                static_cast<unsigned long long>(h.invalid_input_ticks), static_cast<unsigned long long>(h.stale_ticks),
+                static_cast<unsigned long long>(h.implausible_joint_samples),
+                static_cast<unsigned long long>(h.implausible_imu_samples),
+                static_cast<unsigned long long>(h.frozen_imu_samples),
+                static_cast<unsigned long long>(h.frozen_foot_samples));
   }
   if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
   if (const fw::app::OperatorStack* op = runner.operator_stack()) {

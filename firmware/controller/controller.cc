@@ -100,6 +100,7 @@ void Controller::Reset() {
   holding_since_s_ = -1.0;
   comp_valid_since_s_ = -1.0;
   estimator_invalid_run_ = 0;
+  foot_invalid_run_ = 0;
   estimator_.Reset();
   est_ = estimation::EstimatorOutput{};
   id_.Reset();
@@ -207,9 +208,29 @@ void Controller::ApplyModelErrorCompensation(const hal::SensorFrame& sensors, do
   targets_.h_offset = applied_h_offset_;
 }
 
+// The gait detects touchdown and the estimator anchors feet with the foot F/T sensors: walking on
+// with one unusable would step blind (the simulated robot fell within 0.5-1 s of a stuck sensor
+// while walking). The walk stops: it finishes the step in progress and its closing step (from
+// 0.4 m/s the capture point lies beyond the front foot, so stopping in the double support fell),
+// with the blind foot's contact taken from the plan (SetPlannedContact) and a blind swing foot's
+// touchdown declared missed by the gait. Standing balance does not need the sensors (it keeps
+// standing with one F/T stuck or NaN).
+void Controller::StopWalkingOnFootSensorFault(double t_s) {
+  if (stats_.foot_sensor_stop_t_s >= 0.0) return;
+  foot_invalid_run_ = (est_.health.flags & estimation::kFlagFootInvalid) != 0 ? foot_invalid_run_ + 1 : 0;
+  if (foot_invalid_run_ <= config_.max_estimator_invalid_ticks) return;
+  stats_.foot_sensor_stop_t_s = t_s;
+  walking::MotionCommand stop;
+  stop.kind = walking::MotionKind::kStop;
+  walking::CommandCheck check;
+  IgnoreStatus(walking_.SetCommand(stop, &check), "a stop is always accepted once the walk has started");
+}
+
 Status Controller::SetMotionCommand(const walking::MotionCommand& command, walking::CommandCheck* check) {
   const bool whole_body = mode_ == ControllerMode::kHandover || mode_ == ControllerMode::kBalance;
-  if (!configured_ || config_.behaviour != BehaviourKind::kWalk || !whole_body) {
+  const bool stop = command.kind == walking::MotionKind::kStand || command.kind == walking::MotionKind::kStop;
+  if (!configured_ || config_.behaviour != BehaviourKind::kWalk || !whole_body ||
+      (stats_.foot_sensor_stop_t_s >= 0.0 && !stop)) {
     *check = walking::CommandCheck{};
     check->status = Status::kNotReady;
     return Status::kNotReady;
@@ -238,6 +259,7 @@ Status Controller::WholeBodyTick(const hal::SensorFrame& sensors, double t_s) {
     const probe::Scope mark(probe_, probe::Component::kBehaviour);
     IgnoreStatus(active_->Step(Context(t_s), &targets_),
                  "the targets are complete whatever the status; the QP status below decides the fallback");
+    estimator_.SetPlannedContact(targets_.in_contact);  // for a blind foot from the next tick on
   }
   {
     const probe::Scope mark(probe_, probe::Component::kCostAssembly);
@@ -287,7 +309,8 @@ Status Controller::ModeTick(const hal::SensorFrame& sensors, double t_s, hal::Co
     }
     case ControllerMode::kHandover:
     case ControllerMode::kBalance: {
-      if (mode_ == ControllerMode::kBalance && !walk_command_result_.sent &&
+      if (config_.behaviour == BehaviourKind::kWalk) StopWalkingOnFootSensorFault(t_s);
+      if (mode_ == ControllerMode::kBalance && !walk_command_result_.sent && stats_.foot_sensor_stop_t_s < 0.0 &&
           config_.walk_command.kind != walking::MotionKind::kNone && config_.behaviour == BehaviourKind::kWalk &&
           t_s >= config_.walk_command_t_s) {
         walk_command_result_.sent = true;

@@ -113,6 +113,10 @@ struct ControllerStats {
   double fallback_t_s = -1.0;              // time kFallback began
   FallReason stop_reason = FallReason::kNone;  // why kStopped was entered
   double stop_t_s = -1.0;                  // time kStopped began
+  // Time a foot F/T fault (estimator kFlagFootInvalid: missing, non-finite or frozen) for more
+  // than max_estimator_invalid_ticks stopped the walk (-1: never): it finishes its step and its
+  // closing step and stands; walk commands are refused until Reset.
+  double foot_sensor_stop_t_s = -1.0;
   Status last_qp_status = Status::kNotReady;
 };
 
@@ -189,6 +193,7 @@ class Controller {
   Status WholeBodyTick(const hal::SensorFrame& sensors, double t_s);
   Status ModeTick(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out);
   void EnterFallback(FallbackReason reason, double t_s);
+  void StopWalkingOnFootSensorFault(double t_s);
   void StopCommand(hal::CommandFrame* out) const;
 
   ControllerConfig config_;
@@ -199,6 +204,7 @@ class Controller {
   double comp_valid_since_s_ = -1.0;
   double model_error_since_s_ = -1.0;
   int estimator_invalid_run_ = 0;
+  int foot_invalid_run_ = 0;  // ticks in a row with a foot F/T unusable (estimator kFlagFootInvalid)
 
   estimation::StateEstimator estimator_;
   estimation::EstimatorOutput est_;

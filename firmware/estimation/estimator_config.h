@@ -11,6 +11,7 @@
 #include "firmware/estimation/contact_state.h"
 #include "firmware/estimation/gyro_bias.h"
 #include "firmware/estimation/pelvis_kalman_filter.h"
+#include "firmware/estimation/frozen_sensor.h"
 #include "firmware/estimation/plausibility.h"
 #include "hal/robot_io_limits.h"
 
@@ -29,9 +30,14 @@ struct EstimatorConfig {
   Vec3 imu_pos_in_base_m = Vec3::Zero();
   // The IMU counts as stale (kFlagImuStale, health invalid) after this many missed cycles.
   std::uint16_t imu_max_missed_cycles = 5;
+  // A foot F/T sample older than this many missed cycles is not used (kFlagFootInvalid): the
+  // drivers keep the last good sample of a silent sensor or one that reports invalid.
+  std::uint16_t foot_max_missed_cycles = 5;
   // Bounds beyond which a finite sample is rejected (plausibility.h; joint bounds relative to the
   // model's URDF limits).
   PlausibilityLimits plausibility;
+  // Stuck-sensor detection (frozen_sensor.h): repeats and the witnesses' thresholds.
+  FrozenSensorLimits frozen_sensor;
 
   // Second-order Butterworth cut-off per joint (Hz), model joint order (thesis Table 3.5).
   std::array<double, hal::kMaxJoints> velocity_cutoff_Hz{};

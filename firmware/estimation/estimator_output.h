@@ -26,7 +26,8 @@ enum EstimatorFlag : std::uint32_t {
   kFlagImuStale = 1u << 2,        // IMU data older than EstimatorConfig::imu_max_missed_cycles
   kFlagJointInvalid = 1u << 3,    // a joint never reported or reported non-finite values
   kFlagJointStale = 1u << 4,      // a joint's data is stale this cycle (last good value used)
-  kFlagFootInvalid = 1u << 5,     // a foot F/T sensor never reported or reported non-finite
+  kFlagFootInvalid = 1u << 5,     // a foot F/T sensor never reported, reported non-finite, or its
+                                  // sample is older than EstimatorConfig::foot_max_missed_cycles
   kFlagNoContact = 1u << 6,       // no foot in contact: prediction only (position drifts)
   kFlagBadTimeStep = 1u << 7,     // t_ns did not advance by a plausible step: nominal dt used
   kFlagFrameMismatch = 1u << 8,   // SensorFrame::num_joints differs from the model
@@ -37,6 +38,10 @@ enum EstimatorFlag : std::uint32_t {
   kFlagImuImplausible = 1u << 11,    // quaternion norm, rate, specific force or an orientation jump the
                                      // gyro cannot explain (kFlagImuInvalid is set too)
   kFlagTimeNotAdvancing = 1u << 12,  // t_ns equal to or before the previous tick's (kFlagBadTimeStep too)
+  // Stuck sensors (frozen_sensor.h): the sample repeats while a witness says it changed; rejected
+  // like a non-finite sample until its value changes.
+  kFlagImuFrozen = 1u << 13,   // kFlagImuInvalid is set too
+  kFlagFootFrozen = 1u << 14,  // a foot F/T; kFlagFootInvalid is set too
 };
 
 struct EstimatorHealth {
@@ -56,6 +61,9 @@ struct EstimatorHealth {
   std::uint64_t implausible_joint_samples = 0;  // one per joint and tick
   std::uint64_t implausible_imu_samples = 0;
   std::uint64_t time_not_advancing_ticks = 0;
+  // Stuck-sensor outcomes since Configure: rejected frozen samples (one per sensor and tick).
+  std::uint64_t frozen_imu_samples = 0;
+  std::uint64_t frozen_foot_samples = 0;
 };
 
 // The CoM offset / external force estimate (thesis Eq. 3.43-3.44). Everything in world axes.
@@ -96,7 +104,9 @@ struct EstimatorOutput {
 
   // Contact (foot-force hysteresis, or the override), index hal::kLeftFoot / hal::kRightFoot.
   ContactState contact = ContactState::kNone;
-  std::array<double, hal::kNumFeet> foot_fz_N{};           // sole-frame normal force
+  std::array<double, hal::kNumFeet> foot_fz_N{};           // sole-frame normal force (0 when not usable)
+  // The foot's F/T sample was usable this tick (valid, finite, not frozen, not too old).
+  std::array<bool, hal::kNumFeet> foot_ft_usable{};
   std::array<Vec3, hal::kNumFeet> sole_pos_world_m{};      // from the estimated state
   std::array<Mat3, hal::kNumFeet> sole_rot_world{};
   std::array<Vec3, hal::kNumFeet> sole_anchor_world_m{};   // touchdown position (valid in contact)

@@ -49,7 +49,9 @@ Status StateEstimator::Configure(const EstimatorConfig& config) {
       !std::isfinite(config.contact.on_N) || !std::isfinite(config.contact.off_N) ||
       !(config.contact.on_N > config.contact.off_N) || !config.imu_rot_in_base.allFinite() ||
       !config.imu_pos_in_base_m.allFinite() || !config.initial_soles_xy_m.allFinite() ||
-      !std::isfinite(config.initial_ground_z_m)) {
+      !std::isfinite(config.initial_ground_z_m) || config.frozen_sensor.min_repeats < 1 ||
+      !std::isfinite(config.frozen_sensor.imu_rotation_rad) || !(config.frozen_sensor.imu_rotation_rad > 0.0) ||
+      !std::isfinite(config.frozen_sensor.ft_other_change_N) || !(config.frozen_sensor.ft_other_change_N > 0.0)) {
     return Status::kInvalidInput;
   }
   // The IMU mounting must be a rotation.
@@ -75,6 +77,7 @@ Status StateEstimator::Configure(const EstimatorConfig& config) {
   configured_ = true;
   invalid_ticks_ = stale_ticks_ = 0;
   implausible_joint_samples_ = implausible_imu_samples_ = time_not_advancing_ticks_ = 0;
+  frozen_imu_samples_ = frozen_foot_samples_ = 0;
   Reset();
   return Status::kOk;
 }
@@ -86,6 +89,8 @@ void StateEstimator::Reset() {
   joint_seen_.fill(false);
   for (Butterworth2& f : rate_filters_) f.Reset();
   detector_.Reset();
+  frozen_.Reset();
+  planned_contact_set_ = false;
   gyro_bias_.Reset();
   contact_ = ContactState::kNone;
   contact_time_s_ = 0.0;
@@ -108,6 +113,11 @@ void StateEstimator::SetContactOverride(ContactState contact) {
 }
 
 void StateEstimator::ClearContactOverride() { override_active_ = false; }
+
+void StateEstimator::SetPlannedContact(const std::array<bool, hal::kNumFeet>& in_contact) {
+  planned_contact_set_ = true;
+  planned_contact_ = in_contact;
+}
 
 void StateEstimator::ReadJoints(const hal::SensorFrame& s, std::uint32_t* flags) {
   const int n = std::min<int>(s.num_joints, kNumJoints);
@@ -149,6 +159,12 @@ bool StateEstimator::ReadImu(const hal::SensorFrame& s, std::uint32_t* flags) {
       !Finite3(imu.accel_mps2)) {
     *flags |= kFlagImuInvalid;
     acc_world_.setZero();  // prediction without acceleration; orientation and rate held
+    return false;
+  }
+  if (frozen_.ImuSampleFrozen(imu)) {  // stuck: rejected like a non-finite sample
+    *flags |= kFlagImuInvalid | kFlagImuFrozen;
+    ++frozen_imu_samples_;
+    acc_world_.setZero();
     return false;
   }
   const Mat3 r_imu = q_imu.normalized().toRotationMatrix();   // IMU axes -> world
@@ -227,7 +243,7 @@ void StateEstimator::Initialise() {
   initialised_ = true;
 }
 
-void StateEstimator::UpdateComOffset(const hal::SensorFrame& s, double dt_s) {
+void StateEstimator::UpdateComOffset(double dt_s) {
   ComOffsetOutput& co = out_.com_offset;
   const Vec3 p = pelvis_.position();
   const Vec3 v = pelvis_.velocity();
@@ -249,9 +265,14 @@ void StateEstimator::UpdateComOffset(const hal::SensorFrame& s, double dt_s) {
   Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   double z_sum = 0.0;
   int feet = 0;
+  bool blind_stance = false;  // a stance foot whose wrench cannot be used: the CoP is unknown
   for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
-    const hal::WrenchMeasurement& w = s.foot_wrench[f];
-    if (!InContact(contact_, f) || !w.freshness.valid || !Finite3(w.force_N) || !Finite3(w.torque_Nm)) continue;
+    const hal::WrenchMeasurement& w = feet_[f];
+    if (!InContact(contact_, f)) continue;
+    if (!w.freshness.valid || !Finite3(w.force_N) || !Finite3(w.torque_Nm)) {
+      blind_stance = true;
+      continue;
+    }
     const Vec3 sole_pos = p + sole_rel_pos_[f];
     const Vec3 fw = sole_rot_[f] * ToVec3(w.force_N);
     force += fw;
@@ -259,7 +280,7 @@ void StateEstimator::UpdateComOffset(const hal::SensorFrame& s, double dt_s) {
     z_sum += sole_pos.z();
     ++feet;
   }
-  co.cop_valid = feet > 0 && force.z() > config_.contact.off_N;
+  co.cop_valid = feet > 0 && !blind_stance && force.z() > config_.contact.off_N;
   if (co.cop_valid) {
     const double z0 = z_sum / feet;
     // CoP on the plane z = z0: tau_x = p_y F_z - z0 F_y, tau_y = z0 F_x - p_x F_z.
@@ -303,8 +324,10 @@ void StateEstimator::WriteOutput(const hal::SensorFrame& s, std::uint32_t flags)
   out_.joint_tau_Nm = tau_Nm_;
   out_.contact = contact_;
   for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
-    const double fz = s.foot_wrench[f].force_N[2];
-    out_.foot_fz_N[f] = std::isfinite(fz) ? fz : 0.0;
+    const double fz = feet_[f].force_N[2];
+    const bool rejected = s.foot_wrench[f].freshness.valid && !feet_[f].freshness.valid;
+    out_.foot_fz_N[f] = std::isfinite(fz) && !rejected ? fz : 0.0;
+    out_.foot_ft_usable[f] = feet_[f].freshness.valid && Finite3(feet_[f].force_N) && Finite3(feet_[f].torque_Nm);
     out_.sole_pos_world_m[f] = p + sole_rel_pos_[f];
     out_.sole_rot_world[f] = sole_rot_[f];
     out_.sole_anchor_world_m[f] = anchor_[f];
@@ -324,6 +347,8 @@ void StateEstimator::WriteOutput(const hal::SensorFrame& s, std::uint32_t flags)
   h.implausible_joint_samples = implausible_joint_samples_;
   h.implausible_imu_samples = implausible_imu_samples_;
   h.time_not_advancing_ticks = time_not_advancing_ticks_;
+  h.frozen_imu_samples = frozen_imu_samples_;
+  h.frozen_foot_samples = frozen_foot_samples_;
 }
 
 Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
@@ -335,8 +360,15 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
   std::uint32_t flags = 0;
   ReadJoints(s, &flags);
   const bool imu_ok = ReadImu(s, &flags);
+  feet_ = s.foot_wrench;
   for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
-    const hal::WrenchMeasurement& w = s.foot_wrench[f];
+    hal::WrenchMeasurement& w = feet_[f];
+    if (w.freshness.valid && frozen_.FootSampleFrozen(f, w)) {  // stuck: rejected like a non-finite sample
+      w.freshness.valid = false;
+      flags |= kFlagFootFrozen;
+      ++frozen_foot_samples_;
+    }
+    if (w.freshness.missed_cycles > config_.foot_max_missed_cycles) w.freshness.valid = false;  // too old
     if (!w.freshness.valid || !Finite3(w.force_N) || !Finite3(w.torque_Nm)) flags |= kFlagFootInvalid;
   }
 
@@ -375,7 +407,15 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
   last_t_ns_ = s.t_ns;
 
   ComputeRelativeKinematics();
-  const ContactState detected = detector_.Update(s.foot_wrench);
+  ContactState detected = detector_.Update(feet_);
+  if (planned_contact_set_) {  // blind feet: the plan's contact instead of the held detection
+    std::array<bool, hal::kNumFeet> c{InContact(detected, 0), InContact(detected, 1)};
+    for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
+      const hal::WrenchMeasurement& w = feet_[f];
+      if (!w.freshness.valid || !std::isfinite(w.force_N[2])) c[f] = planned_contact_[f];
+    }
+    detected = MakeContactState(c[0], c[1]);
+  }
   const ContactState previous = contact_;
   contact_ = override_active_ ? override_contact_ : detected;
 
@@ -391,10 +431,11 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
   pelvis_.Update(contact_, pos_meas, vel_meas);
   if (contact_ == ContactState::kNone) flags |= kFlagNoContact;
 
-  UpdateComOffset(s, dt_s);
+  UpdateComOffset(dt_s);
   {
-    std::array<Mat3, hal::kNumFeet> sole_in_base;
+    std::array<Mat3, hal::kNumFeet> sole_in_base;  // joint angles only: IMU-free
     for (std::size_t f = 0; f < hal::kNumFeet; ++f) sole_in_base[f] = base_rot_.transpose() * sole_rot_[f];
+    frozen_.Update(s.imu, s.foot_wrench, sole_in_base, contact_, config_.frozen_sensor);
     const bool joints_fresh = (flags & (kFlagJointInvalid | kFlagJointStale)) == 0;
     gyro_bias_.Update(omega_base_, sole_in_base, imu_ok && joints_fresh && contact_ == ContactState::kDouble,
                       qd_filt_.cwiseAbs().maxCoeff(), dt_s, config_.imu_rot_in_base);

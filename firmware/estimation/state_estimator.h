@@ -13,7 +13,8 @@
 // the pelvis (model FK, base at the origin with the IMU orientation) -> contact detector ->
 // prediction with the IMU acceleration -> anchor feet that just touched down -> measurement
 // update with the stance feet (gain of the contact state) -> CoM offset filter with the
-// measured CoP. No heap, bounded work, every output finite.
+// measured CoP -> stuck-sensor witnesses (a frozen IMU or F/T sample is rejected from the next
+// tick on). No heap, bounded work, every output finite.
 #pragma once
 
 #include <array>
@@ -26,6 +27,7 @@
 #include "firmware/estimation/contact_state.h"
 #include "firmware/estimation/estimator_config.h"
 #include "firmware/estimation/estimator_output.h"
+#include "firmware/estimation/frozen_sensor.h"
 #include "firmware/estimation/pelvis_kalman_filter.h"
 #include "firmware/model/robot.h"
 #include "hal/sensor_frame.h"
@@ -51,6 +53,11 @@ class StateEstimator {
   // the controller or estimated"); ClearContactOverride returns to the detector.
   void SetContactOverride(ContactState contact);
   void ClearContactOverride();
+  // The controller's planned contacts (left, right), used from the next Step on for a foot whose
+  // F/T sample cannot be used (missing, non-finite or frozen) instead of its last detected state
+  // (a blind stance foot would otherwise stay "in the air" after a touchdown, or the reverse).
+  // Until the first call such a foot keeps its last detected state.
+  void SetPlannedContact(const std::array<bool, hal::kNumFeet>& in_contact);
 
   // One tick. Returns out->health.status (see EstimatorHealth): kOk, kStale, kInvalidInput, or
   // kNotReady (unconfigured, or no usable IMU + joint frame yet: out holds the neutral
@@ -72,7 +79,7 @@ class StateEstimator {
   bool ReadImu(const hal::SensorFrame& s, std::uint32_t* flags);
   void ComputeRelativeKinematics();
   void Initialise();
-  void UpdateComOffset(const hal::SensorFrame& s, double dt_s);
+  void UpdateComOffset(double dt_s);
   void WriteOutput(const hal::SensorFrame& s, std::uint32_t flags);
 
   EstimatorConfig config_;
@@ -80,12 +87,17 @@ class StateEstimator {
   bool initialised_ = false;
   bool override_active_ = false;
   ContactState override_contact_ = ContactState::kNone;
+  bool planned_contact_set_ = false;
+  std::array<bool, hal::kNumFeet> planned_contact_{};
 
   RobotDynamics dyn_;
   PelvisKalmanFilter pelvis_;
   ComOffsetEstimator com_;
   GyroBiasEstimator gyro_bias_;
   ContactDetector detector_;
+  FrozenSensorDetector frozen_;
+  // This tick's foot wrenches as the estimator uses them: a frozen sample is marked invalid.
+  std::array<hal::WrenchMeasurement, hal::kNumFeet> feet_{};
   std::array<Butterworth2, kNumJoints> rate_filters_{};
   std::array<int, hal::kNumFeet> sole_frame_{{-1, -1}};
 
@@ -118,6 +130,7 @@ class StateEstimator {
   EstimatorOutput out_;
   std::uint64_t invalid_ticks_ = 0, stale_ticks_ = 0;
   std::uint64_t implausible_joint_samples_ = 0, implausible_imu_samples_ = 0, time_not_advancing_ticks_ = 0;
+  std::uint64_t frozen_imu_samples_ = 0, frozen_foot_samples_ = 0;
 };
 
 }  // namespace fw::estimation

@@ -72,6 +72,14 @@ Status WalkingBehaviour::Step(const behaviour::BehaviourContext& ctx, wbc::IdTar
   probe_ = &ctx.probe;
   WalkingInput in;
   in.foot_fz_N = ctx.est.foot_fz_N;
+  // A foot whose F/T cannot be used (the controller then stops the walk) is taken to carry its
+  // share of the weight except in its swing before the planned touchdown: a blind swing foot lands
+  // on schedule instead of being pushed into the ground for the late-swing time.
+  for (std::size_t f = 0; f < 2; ++f) {
+    if (ctx.est.foot_ft_usable[f]) continue;
+    const bool swinging = gait_.swinging() && static_cast<std::size_t>(SideIndex(gait_.swing_side())) == f;
+    in.foot_fz_N[f] = swinging && ctx.t_s < gait_.touchdown_s() ? 0.0 : 0.5 * RobotModel::kTotalMass_kg * -ctx.dyn.gravity().z();
+  }
   in.external_force_N = ctx.est.com_offset.force_world_N;
   in.com_offset_m = ctx.est.com_offset.offset_world_m;
   in.estimate_valid = ctx.est.com_offset.valid;
