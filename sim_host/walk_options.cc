@@ -75,16 +75,15 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
           "", ""))
       ->group(group);
   app->add_option("--middle", w->middle,
-                  "middle level while walking (thesis 5.2): off (default) or placement (the swing's foothold "
-                  "re-optimised every tick from the estimated CoM with the plan's value function); timing, "
-                  "flywheel and all are not built yet")
+                  "middle level while walking (thesis 5.2, 6.1.1): off (default), placement (the swing's "
+                  "foothold re-optimised every tick from the estimated CoM with the plan's value function), "
+                  "timing (its touchdown time, Eq. 6.1, on the planned foothold) or all (placement + timing); "
+                  "flywheel (5.3) is not built yet")
       ->check(CLI::Validator(
           [](std::string& v) {
-            if (v == "off" || v == "placement") return std::string();
-            if (v == "timing" || v == "flywheel" || v == "all") {
-              return "'" + v + "' is not built yet (the walking loop re-optimises the foothold only)";
-            }
-            return "needs off or placement, got '" + v + "'";
+            if (v == "off" || v == "placement" || v == "timing" || v == "all") return std::string();
+            if (v == "flywheel") return std::string("'flywheel' is not built yet (the walking loop re-optimises the foothold and its timing)");
+            return "needs off, placement, timing or all, got '" + v + "'";
           },
           "", ""))
       ->group(group);

@@ -20,7 +20,10 @@ bool WalkScenario::Configure(controller::ControllerConfig* c, std::string* error
       options_.planner == "lipm" ? walking::PlannerModel::kLipm : walking::PlannerModel::kPointMass;
   if (options_.value_weight >= 0.0) c->id.weights.value_function = options_.value_weight;
   walking::MiddleLevelConfig& m = c->walking.middle;
-  m.strategy = options_.middle == "placement" ? walking::MiddleStrategy::kPlacement : walking::MiddleStrategy::kOff;
+  m.strategy = options_.middle == "placement" ? walking::MiddleStrategy::kPlacement
+               : options_.middle == "timing"  ? walking::MiddleStrategy::kTiming
+               : options_.middle == "all"     ? walking::MiddleStrategy::kPlacementAndTiming
+                                              : walking::MiddleStrategy::kOff;
   if (options_.middle_weight >= 0.0) m.placement_weight = options_.middle_weight;
   if (options_.middle != "off" && m.strategy == walking::MiddleStrategy::kOff) {
     *error = "--middle: unknown strategy '" + options_.middle + "'";

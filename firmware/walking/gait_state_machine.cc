@@ -56,6 +56,13 @@ Status GaitStateMachine::Schedule(FootSide swing, double liftoff_s, double touch
   return Status::kOk;
 }
 
+Status GaitStateMachine::Retime(double touchdown_s) {
+  if (!configured_ || phase_ != GaitPhase::kSwing) return Status::kNotReady;
+  if (!std::isfinite(touchdown_s) || !(touchdown_s > actual_liftoff_s_)) return Status::kInvalidInput;
+  touchdown_s_ = touchdown_s;
+  return Status::kOk;
+}
+
 void GaitStateMachine::Unschedule() {
   if (phase_ == GaitPhase::kDoubleSupport) phase_ = GaitPhase::kStand;
 }

@@ -79,6 +79,11 @@ class GaitStateMachine {
   // and touchdown times (liftoff < touchdown). kOk; kInvalidInput (bad times or side);
   // kNotReady (unconfigured, swinging or paused).
   Status Schedule(FootSide swing, double liftoff_s, double touchdown_s);
+  // Step timing (thesis 6.1.1): moves the planned touchdown of the swing in progress (kSwing
+  // only) to touchdown_s > liftoff; the single support then ends there (late swing after it, the
+  // detector armed at min_swing_fraction of the new swing). kOk; kNotReady (not in kSwing);
+  // kInvalidInput (non-finite or not after the liftoff), nothing changes.
+  Status Retime(double touchdown_s);
   // Drops a scheduled step (kDoubleSupport -> kStand); nothing else changes.
   void Unschedule();
   // kPaused -> kStand.

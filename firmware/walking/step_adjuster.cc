@@ -141,7 +141,9 @@ Status StepAdjuster::Solve(const WalkPlanner& planner, const StepAdjusterInput& 
     // timing_max_extra_s] and not in the past.
     middle::TimingBounds b = middle::StepTimingBounds(touchdown_prev_s_ - in.t_s, config_.timing_window_s, 2.0);
     const double lo = std::max(in.swing_liftoff_s + config_.timing_min_s - in.t_s, 0.0);
-    const double hi = std::max(in.planned_touchdown_s + config_.timing_max_extra_s - in.t_s, lo);
+    // planned_touchdown_s_: the step's touchdown when it lifted off (the plan in force may have
+    // been re-timed since, in.planned_touchdown_s), so the lengthening is bounded per step.
+    const double hi = std::max(planned_touchdown_s_ + config_.timing_max_extra_s - in.t_s, lo);
     b.min_s = std::clamp(b.min_s, lo, hi);
     b.max_s = std::clamp(b.max_s, lo, hi);
     timing_in_.bounds = b;
@@ -170,7 +172,10 @@ Status StepAdjuster::Update(const WalkPlanner& planner, const StepAdjusterInput&
     *out = held_;
     return Status::kNotReady;
   }
-  const bool frozen = in.planned_touchdown_s - in.t_s < config_.freeze_s && held_.status != Status::kNotReady;
+  // Frozen near the touchdown the swing is heading for: the chosen one when the timing is
+  // optimised (the swing is re-timed to it), the plan's otherwise.
+  const double touchdown_s = MiddleOptimisesTiming(config_.strategy) ? held_.touchdown_s : in.planned_touchdown_s;
+  const bool frozen = touchdown_s - in.t_s < config_.freeze_s && held_.status != Status::kNotReady;
   if (++ticks_since_solve_ >= config_.period_ticks && !frozen) {
     dt_since_solve_s_ = std::isfinite(in.t_s - last_solve_s_) ? std::max(in.t_s - last_solve_s_, 0.0) : 0.0;
     last_solve_s_ = in.t_s;

@@ -55,7 +55,7 @@ struct MiddleLevelConfig {
   double placement_weight = 3000.0;
   double timing_window_s = 0.05;  // 6.1.1 per-solve window around the previous optimum
   double timing_min_s = 0.3;      // shortest single support a re-timed swing may have [s]
-  double timing_max_extra_s = 0.3;  // at most this much later than planned [s]
+  double timing_max_extra_s = 0.3;  // at most this much later than planned at liftoff [s]
   // Largest |p - p*| the adjustment may have [m] (the region bounds it too).
   double max_adjustment_m = 0.4;
   // Smoothing (thesis 5.2.4: the optimised foothold oscillates with the CoM velocity estimate
@@ -77,7 +77,7 @@ struct StepAdjusterInput {
   double stance_yaw_rad = 0.0;
   planner::FootSide stance_side = planner::FootSide::kLeft;
   Vec2 planned_xy_m = Vec2::Zero();  // p*: the step's footstep target [m]
-  double planned_touchdown_s = 0.0;  // the plan's touchdown of this swing (absolute) [s]
+  double planned_touchdown_s = 0.0;  // the touchdown of this swing in the plan in force (absolute) [s]
   double swing_liftoff_s = 0.0;      // actual liftoff of this swing [s]
   double double_support_s = 0.0;     // T_DS after the touchdown [s]
   double next_stance_s = 0.7;        // the plan's single support after it [s]

@@ -59,7 +59,55 @@ Status SwingTrajectory::Plan(const Vec3& p0, const Mat3& r0, const Vec3& p1, con
   const double a_apex = -6.0 * rise / (t_short * t_short);
   up_ = Quintic(p0.z(), 0.0, 0.0, apex_z_, 0.0, a_apex, t_apex_);
   down_ = Quintic(apex_z_, 0.0, a_apex, p1.z(), shape.touchdown_velocity_mps, 0.0, t_down);
+  t_up0_ = 0.0;
+  replanned_ = false;
+  t_re_ = 0.0;
   planned_ = true;
+  return Status::kOk;
+}
+
+Status SwingTrajectory::Replan(double t_s, const wbc::FrameTarget& from, const Vec3& p1, double end_s,
+                               const SwingShape& shape) {
+  if (!planned_) return Status::kNotReady;
+  const double t = t_s - t0_s_;  // swing time now
+  if (!from.pos_m.allFinite() || !from.vel_mps.allFinite() || !from.acc_mps2.allFinite() || !p1.allFinite() ||
+      !std::isfinite(t) || !std::isfinite(end_s) || !(t >= 0.0) || !(t < duration_s_) || !(end_s > t_s + 1e-3) ||
+      !Ok(ValidateSwingShape(shape))) {
+    return Status::kInvalidInput;
+  }
+  // The orientation fraction's state now, before anything changes.
+  const QuinticSample b = blend_.At(t - t_xy0_);
+  const double dur = end_s - t0_s_;
+  // x, y and the fraction: from their state now (held at rest until the shape's xy start, for
+  // the stairs shape), at rest by the later of the shape's xy end and that share of the time left.
+  const double t_xs = std::fmax(t, shape.xy_start_fraction * dur);
+  const double t_xe = std::fmax(shape.xy_end_fraction * dur, t_xs + shape.xy_end_fraction * (dur - t_xs));
+  x_ = Quintic(from.pos_m.x(), from.vel_mps.x(), from.acc_mps2.x(), p1.x(), 0.0, 0.0, t_xe - t_xs);
+  y_ = Quintic(from.pos_m.y(), from.vel_mps.y(), from.acc_mps2.y(), p1.y(), 0.0, 0.0, t_xe - t_xs);
+  blend_ = Quintic(b.p, b.v, b.a, 1.0, 0.0, 0.0, t_xe - t_xs);
+  t_xy0_ = t_xs;
+  t_xy1_ = t_xe;
+  // Height.
+  apex_z_ = std::fmax(p0_.z(), p1.z()) + shape.clearance_m;
+  const double t_apex_new = shape.apex_fraction * dur;
+  constexpr double kApexLead_s = 0.01;  // nearer than this the foot goes straight to the descent
+  if (t < t_apex_ && t_apex_new - t > kApexLead_s) {
+    const double rise = std::fmin(apex_z_ - p0_.z(), apex_z_ - p1.z());
+    const double t_short = std::fmin(t_apex_new, dur - t_apex_new);
+    const double a_apex = -6.0 * rise / (t_short * t_short);
+    up_ = Quintic(from.pos_m.z(), from.vel_mps.z(), from.acc_mps2.z(), apex_z_, 0.0, a_apex, t_apex_new - t);
+    down_ = Quintic(apex_z_, 0.0, a_apex, p1.z(), shape.touchdown_velocity_mps, 0.0, dur - t_apex_new);
+    t_up0_ = t;
+    t_apex_ = t_apex_new;
+  } else {
+    down_ = Quintic(from.pos_m.z(), from.vel_mps.z(), from.acc_mps2.z(), p1.z(), shape.touchdown_velocity_mps, 0.0,
+                    dur - t);
+    t_apex_ = t;
+  }
+  p1_ = p1;
+  duration_s_ = dur;
+  t_re_ = t;
+  replanned_ = true;
   return Status::kOk;
 }
 
@@ -68,13 +116,21 @@ Status SwingTrajectory::Sample(double t_s, wbc::FrameTarget* out) const {
   double t = t_s - t0_s_;
   if (!(t >= 0.0)) t = 0.0;
   if (t > duration_s_) t = duration_s_;
+  if (replanned_ && t < t_re_) t = t_re_;
   const QuinticSample b = blend_.At(t - t_xy0_);
-  out->pos_m.head<2>() = p0_.head<2>() + b.p * (p1_.head<2>() - p0_.head<2>());
-  out->vel_mps.head<2>() = b.v * (p1_.head<2>() - p0_.head<2>());
-  out->acc_mps2.head<2>() = b.a * (p1_.head<2>() - p0_.head<2>());
+  if (replanned_) {
+    const QuinticSample x = x_.At(t - t_xy0_), y = y_.At(t - t_xy0_);
+    out->pos_m.head<2>() = Vec2(x.p, y.p);
+    out->vel_mps.head<2>() = Vec2(x.v, y.v);
+    out->acc_mps2.head<2>() = Vec2(x.a, y.a);
+  } else {
+    out->pos_m.head<2>() = p0_.head<2>() + b.p * (p1_.head<2>() - p0_.head<2>());
+    out->vel_mps.head<2>() = b.v * (p1_.head<2>() - p0_.head<2>());
+    out->acc_mps2.head<2>() = b.a * (p1_.head<2>() - p0_.head<2>());
+  }
   QuinticSample z;
   if (t < t_apex_) {
-    z = up_.At(t);
+    z = up_.At(t - t_up0_);
   } else if (t < duration_s_) {
     z = down_.At(t - t_apex_);
   } else {

@@ -37,7 +37,17 @@ class SwingTrajectory {
   // shape), the trajectory unchanged.
   Status Plan(const Vec3& p0, const Mat3& r0, const Vec3& p1, const Mat3& r1, double t0_s, double duration_s,
               const SwingShape& shape);
-  // Desired sole motion at t_s (clamped to the swing); kNotReady before the first Plan.
+  // Step timing (thesis 6.1.1): re-plans the rest of the swing at t_s from `from` (the sole's
+  // commanded position, velocity and acceleration now) to land at p1 at end_s (absolute). Each
+  // coordinate is a quintic from its state now (continuous to the acceleration): x, y and the
+  // orientation fraction reach rest at max(xy_end_fraction of the new swing, t_s + xy_end_fraction
+  // of the time left); before the apex (more than 10 ms ahead at the new timing) z rises to it and
+  // comes down as in Plan, after it z comes down from where it is. The liftoff t0 and the end
+  // orientation stay. kOk; kNotReady (not planned); kInvalidInput (non-finite input, t_s outside
+  // [start, end) or end_s <= t_s + 1 ms), the trajectory unchanged.
+  Status Replan(double t_s, const wbc::FrameTarget& from, const Vec3& p1, double end_s, const SwingShape& shape);
+  // Desired sole motion at t_s (clamped to the swing, and after a Replan to [its t_s, end]);
+  // kNotReady before the first Plan.
   Status Sample(double t_s, wbc::FrameTarget* out) const;
 
   bool planned() const { return planned_; }
@@ -47,6 +57,7 @@ class SwingTrajectory {
   const Vec3& end_pos() const { return p1_; }
   const Mat3& end_rot() const { return r1_; }
   double apex_z_m() const { return apex_z_; }
+  bool replanned() const { return replanned_; }
 
  private:
   bool planned_ = false;
@@ -57,6 +68,12 @@ class SwingTrajectory {
   Vec3 phi_ = Vec3::Zero();   // rotation vector of R0' R1 (R0 axes)
   double apex_z_ = 0.0;
   Quintic up_, down_, blend_;  // z up to the apex, z down from it, the 0..1 xy/rotation fraction
+  double t_up0_ = 0.0;         // start of up_ (swing time; > 0 after a Replan before the apex)
+  // After a Replan (replanned_): x and y on their own quintics and the rotation fraction on
+  // blend_, all from t_re_ (swing time).
+  bool replanned_ = false;
+  double t_re_ = 0.0;
+  Quintic x_, y_;
 };
 
 }  // namespace fw::walking

@@ -365,6 +365,7 @@ void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
   if (Ok(planner_.Request(*probe_, tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z())))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
+    pending_touchdowns_ = touchdowns_;
     mode_ = WalkMode::kStarting;
     if (command_.kind == MotionKind::kWalkFootsteps) command_.kind = MotionKind::kStand;  // a list is walked once
   }
@@ -398,6 +399,7 @@ void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const Walkin
   if (Ok(planner_.Request(*probe_, tick_, req, x0, ground))) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
+    pending_touchdowns_ = touchdowns_;
   }
 }
 
@@ -419,6 +421,11 @@ void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
   replanned_this_step_ = false;
   adjuster_.BeginSwing(t_s, s.touchdown_s, s.target.pose.pos_m.head<2>());
   placement_m_.setZero();
+  plan_touchdown_s_ = liftoff_touchdown_s_ = s.touchdown_s;
+  swing_baked_m_.setZero();
+  blend_t0_s_ = t_s;
+  swing_stairs_ = stairs;
+  retimed_this_swing_ = false;
 }
 
 void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed) {
@@ -432,6 +439,7 @@ void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool mi
   feet_[i] = FootPose{p, YawOf(r)};
   feet_rot_[i] = r;
   last_step_side_ = s.target.side;
+  ++touchdowns_;
   // The foothold aimed at: the footstep, moved by the middle level's adjustment when it runs
   // (the Eq. 4.3 offset is then the error against the adjusted foothold: the adjustment was
   // chosen to bring the CoM back to the plan, so it must not shift the plan with it).
@@ -553,7 +561,8 @@ void WalkingBehaviour::UpdateMiddle(double t_s, const RobotDynamics& dyn, const 
   a.stance_yaw_rad = stance.yaw_rad;
   a.stance_side = stance_side;
   a.planned_xy_m = s.target.pose.pos_m.head<2>();
-  a.planned_touchdown_s = gait_.touchdown_s();
+  // The plan's own timing of this swing (with step timing the gait carries the re-timed one).
+  a.planned_touchdown_s = MiddleOptimisesTiming(config_.middle.strategy) ? plan_touchdown_s_ : gait_.touchdown_s();
   a.swing_liftoff_s = gait_.actual_liftoff_s();
   if (steps_.size() > 1) {
     a.double_support_s = std::fmax(steps_[1].liftoff_s - s.touchdown_s, 0.0);
@@ -571,6 +580,75 @@ void WalkingBehaviour::UpdateMiddle(double t_s, const RobotDynamics& dyn, const 
   CommandCheck check;
   const FootPose got = SaturateStep(stance, s.target.side, want, config_.limits, &check);
   placement_m_ = got.pos_m.head<2>() - s.target.pose.pos_m.head<2>();
+  if (MiddleOptimisesTiming(config_.middle.strategy)) RetimeSwing(t_s, middle_out_.touchdown_s, dyn, in);
+}
+
+void WalkingBehaviour::ShiftQueue(double delta_s) {
+  if (steps_.empty()) return;
+  steps_[0].touchdown_s += delta_s;
+  for (std::size_t i = 1; i < steps_.size(); ++i) {
+    steps_[i].liftoff_s += delta_s;
+    steps_[i].touchdown_s += delta_s;
+  }
+}
+
+void WalkingBehaviour::RetimeSwing(double t_s, double touchdown_s, const RobotDynamics& dyn, const WalkingInput& in) {
+  // Thesis 6.1.1 applied: the swing lands at the chosen time. Moves of less than half a tick are
+  // not applied (the gait acts on whole ticks).
+  const bool move = std::isfinite(touchdown_s) && std::fabs(touchdown_s - gait_.touchdown_s()) >= 0.5 * dt_s_ &&
+                    touchdown_s > t_s + 2.0 * dt_s_;
+  if (move && gait_.phase() == GaitPhase::kSwing && !steps_.empty()) {
+    // From the sole target commanded now (the Eq. 5.4 blend included) to the adjusted foothold.
+    wbc::FrameTarget from;
+    SwingTarget(t_s, &from);
+    const ScheduledStep& s = steps_[0];
+    Vec3 p1 = s.target.pose.pos_m;
+    p1.head<2>() += placement_m_;
+    p1.z() -= config_.touchdown_depth_m;
+    if (Ok(swing_.Replan(t_s, from, p1, touchdown_s, swing_stairs_ ? config_.swing_stairs : config_.swing)) &&
+        Ok(gait_.Retime(touchdown_s))) {
+      ShiftQueue(touchdown_s - steps_[0].touchdown_s);
+      swing_baked_m_ = placement_m_;
+      blend_t0_s_ = t_s;
+      ++stats_.swing_retimes;
+      if (!retimed_this_swing_) ++stats_.retimed_swings;
+      retimed_this_swing_ = true;
+      stats_.max_retime_s = std::fmax(stats_.max_retime_s, std::fabs(touchdown_s - liftoff_touchdown_s_));
+    }
+  }
+  // The CoM plan (its CoP, CoM and weight-transfer times) follows the new touchdown: a replan
+  // from the last plan's state with the re-timed queue once the plan in force is more than
+  // kRetimeReplan_s off and the touchdown far enough ahead for the hand-off (L ticks + 10).
+  constexpr double kRetimeReplan_s = 0.02;  // 20 ticks: a replan's own latency
+  const double lead_s = static_cast<double>(config_.handoff.latency_ticks + 10) * dt_s_;
+  if (mode_ == WalkMode::kWalking && gait_.phase() == GaitPhase::kSwing && !planner_.in_flight() && !awaiting_plan_ &&
+      std::fabs(gait_.touchdown_s() - plan_touchdown_s_) > kRetimeReplan_s && gait_.touchdown_s() - t_s > lead_s) {
+    Replan(t_s, dyn, in);
+    if (awaiting_plan_) ++stats_.retime_replans;
+  }
+}
+
+void WalkingBehaviour::SwingTarget(double t_s, wbc::FrameTarget* f) const {
+  IgnoreStatus(swing_.Sample(t_s, f), "the swing was planned at liftoff (OnLiftoff)");
+  if (!swing_.replanned()) {
+    // Eq. 5.4: the placement feedback blended in over the swing (position only).
+    const double swing_s = swing_.end_s() - swing_.start_s();
+    const double a = swing_s > 0.0 ? Clamp((t_s - swing_.start_s()) / swing_s, 0.0, 1.0) : 1.0;
+    f->pos_m.head<2>() += a * placement_m_;
+    // With the middle level the blend's own rate is fed forward (the foot PD otherwise damps
+    // the re-targeting towards the spline's velocity and the foot lands short).
+    if (config_.middle.strategy != MiddleStrategy::kOff && swing_s > 0.0 && a < 1.0) {
+      f->vel_mps.head<2>() += placement_m_ / swing_s;
+    }
+    return;
+  }
+  // Re-timed: the swing lands on the foothold of its last re-plan; Eq. 5.4 blends in what the
+  // placement moved since, over the rest of the swing.
+  const double rest_s = swing_.end_s() - blend_t0_s_;
+  const Vec2 d = placement_m_ - swing_baked_m_;
+  const double a = rest_s > 0.0 ? Clamp((t_s - blend_t0_s_) / rest_s, 0.0, 1.0) : 1.0;
+  f->pos_m.head<2>() += a * d;
+  if (rest_s > 0.0 && a < 1.0) f->vel_mps.head<2>() += d / rest_s;
 }
 
 void WalkingBehaviour::UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {
@@ -610,16 +688,7 @@ void WalkingBehaviour::FootTargets(double t_s, const RobotDynamics& dyn, wbc::Id
     wbc::FrameTarget f;
     const bool swinging = gait_.swinging() && SideIndex(gait_.swing_side()) == c;
     if (swinging && gait_.phase() == GaitPhase::kSwing) {
-      IgnoreStatus(swing_.Sample(t_s, &f), "the swing was planned at liftoff (OnLiftoff)");
-      // Eq. 5.4: the placement feedback blended in over the swing (position only).
-      const double swing_s = swing_.end_s() - swing_.start_s();
-      const double a = swing_s > 0.0 ? Clamp((t_s - swing_.start_s()) / swing_s, 0.0, 1.0) : 1.0;
-      f.pos_m.head<2>() += a * placement_m_;
-      // With the middle level the blend's own rate is fed forward (the foot PD otherwise damps
-      // the re-targeting towards the spline's velocity and the foot lands short).
-      if (config_.middle.strategy != MiddleStrategy::kOff && swing_s > 0.0 && a < 1.0) {
-        f.vel_mps.head<2>() += placement_m_ / swing_s;
-      }
+      SwingTarget(t_s, &f);
     } else if (swinging) {
       // 4.2.1 late touchdown: straight down, fast.
       Vec3 p;
@@ -664,6 +733,14 @@ void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
   if (planner_.Update(tick_) && awaiting_plan_) {
     awaiting_plan_ = false;
     steps_ = pending_steps_;
+    // Steps that touched down while the plan was in flight are done (step timing: a replan
+    // requested in the swing may be published after an early touchdown).
+    for (std::uint32_t k = pending_touchdowns_; k < touchdowns_ && !steps_.empty(); ++k) PopFront(&steps_);
+    if (MiddleOptimisesTiming(config_.middle.strategy) && gait_.swinging() && !steps_.empty()) {
+      // The plan's timing of this swing; the queue follows the swing's (re-timed) touchdown.
+      plan_touchdown_s_ = steps_[0].touchdown_s;
+      ShiftQueue(gait_.touchdown_s() - steps_[0].touchdown_s);
+    }
     if (mode_ == WalkMode::kStarting) {
       mode_ = WalkMode::kWalking;
       ++stats_.walks;
@@ -702,8 +779,17 @@ void WalkingBehaviour::Tick(const RobotDynamics& dyn, const wbc::ConfigVec& q, c
     // Thesis 5.2.3: with the middle level the CoM plan is made again at every touchdown, from
     // the estimated state and the actual stance foot (the once-per-swing replan stays too).
     if (config_.middle.strategy != MiddleStrategy::kOff && mode_ == WalkMode::kWalking && !steps_.empty()) {
+      // Step timing: a replan for a re-timed touchdown may still be in flight; this one follows.
+      touchdown_replan_due_ = MiddleOptimisesTiming(config_.middle.strategy) && planner_.in_flight();
       Replan(t_s, dyn, in);
       replanned_this_step_ = false;
+    }
+  } else if (touchdown_replan_due_ && !planner_.in_flight() && !awaiting_plan_) {
+    touchdown_replan_due_ = false;
+    if (mode_ == WalkMode::kWalking && !steps_.empty()) {
+      const bool swinging = gait_.swinging();
+      Replan(t_s, dyn, in);
+      if (!swinging) replanned_this_step_ = false;
     }
   }
   if (ev & kEventPause) {

@@ -76,6 +76,12 @@ struct WalkingStats {
   double distance_planned_m = 0.0;        // walking-frame translation of generated steps
   double max_placement_error_m = 0.0;     // largest |actual - target| touchdown position (xy)
   double last_placement_error_m = 0.0;
+  // Step timing (config.middle, thesis 6.1.1): swing re-plans to a moved touchdown, the swings
+  // that had one, the replans requested for a re-timed touchdown, the largest |touchdown moved|.
+  std::uint32_t swing_retimes = 0;
+  std::uint32_t retimed_swings = 0;
+  std::uint32_t retime_replans = 0;
+  double max_retime_s = 0.0;
 };
 
 class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
@@ -146,6 +152,9 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   void FootTargets(double t_s, const RobotDynamics& dyn, wbc::IdTargets* t);
   void UpdatePlacement(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
   void UpdateMiddle(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
+  void RetimeSwing(double t_s, double touchdown_s, const RobotDynamics& dyn, const WalkingInput& in);
+  void SwingTarget(double t_s, wbc::FrameTarget* f) const;
+  void ShiftQueue(double delta_s);
   double DoubleSupportOf(double step_time_s) const;
 
   WalkingConfig config_;
@@ -193,6 +202,20 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   double alpha_ = 0.0;
 
   Vec2 placement_m_ = Vec2::Zero();  // foot placement feedback of the current swing (world xy)
+  // Step timing: the swing's touchdown in the plan in force (the queue and the gait carry the
+  // re-timed one), the placement already inside the re-planned swing and the start of the Eq. 5.4
+  // blend of the rest (liftoff, or the last re-plan), the shape the swing was planned with.
+  double plan_touchdown_s_ = 0.0;
+  double liftoff_touchdown_s_ = 0.0;  // the swing's planned touchdown at its liftoff
+  Vec2 swing_baked_m_ = Vec2::Zero();
+  double blend_t0_s_ = 0.0;
+  bool swing_stairs_ = false;
+  bool retimed_this_swing_ = false;
+  // Touchdowns so far, and at the request in flight: a plan published after a touchdown drops
+  // the steps that have landed since its request.
+  std::uint32_t touchdowns_ = 0;
+  std::uint32_t pending_touchdowns_ = 0;
+  bool touchdown_replan_due_ = false;  // a touchdown's replan (middle level) waits for the hand-off
   StepAdjuster adjuster_;             // the middle level (config_.middle)
   StepAdjusterOutput middle_out_;
   Vec3 com_target_ = Vec3::Zero();

@@ -54,9 +54,6 @@ Status ValidateWalkingConfig(const WalkingConfig& c) {
       c.plan_steps < 1 || c.plan_steps > 8 || !c.joint_posture_rad.allFinite()) {
     return Status::kInvalidInput;
   }
-  // The behaviour applies the foothold only: re-timing the swing (6.1.1) is not built, so the
-  // strategies that choose a touchdown time are refused rather than computed and ignored.
-  if (MiddleOptimisesTiming(c.middle.strategy)) return Status::kInvalidInput;
   if (c.default_step_time_s < c.limits.min_step_time_s || c.default_step_time_s > c.limits.max_step_time_s) {
     return Status::kInvalidInput;
   }

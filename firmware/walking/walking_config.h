@@ -71,8 +71,8 @@ struct WalkingConfig {
   double placement_max_m = 0.15;
   // The middle level (thesis 5.2, 6.1.1; step_adjuster.h): the swing's foothold (and touchdown
   // time) re-optimised from the estimated CoM with the plan's value function. Off by default.
-  // When on it replaces placement_gain's feedback. Only kOff and kPlacement are accepted
-  // (ValidateWalkingConfig): the swing is not re-timed yet.
+  // When on it replaces placement_gain's feedback. With timing (kTiming, kPlacementAndTiming) the
+  // swing, the gait's single support, the queue and the CoM plan follow the chosen touchdown.
   MiddleLevelConfig middle;
   // Eq. 4.3: alpha ramps from 0 to 1 over this after each touchdown.
   double offset_ramp_s = 0.1;
