@@ -426,6 +426,7 @@ void WalkingBehaviour::OnLiftoff(double t_s, const RobotDynamics& dyn) {
   blend_t0_s_ = t_s;
   swing_stairs_ = stairs;
   retimed_this_swing_ = false;
+  retime_replanned_this_swing_ = false;
 }
 
 void WalkingBehaviour::OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed) {
@@ -616,14 +617,20 @@ void WalkingBehaviour::RetimeSwing(double t_s, double touchdown_s, const RobotDy
       stats_.max_retime_s = std::fmax(stats_.max_retime_s, std::fabs(touchdown_s - liftoff_touchdown_s_));
     }
   }
-  // The CoM plan (its CoP, CoM and weight-transfer times) follows the new touchdown: a replan
-  // from the last plan's state with the re-timed queue once the plan in force is more than
+  // The CoM plan (its CoP, CoM and weight-transfer times) follows the new touchdown: the
+  // once-per-swing replan (replan_fraction) and the touchdown's replan take the re-timed queue;
+  // after the former, one more replan per swing when the plan in force is more than
   // kRetimeReplan_s off and the touchdown far enough ahead for the hand-off (L ticks + 10).
-  constexpr double kRetimeReplan_s = 0.02;  // 20 ticks: a replan's own latency
+  // Evidence (sim --scenario walk --middle timing, no push): on the plan the chosen touchdown
+  // jitters by +-30 ms from tick to tick; replanning whenever it was 20 ms off made every plan
+  // agree with the last choice, and the steps shortened each other to timing_min_s and fell.
+  constexpr double kRetimeReplan_s = 0.05;
   const double lead_s = static_cast<double>(config_.handoff.latency_ticks + 10) * dt_s_;
-  if (mode_ == WalkMode::kWalking && gait_.phase() == GaitPhase::kSwing && !planner_.in_flight() && !awaiting_plan_ &&
+  if (mode_ == WalkMode::kWalking && gait_.phase() == GaitPhase::kSwing && replanned_this_step_ &&
+      !retime_replanned_this_swing_ && !planner_.in_flight() && !awaiting_plan_ &&
       std::fabs(gait_.touchdown_s() - plan_touchdown_s_) > kRetimeReplan_s && gait_.touchdown_s() - t_s > lead_s) {
     Replan(t_s, dyn, in);
+    retime_replanned_this_swing_ = true;
     if (awaiting_plan_) ++stats_.retime_replans;
   }
 }

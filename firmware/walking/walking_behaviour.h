@@ -211,6 +211,7 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   double blend_t0_s_ = 0.0;
   bool swing_stairs_ = false;
   bool retimed_this_swing_ = false;
+  bool retime_replanned_this_swing_ = false;
   // Touchdowns so far, and at the request in flight: a plan published after a touchdown drops
   // the steps that have landed since its request.
   std::uint32_t touchdowns_ = 0;
