@@ -54,7 +54,10 @@ struct MiddleLevelConfig {
   // with --middle off fell; 1000 to 10000 recovered all of the README's scan cases that w = 1 did.
   double placement_weight = 3000.0;
   double timing_window_s = 0.05;  // 6.1.1 per-solve window around the previous optimum
-  double timing_min_s = 0.3;      // shortest single support a re-timed swing may have [s]
+  // Shortest single support a re-timed swing may have [s] (nominal 0.7 s at 0.8 s steps). 0.55:
+  // at 0.3 and 0.45 the forward and lateral pushes of the README's scan shortened the swing so
+  // much that the leg could not follow the descent, landed late and fell (README, step timing).
+  double timing_min_s = 0.55;
   double timing_max_extra_s = 0.3;  // at most this much later than planned at liftoff [s]
   // Largest |p - p*| the adjustment may have [m] (the region bounds it too).
   double max_adjustment_m = 0.4;

@@ -13,3 +13,14 @@ else
 walk-tests:
 	$(Q)echo 'walk-tests: the simulation runs on the host only' >&2; exit 2
 endif
+
+# The Fig. 6.1 comparison on the full robot (not in make test: 256 walks of 9 s, minutes on 2
+# cores): pushes x strategies, table and plot into build/walk_push_grid (firmware/walking/README.md).
+.PHONY: walk-push-grid
+ifeq ($(IS_HOST),1)
+walk-push-grid: $(BUILD)/bin/sim
+	$(Q)/usr/bin/python3 tools/walk_push_grid/walk_push_grid.py --sim $(BUILD)/bin/sim --out $(BUILD)/walk_push_grid -j 2
+else
+walk-push-grid:
+	$(Q)echo 'walk-push-grid: the simulation runs on the host only' >&2; exit 2
+endif
