@@ -2,6 +2,8 @@
 // from the foot force with arming and debouncing, early / late / missed touchdowns.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "firmware/walking/gait_state_machine.h"
 
 namespace fw::walking {
@@ -133,6 +135,40 @@ TEST(GaitStateMachine, BadScheduleAndConfigAreRejected) {
   ASSERT_EQ(g.phase(), GaitPhase::kSwing);
   EXPECT_EQ(RunTicks(&g, 0.2, 0.28, NAN, kLoad) & kEventTouchdown, 0u);
   EXPECT_EQ(g.phase(), GaitPhase::kSwing);
+}
+
+// Step timing (6.1.1): a re-timed swing ends where it was moved to (earlier: late at the new
+// time, not the old one; later: no late swing until the new time); refused outside a swing.
+TEST(GaitStateMachine, RetimeMovesTheEndOfTheSingleSupport) {
+  GaitStateMachine g;
+  ASSERT_EQ(g.Configure(GaitConfig{}), Status::kOk);
+  EXPECT_EQ(g.Retime(0.7), Status::kNotReady) << "not swinging";
+  ASSERT_EQ(g.Schedule(FootSide::kLeft, 0.2, 0.8), Status::kOk);
+  EXPECT_EQ(g.Retime(0.7), Status::kNotReady) << "double support";
+  RunTicks(&g, 0.0, 0.21, kLoad, kLoad);
+  ASSERT_EQ(g.phase(), GaitPhase::kSwing);
+  EXPECT_EQ(g.Retime(0.2), Status::kInvalidInput) << "not after the liftoff";
+  EXPECT_EQ(g.Retime(std::nan("")), Status::kInvalidInput);
+  EXPECT_DOUBLE_EQ(g.touchdown_s(), 0.8);
+  ASSERT_EQ(g.Retime(0.65), Status::kOk);
+  EXPECT_DOUBLE_EQ(g.touchdown_s(), 0.65);
+  double t_late = -1;
+  RunTicks(&g, 0.21, 0.7, 0.0, kLoad, true, &t_late, kEventLate);
+  EXPECT_NEAR(t_late, 0.65, 1.5 * kDt) << "late at the re-timed touchdown";
+  EXPECT_EQ(g.Retime(0.9), Status::kNotReady) << "a late swing is not re-timed";
+  // Landing now counts as a (late) touchdown of the re-timed step.
+  const std::uint32_t e = RunTicks(&g, 0.7, 0.71, kLoad, kLoad);
+  EXPECT_TRUE(e & kEventTouchdown);
+  // Lengthened: no late swing before the new time, landing then is on time.
+  ASSERT_EQ(g.Schedule(FootSide::kRight, 0.8, 1.4), Status::kOk);
+  RunTicks(&g, 0.71, 0.81, kLoad, kLoad);
+  ASSERT_EQ(g.phase(), GaitPhase::kSwing);
+  ASSERT_EQ(g.Retime(1.6), Status::kOk);
+  EXPECT_EQ(RunTicks(&g, 0.81, 1.595, kLoad, 0.0) & kEventLate, 0u);
+  const std::uint32_t e2 = RunTicks(&g, 1.595, 1.61, kLoad, kLoad);
+  EXPECT_TRUE(e2 & kEventTouchdown);
+  EXPECT_FALSE(e2 & kEventEarlyTouchdown);
+  EXPECT_EQ(g.counters().late_touchdowns, 1u) << "only the first one";
 }
 
 }  // namespace

@@ -91,5 +91,58 @@ TEST(SwingTrajectory, TouchdownVelocityAndBadInput) {
   EXPECT_FALSE(t.planned());
 }
 
+// Step timing (6.1.1): a swing re-planned mid-air to a moved touchdown and foothold continues
+// from the state it was commanded at (position, velocity and acceleration at the re-plan
+// instant), lands on the new foothold at the new time at rest in xy, and its samples are the
+// derivatives of each other (finite differences). Shortened before and after the apex, lengthened.
+TEST(SwingTrajectory, ReplanContinuesFromTheCommandedStateAndLandsAtTheNewTime) {
+  SwingShape shape;
+  shape.touchdown_velocity_mps = -0.1;
+  struct Case {
+    double t_replan, end;
+  };
+  for (const Case k : {Case{2.15, 2.45}, Case{2.4, 2.55}, Case{2.2, 2.9}}) {
+    SwingTrajectory s;
+    ASSERT_EQ(s.Plan(Vec3(0, 0.1, 0), Mat3::Identity(), Vec3(0.5, 0.12, 0), Rz(0.2), 2.0, 0.7, shape), Status::kOk);
+    wbc::FrameTarget from;
+    ASSERT_EQ(s.Sample(k.t_replan, &from), Status::kOk);
+    from.vel_mps.x() += 0.05;  // the commanded state includes the Eq. 5.4 blend's rate
+    from.pos_m.y() += 0.01;
+    const Vec3 p1(0.6, 0.05, 0.0);
+    EXPECT_EQ(s.Replan(k.t_replan, from, p1, k.t_replan, shape), Status::kInvalidInput) << "ends now";
+    ASSERT_EQ(s.Replan(k.t_replan, from, p1, k.end, shape), Status::kOk);
+    EXPECT_TRUE(s.replanned());
+    EXPECT_NEAR(s.end_s(), k.end, 1e-12);
+    wbc::FrameTarget a;
+    ASSERT_EQ(s.Sample(k.t_replan, &a), Status::kOk);
+    EXPECT_TRUE(a.pos_m.isApprox(from.pos_m, 1e-12)) << a.pos_m.transpose() << " vs " << from.pos_m.transpose();
+    EXPECT_LT((a.vel_mps - from.vel_mps).norm(), 1e-12);
+    EXPECT_LT((a.acc_mps2 - from.acc_mps2).norm(), 1e-9);
+    EXPECT_TRUE(a.rot.isApprox(from.rot, 1e-12));
+    EXPECT_LT((a.angvel_radps - from.angvel_radps).norm(), 1e-12);
+    wbc::FrameTarget e;
+    ASSERT_EQ(s.Sample(k.end, &e), Status::kOk);
+    EXPECT_LT((e.pos_m - p1).norm(), 1e-12) << "on the new foothold at the new time";
+    EXPECT_LT(e.vel_mps.head<2>().norm(), 1e-12);
+    ASSERT_EQ(s.Sample(k.end - 1e-7, &e), Status::kOk);
+    EXPECT_NEAR(e.vel_mps.z(), -0.1, 1e-4) << "comes down with the shape's touchdown velocity";
+    EXPECT_TRUE(e.rot.isApprox(Rz(0.2), 1e-9));
+    // Finite differences of position and velocity along the rest of the swing.
+    constexpr double h = 1e-6;
+    for (double t = k.t_replan + 0.0037; t < k.end - 0.005; t += 0.01) {  // off the segment ends (jerk steps there)
+      wbc::FrameTarget m, p;
+      (void)s.Sample(t - h, &m);
+      (void)s.Sample(t + h, &p);
+      wbc::FrameTarget c;
+      (void)s.Sample(t, &c);
+      EXPECT_LT(((p.pos_m - m.pos_m) / (2 * h) - c.vel_mps).norm(), 1e-5) << "t " << t;
+      EXPECT_LT(((p.vel_mps - m.vel_mps) / (2 * h) - c.acc_mps2).norm(), 1e-4 * (1.0 + c.acc_mps2.norm())) << "t " << t;
+      EXPECT_GE(c.pos_m.z(), -1e-9) << "stays above the ground";
+    }
+  }
+  SwingTrajectory unplanned;
+  EXPECT_EQ(unplanned.Replan(0.0, wbc::FrameTarget{}, Vec3::Zero(), 1.0, shape), Status::kNotReady);
+}
+
 }  // namespace
 }  // namespace fw::walking
