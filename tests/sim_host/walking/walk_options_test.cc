@@ -28,6 +28,24 @@ std::string Write(const char* text) {
   return path;
 }
 
+// --middle: off, placement, timing and all reach the options; flywheel is refused by name (not
+// built), anything else with the accepted values.
+TEST(WalkOptions, MiddleStrategies) {
+  for (const char* m : {"off", "placement", "timing", "all"}) {
+    SimOptions o;
+    std::string e;
+    ASSERT_EQ(Parse({"--scenario", "walk", "--middle", m}, &o, &e), 0) << m << ": " << e;
+    EXPECT_EQ(o.walk.middle, m);
+  }
+  SimOptions o;
+  std::string e;
+  EXPECT_NE(Parse({"--scenario", "walk", "--middle", "flywheel"}, &o, &e), 0);
+  EXPECT_NE(e.find("'flywheel' is not built yet"), std::string::npos) << e;
+  e.clear();
+  EXPECT_NE(Parse({"--scenario", "walk", "--middle", "fast"}, &o, &e), 0);
+  EXPECT_NE(e.find("needs off, placement, timing or all, got 'fast'"), std::string::npos) << e;
+}
+
 TEST(WalkOptions, ValuesAndTerrainReachTheOptions) {
   SimOptions o;
   std::string e;
