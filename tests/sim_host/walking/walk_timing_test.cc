@@ -73,7 +73,7 @@ TEST(WalkTiming, AForwardPushMakesTheSwingLandEarlier) {
 // From `make walk-push-grid` (README): falls with placement alone, walked through
 // with placement + timing.
 TEST(WalkTiming, PlacementAndTimingRecoverAPushThatPlacementAloneDoesNot) {
-  const char* push = "t=5.0,body=pelvis,fy=-700,dur=0.1";
+  const char* push = "t=5.0,body=pelvis,fy=800,dur=0.1";  // 80 N s to the left, early single support
   TimedRecord placement, both;
   RunTimed("placement", push, 5.0, &placement);
   RunTimed("all", push, 5.0, &both);
