@@ -145,6 +145,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
     // With an operator channel the operator gives the walking commands.
     if (options.operator_link.port != 0) controller_config_->walk_command = walking::MotionCommand{};
   }
+  // --middle flywheel (scenarios stand and one_foot; sim_options.cc refuses the others).
+  controller_config_->balance.flywheel.enabled = options.scenario != "walk" && options.walk.middle == "flywheel";
   controller_config_->model_error_compensation = options.model_error.compensation;
   controller_config_->model_error_start_s = options.model_error.compensation_start_s;
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);

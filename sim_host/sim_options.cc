@@ -418,6 +418,10 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
     return -1;
   }
   if (!ApplyManipulationOptions(raw.manipulation, opt.scenario, &opt.manipulation, error)) return -1;
+  if (opt.walk.middle == "flywheel" && opt.scenario != "stand" && opt.scenario != "one_foot") {
+    *error = "--middle flywheel: built for --scenario stand and one_foot only, not " + opt.scenario;
+    return -1;
+  }
   if (opt.terrain == "space" && app->count("--gravity") == 0) opt.gravity_mps2 = 0.0;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;
   *o = opt;

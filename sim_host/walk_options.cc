@@ -75,16 +75,17 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
           "", ""))
       ->group(group);
   app->add_option("--middle", w->middle,
-                  "middle level while walking (thesis 5.2): off (default) or placement (the swing's foothold "
-                  "re-optimised every tick from the estimated CoM with the plan's value function); timing, "
-                  "flywheel and all are not built yet")
+                  "middle level (thesis Ch. 5): off (default); placement while walking (the swing's foothold "
+                  "re-optimised every tick from the estimated CoM with the plan's value function); flywheel "
+                  "for stand and one_foot (the LIP+flywheel QPs of 5.3 set CoP, angular momentum rate and "
+                  "torso lean); timing and all are not built yet")
       ->check(CLI::Validator(
           [](std::string& v) {
-            if (v == "off" || v == "placement") return std::string();
-            if (v == "timing" || v == "flywheel" || v == "all") {
-              return "'" + v + "' is not built yet (the walking loop re-optimises the foothold only)";
+            if (v == "off" || v == "placement" || v == "flywheel") return std::string();
+            if (v == "timing" || v == "all") {
+              return "'" + v + "' is not built yet (walking re-optimises the foothold; standing has flywheel)";
             }
-            return "needs off or placement, got '" + v + "'";
+            return "needs off, placement or flywheel, got '" + v + "'";
           },
           "", ""))
       ->group(group);

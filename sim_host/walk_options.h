@@ -23,7 +23,7 @@ struct WalkOptions {
   double value_weight = -1.0;  // --value-function W (ID weight w_V of Eq. 3.22; < 0: default)
   double command_t_s = 0.0;    // --walk-start T: command time (0: as soon as the controller balances)
   double middle_weight = -1.0;  // --middle-weight W: w of Eq. 5.3 (< 0: the firmware default)
-  std::string middle = "off";  // --middle off|placement (step_adjuster.h)
+  std::string middle = "off";  // --middle off|placement (walk, step_adjuster.h)|flywheel (stand, one_foot)
 };
 
 // Adds the walking options to sim's CLI11 parser (group "walking (scenario walk)"), bound to *w.

@@ -1,6 +1,7 @@
 // standing_balance.cc: the standing balance behaviour and the scenario scripts.
 #include "firmware/behaviour/standing_balance.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "firmware/behaviour/min_jerk.h"
@@ -100,6 +101,11 @@ Status StandingBalance::Configure(const BalanceConfig& config, const wbc::IdPara
     }
   }
   if (!Ok(wbc::ValidateIdParams(id_params))) return Status::kInvalidInput;
+  if (config.flywheel.enabled) {
+    const Status fs = flywheel_.Configure(config.flywheel, RobotDynamics::Mass(), config.flywheel.com_height_m,
+                                          robot::kGravity_mps2);
+    if (!Ok(fs)) return fs;
+  }
   config_ = config;
   id_params_ = id_params;
   configured_ = true;
@@ -122,6 +128,10 @@ Status StandingBalance::Start(const BehaviourContext& ctx) {
   if (Ok(s)) s = dyn.FramePlacement(id_params_.pelvis_frame, &pelvis_rot_, &p);
   if (Ok(s) && id_params_.torso_frame >= 0) s = dyn.FramePlacement(id_params_.torso_frame, &torso_rot_, &p);
   com_target_ = com_start_;
+  flywheel_.Reset();
+  flywheel_last_t_s_ = -1.0;
+  flywheel_out_ = FlywheelBalanceOutput{};
+  flywheel_status_ = Status::kOk;
   return s;
 }
 
@@ -208,7 +218,88 @@ Status StandingBalance::Step(const BehaviourContext& ctx, wbc::IdTargets* t) {
   for (int j = 0; j < wbc::kNumJoints; ++j) {
     t->joint_q_ref_rad[j] = config_.posture_joint[static_cast<std::size_t>(j)] ? config_.joint_posture_rad[j] : q(7 + j);
   }
+  if (config_.flywheel.enabled) ApplyFlywheel(ctx, t);
   return Status::kOk;
+}
+
+void StandingBalance::ApplyFlywheel(const BehaviourContext& ctx, wbc::IdTargets* t) {
+  const RobotDynamics& dyn = ctx.dyn;
+  FlywheelBalanceInput& in = flywheel_in_;
+  // Support box: the axis-aligned bounds of the planned supporting soles' rectangles (the ID's,
+  // margin included) at their Start() poses; the soles' mean height is the LIPFM's ground.
+  Vec2 lo = Vec2::Constant(1e9), hi = Vec2::Constant(-1e9);
+  double ground_z_m = 0.0;
+  int supporting = 0;
+  for (std::size_t c = 0; c < 2; ++c) {
+    if (!t->in_contact[c]) continue;
+    const wbc::ContactParams& cp = id_params_.contacts[c];
+    for (int corner = 0; corner < 4; ++corner) {
+      const Vec3 local((corner & 1) != 0 ? cp.x_max_m : cp.x_min_m, (corner & 2) != 0 ? cp.y_max_m : cp.y_min_m, 0.0);
+      const Vec2 w = (sole_pos_[c] + sole_rot_[c] * local).head<2>();
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    ground_z_m += sole_pos_[c].z();
+    ++supporting;
+  }
+  if (supporting == 0) {  // no support planned: nothing to balance on, keep the script's targets
+    flywheel_status_ = Status::kNotReady;
+    return;
+  }
+  ground_z_m /= supporting;
+  // The CoM of the LIPFM is the true one: the model's plus the estimated offset (thesis 3.7; the
+  // controller moves the CoM target by -offset and applies F_err at the CoM for the ID).
+  const estimation::ComOffsetOutput& co = ctx.est.com_offset;
+  const Vec3 offset = co.valid && co.offset_world_m.allFinite() ? Vec3(co.offset_world_m.x(), co.offset_world_m.y(), 0.0)
+                                                                 : Vec3::Zero();
+  in.com_m = dyn.CoM() + offset;
+  in.com_vel_mps = dyn.CoMVelocity();
+  in.angular_momentum_Nms = dyn.CentroidalMomentum().tail<3>();
+  Mat3 torso_rot;
+  Vec3 p;
+  const int lean_frame = id_params_.torso_frame >= 0 ? id_params_.torso_frame : id_params_.pelvis_frame;
+  const Mat3& lean_ref = id_params_.torso_frame >= 0 ? torso_rot_ : pelvis_rot_;
+  IgnoreStatus(dyn.FramePlacement(lean_frame, &torso_rot, &p), "the frames were validated in Configure");
+  in.torso_lean_rad = LeanOf(torso_rot, lean_ref);
+  in.reference_xy_m = t->com_pos_m.head<2>();
+  in.reference_vel_xy_mps = t->com_vel_mps.head<2>();
+  in.support_min_xy_m = lo;
+  in.support_max_xy_m = hi;
+  in.com_height_m = in.com_m.z() - ground_z_m;
+  in.dt_s = flywheel_last_t_s_ >= 0.0 ? std::clamp(ctx.t_s - flywheel_last_t_s_, 0.0, 0.1) : 0.0;
+  flywheel_last_t_s_ = ctx.t_s;
+  flywheel_status_ = flywheel_.Step(in, &flywheel_out_);
+  const FlywheelBalanceOutput& o = flywheel_out_;
+  // CoM: the LIPFM acceleration as the feedforward, no PD in the plane (the QP is the feedback).
+  t->com_pos_m.head<2>() = in.com_m.head<2>();
+  t->com_vel_mps.head<2>() = in.com_vel_mps.head<2>();
+  t->com_acc_mps2.head<2>() = o.com_acc_xy_mps2;
+  // Ldot* = -K_L L + Ldot_d in the ID: Ldot_d = tau + K_L L_planned, so in x, y the ID's damping
+  // acts towards the planned momentum, Ldot* = tau - K_L (L - L_planned) (5.3.2: z stays a pure
+  // damping term).
+  t->angular_momentum_rate_Nm = o.angular_momentum_rate_Nm;
+  t->angular_momentum_rate_Nm.head<2>() += id_params_.gains.angular_momentum_kd * o.momentum_xy_Nms;
+  // Lean: the torso and the pelvis follow the flywheel's angle, rate and acceleration.
+  const Vec3 w(o.lean_rate_radps.x(), o.lean_rate_radps.y(), 0.0);
+  const Vec3 alpha(o.lean_acc_radps2.x(), o.lean_acc_radps2.y(), 0.0);
+  t->torso.rot = LeanedRotation(torso_rot_, o.lean_rad);
+  t->torso.angvel_radps = w;
+  t->torso.angacc_radps2 = alpha;
+  // The pelvis takes the sagittal lean only (the hip strategy); rolling it on one foot swings the
+  // free leg's hip down and the free foot into the ground (ODE simulation, pushes to the right).
+  t->pelvis.rot = LeanedRotation(pelvis_rot_, Vec2(0.0, o.lean_rad.y()));
+  t->pelvis.angvel_radps = Vec3(0.0, w.y(), 0.0);
+  t->pelvis.angacc_radps2 = Vec3(0.0, alpha.y(), 0.0);
+  // CoP: each supporting sole at the desired CoP's forward position; in double support the
+  // lateral position sets the weight share (Eq. 3.26).
+  for (std::size_t c = 0; c < 2; ++c) {
+    const Vec3 d = sole_rot_[c].transpose() * Vec3(o.cop_xy_m.x() - sole_pos_[c].x(), o.cop_xy_m.y() - sole_pos_[c].y(), 0.0);
+    t->cop_sole_m[c] = supporting == 1 ? Vec2(d.head<2>()) : Vec2(d.x(), 0.0);
+  }
+  if (supporting == 2) {
+    const double span = sole_pos_[0].y() - sole_pos_[1].y();
+    if (std::fabs(span) > 1e-3) t->weight_left = std::clamp((o.cop_xy_m.y() - sole_pos_[1].y()) / span, 0.0, 1.0);
+  }
 }
 
 }  // namespace fw::behaviour

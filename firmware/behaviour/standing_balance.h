@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "firmware/behaviour/behaviour.h"
+#include "firmware/behaviour/flywheel_balance.h"
 #include "firmware/core/fixed_vector.h"
 #include "hal/status.h"
 #include "firmware/core/types.h"
@@ -55,6 +56,10 @@ struct BalanceConfig {
   // their measured angles: damping only, their motion comes from the CoM and feet terms).
   wbc::JointVec joint_posture_rad = wbc::JointVec::Zero();
   std::array<bool, wbc::kNumJoints> posture_joint{};  // true: held at joint_posture_rad
+  // Thesis 5.3 angular momentum controller (flywheel_balance.h); off by default. When enabled,
+  // the script's CoM keyframes become the reference point of the LIPFM QPs, which set the CoM
+  // acceleration, the CoP, the angular momentum rate and the torso / pelvis lean.
+  FlywheelBalanceConfig flywheel;
 };
 
 class StandingBalance final : public WholeBodyBehaviour {
@@ -75,9 +80,14 @@ class StandingBalance final : public WholeBodyBehaviour {
   bool finished() const { return started_ && keyframe_ >= static_cast<int>(config_.script.size()); }
   // The CoM target of the last Step without any compensation offset (world, m).
   const Vec3& com_target() const { return com_target_; }
+  // The flywheel controller's last output and status (zero / kOk when it is off).
+  const FlywheelBalanceOutput& flywheel_output() const { return flywheel_out_; }
+  Status flywheel_status() const { return flywheel_status_; }
 
  private:
   Vec3 AnchorPoint(ComAnchor a) const;
+  // Replaces the CoM, CoP, angular momentum and lean targets of *t by the flywheel QPs'.
+  void ApplyFlywheel(const BehaviourContext& ctx, wbc::IdTargets* t);
 
   BalanceConfig config_;
   wbc::IdParams id_params_;
@@ -91,6 +101,11 @@ class StandingBalance final : public WholeBodyBehaviour {
   Mat3 pelvis_rot_ = Mat3::Identity();
   Mat3 torso_rot_ = Mat3::Identity();
   Vec3 com_target_ = Vec3::Zero();
+  FlywheelBalance flywheel_;
+  FlywheelBalanceInput flywheel_in_;
+  FlywheelBalanceOutput flywheel_out_;
+  Status flywheel_status_ = Status::kOk;
+  double flywheel_last_t_s_ = -1.0;  // controller time of the previous flywheel step, < 0 before
 };
 
 }  // namespace fw::behaviour

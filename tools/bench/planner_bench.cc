@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "firmware/behaviour/flywheel_balance.h"
 #include "firmware/middle/flywheel_qp.h"
 #include "firmware/middle/foot_placement_qp.h"
 #include "firmware/middle/step_timing.h"
@@ -128,6 +129,32 @@ void BM_FlywheelQp(benchmark::State& state) {
   state.counters["held"] = out.terminal_held ? 1 : 0;
 }
 BENCHMARK(BM_FlywheelQp)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The standing controller's flywheel step (firmware/behaviour/flywheel_balance.h): both planes'
+// QPs per call, as every tick on one foot. Arg 0: balanced at rest; arg 1: just after a forward
+// push (0.35 m/s, the CoP bound and the angle rows active), a new state every call.
+void BM_FlywheelBalanceStep(benchmark::State& state) {
+  static fw::behaviour::FlywheelBalance f;
+  fw::behaviour::FlywheelBalanceConfig c;
+  c.enabled = true;
+  (void)f.Configure(c, 174.3, 1.15, 9.81);
+  fw::behaviour::FlywheelBalanceInput in;
+  in.com_m = Vec3(0.0, 0.1, 1.15);
+  in.reference_xy_m = Vec2(0.0, 0.1);
+  in.support_min_xy_m = Vec2(-0.1, 0.05);
+  in.support_max_xy_m = Vec2(0.12, 0.15);
+  in.com_height_m = 1.15;
+  in.dt_s = 0.0;  // the flywheel state stays put: every call sees the same situation
+  fw::behaviour::FlywheelBalanceOutput out;
+  int k = 0;
+  for (auto _ : state) {
+    in.com_vel_mps.x() = state.range(0) == 1 ? 0.35 + 1e-4 * (k % 100) : 1e-6 * (k % 100);
+    ++k;
+    benchmark::DoNotOptimize(f.Step(in, &out));
+  }
+  state.counters["qp_iterations"] = out.qp_iterations;
+}
+BENCHMARK(BM_FlywheelBalanceStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
