@@ -96,7 +96,7 @@ Status FlywheelBalance::Step(const FlywheelBalanceInput& in, FlywheelBalanceOutp
   for (int plane = 0; plane < 2; ++plane) {
     const std::size_t i = static_cast<std::size_t>(plane);
     const int a = plane;  // world axis of the plane
-    if (!solve) continue;
+    if (!solve || (plane == kCoronal && !config_.coronal_plane)) continue;
     qp_in_.x1 << in.com_m(a) - ref(a), flywheel_[i](0), in.com_vel_mps(a) - in.reference_vel_xy_mps(a), flywheel_[i](1);
     qp_in_.u_ref.fill(Vec2::Zero());
     qp_in_.x_terminal_ref.setZero();

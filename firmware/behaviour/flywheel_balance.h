@@ -42,9 +42,11 @@ struct FlywheelBalanceConfig {
   double inertia_coronal_kgm2 = 41.0;
   // |tau| bound of the QP (the "arbitrary torque limits" of 5.3.1), N m.
   double torque_max_Nm = 150.0;
-  // |theta| bound: the torso lean the QP may plan, per plane (sagittal, coronal), rad. Coronal
-  // kept small: on one foot a coronal lean of 0.25 rad lost pushes towards the free foot that the
-  // CoM PD recovers (ODE simulation, 250 N x 0.1 s to the right; README of firmware/behaviour).
+  // false: only the sagittal plane runs (the coronal plane keeps the script's CoM PD): on one foot
+  // the coronal flywheel lost pushes towards the free foot that the CoM PD recovers (ODE
+  // simulation, 250 N x 0.1 s to the right, with coronal limits of 0.25 and 0.05 rad; README).
+  bool coronal_plane = false;
+  // |theta| bound: the torso lean the QP may plan, per plane (sagittal, coronal), rad.
   double angle_max_sagittal_rad = 0.35;
   double angle_max_coronal_rad = 0.05;
   // Inset of the CoP bounds inside the ID's sole rectangles (which already carry their own

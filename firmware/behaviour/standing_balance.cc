@@ -270,10 +270,14 @@ void StandingBalance::ApplyFlywheel(const BehaviourContext& ctx, wbc::IdTargets*
   flywheel_last_t_s_ = ctx.t_s;
   flywheel_status_ = flywheel_.Step(in, &flywheel_out_);
   const FlywheelBalanceOutput& o = flywheel_out_;
-  // CoM: the LIPFM acceleration as the feedforward, no PD in the plane (the QP is the feedback).
-  t->com_pos_m.head<2>() = in.com_m.head<2>();
-  t->com_vel_mps.head<2>() = in.com_vel_mps.head<2>();
-  t->com_acc_mps2.head<2>() = o.com_acc_xy_mps2;
+  // CoM: the LIPFM acceleration as the feedforward, no PD in the planes the QPs run (they are
+  // the feedback); the others keep the script's targets (FlywheelBalanceConfig::coronal_plane).
+  const int planes = config_.flywheel.coronal_plane ? 2 : 1;
+  for (int a = 0; a < planes; ++a) {
+    t->com_pos_m(a) = in.com_m(a);
+    t->com_vel_mps(a) = in.com_vel_mps(a);
+    t->com_acc_mps2(a) = o.com_acc_xy_mps2(a);
+  }
   // Ldot* = -K_L L + Ldot_d in the ID: Ldot_d = tau + K_L L_planned, so in x, y the ID's damping
   // acts towards the planned momentum, Ldot* = tau - K_L (L - L_planned) (5.3.2: z stays a pure
   // damping term).
@@ -294,9 +298,9 @@ void StandingBalance::ApplyFlywheel(const BehaviourContext& ctx, wbc::IdTargets*
   // lateral position sets the weight share (Eq. 3.26).
   for (std::size_t c = 0; c < 2; ++c) {
     const Vec3 d = sole_rot_[c].transpose() * Vec3(o.cop_xy_m.x() - sole_pos_[c].x(), o.cop_xy_m.y() - sole_pos_[c].y(), 0.0);
-    t->cop_sole_m[c] = supporting == 1 ? Vec2(d.head<2>()) : Vec2(d.x(), 0.0);
+    t->cop_sole_m[c] = supporting == 1 && planes == 2 ? Vec2(d.head<2>()) : Vec2(d.x(), 0.0);
   }
-  if (supporting == 2) {
+  if (supporting == 2 && planes == 2) {
     const double span = sole_pos_[0].y() - sole_pos_[1].y();
     if (std::fabs(span) > 1e-3) t->weight_left = std::clamp((o.cop_xy_m.y() - sole_pos_[1].y()) / span, 0.0, 1.0);
   }

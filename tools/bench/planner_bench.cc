@@ -139,10 +139,10 @@ void BM_FlywheelBalanceStep(benchmark::State& state) {
   c.enabled = true;
   (void)f.Configure(c, 174.3, 1.15, 9.81);
   fw::behaviour::FlywheelBalanceInput in;
-  in.com_m = Vec3(0.0, 0.1, 1.15);
-  in.reference_xy_m = Vec2(0.0, 0.1);
-  in.support_min_xy_m = Vec2(-0.1, 0.05);
-  in.support_max_xy_m = Vec2(0.12, 0.15);
+  in.com_m = fw::Vec3(0.0, 0.1, 1.15);
+  in.reference_xy_m = fw::Vec2(0.0, 0.1);
+  in.support_min_xy_m = fw::Vec2(-0.1, 0.05);
+  in.support_max_xy_m = fw::Vec2(0.12, 0.15);
   in.com_height_m = 1.15;
   in.dt_s = 0.0;  // the flywheel state stays put: every call sees the same situation
   fw::behaviour::FlywheelBalanceOutput out;

@@ -34,6 +34,7 @@ FlywheelBalanceInput AtRest() {
 std::unique_ptr<FlywheelBalance> Configured(FlywheelBalanceConfig c = FlywheelBalanceConfig{}) {
   auto f = std::make_unique<FlywheelBalance>();
   c.enabled = true;
+  c.coronal_plane = true;  // both planes (the default runs the sagittal one only)
   EXPECT_EQ(f->Configure(c, kMass_kg, kHeight_m, kG), Status::kOk);
   return f;
 }
@@ -138,6 +139,22 @@ TEST(FlywheelBalance, ClosedLoopRecoversWithinTheAngleLimitAndReturnsUpright) {
     fell = std::fabs(in.com_m.x()) > 0.5;
   }
   EXPECT_TRUE(fell);
+}
+
+TEST(FlywheelBalance, CoronalPlaneOffLeavesItAlone) {
+  FlywheelBalanceConfig c;
+  c.enabled = true;
+  FlywheelBalance f;
+  ASSERT_EQ(f.Configure(c, kMass_kg, kHeight_m, kG), Status::kOk);
+  FlywheelBalanceInput in = AtRest();
+  in.com_vel_mps = Vec3(0.3, 0.3, 0.0);
+  FlywheelBalanceOutput out;
+  ASSERT_EQ(f.Step(in, &out), Status::kOk);
+  EXPECT_LT(out.torque_Nm(0), 0.0);
+  EXPECT_EQ(out.torque_Nm(1), 0.0);
+  EXPECT_EQ(out.cop_xy_m.y(), in.reference_xy_m.y());
+  EXPECT_EQ(out.angular_momentum_rate_Nm.x(), 0.0);
+  EXPECT_EQ(out.lean_rad.x(), 0.0);
 }
 
 TEST(FlywheelBalance, HeldBetweenSolves) {

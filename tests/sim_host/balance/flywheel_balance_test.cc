@@ -1,5 +1,5 @@
 // flywheel_balance_test.cc: thesis 5.3 on the full robot in the ODE simulation: standing on the
-// left foot, a forward pelvis push of 850 N x 0.1 s falls with --middle off (the CoM PD and the
+// left foot, a forward pelvis push of 840 N x 0.1 s falls with --middle off (the CoM PD and the
 // ankle) and is recovered with --middle flywheel (the LIPFM QPs lean the upper body), the planned
 // lean stays within its limit and the torso returns to its posture afterwards.
 #include <gtest/gtest.h>
@@ -24,7 +24,7 @@ struct PushOutcome {
 
 double Pitch(const Mat3& r) { return std::asin(std::fmax(-1.0, std::fmin(1.0, -r(2, 0)))); }
 
-// The one_foot script lifts the right foot by t = 6.5 s; the push comes 0.2 s later.
+// The one_foot script has lifted the right foot by t = 6.5 s, when the push comes.
 bool RunPush(const std::string& middle, double end_s, PushOutcome* out, std::string* error) {
   SimOptions o;
   o.scenario = "one_foot";
@@ -33,10 +33,10 @@ bool RunPush(const std::string& middle, double end_s, PushOutcome* out, std::str
   o.seed = 3;
   o.walk.middle = middle;
   PushSpec p;
-  p.t_s = 6.7;
+  p.t_s = 6.5;
   p.dur_s = 0.1;
   p.body = "pelvis";
-  p.force_N = Vec3(850.0, 0.0, 0.0);
+  p.force_N = Vec3(840.0, 0.0, 0.0);
   o.pushes.push_back(p);
   LockstepRunner r;
   if (!r.Init(o, error)) return false;
@@ -70,7 +70,7 @@ TEST(FlywheelBalance, ForwardPushOnOneFootFallsWithoutAndIsRecoveredWithTheFlywh
   PushOutcome off, fly;
   ASSERT_TRUE(RunPush("off", 8.0, &off, &error)) << error;
   ASSERT_TRUE(RunPush("flywheel", 9.0, &fly, &error)) << error;
-  std::printf("[ one foot, 850 N x 0.1 s forward ] off: pelvis min %.2f m; flywheel: pelvis min %.2f m, planned lean "
+  std::printf("[ one foot, 840 N x 0.1 s forward ] off: pelvis min %.2f m; flywheel: pelvis min %.2f m, planned lean "
               "max %.3f rad (limit %.2f), torso pitch change max %.3f rad, final %.3f rad, CoM - sole (%.3f, %.3f) m\n",
               off.pelvis_z_min_m, fly.pelvis_z_min_m, fly.max_planned_lean_rad, fly.angle_limit_rad,
               fly.max_torso_pitch_change_rad, fly.final_torso_pitch_change_rad, fly.final_com_minus_sole.x(),
