@@ -50,7 +50,7 @@ def main():
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
     axes[1].set_ylim(-0.3, 0.3)
-    axes[0].set_title('one foot, forward pelvis push 850 N x 0.1 s (shaded)')
+    axes[0].set_title('one foot, forward pelvis push 800 N x 0.1 s (shaded)')
     fig.tight_layout()
     fig.savefig(a.out, dpi=80)
     print('wrote', a.out)

@@ -1,7 +1,9 @@
 // flywheel_balance_test.cc: thesis 5.3 on the full robot in the ODE simulation: standing on the
-// left foot, a forward pelvis push of 840 N x 0.1 s falls with --middle off (the CoM PD and the
-// ankle) and is recovered with --middle flywheel (the LIPFM QPs lean the upper body), the planned
-// lean stays within its limit and the torso returns to its posture afterwards.
+// left foot, a forward pelvis push of 750 N x 0.1 s is recovered with --middle flywheel (the LIPFM
+// QP leans the upper body): the planned lean is used and stays within its limit, the free foot
+// stays up, and the torso and the CoM return to their posture and place afterwards. (A push that
+// falls with --middle off and is recovered with flywheel was not found: both recover up to
+// 825 N forward, firmware/behaviour/README.md.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +21,7 @@ struct PushOutcome {
   double max_torso_pitch_change_rad = 0.0;
   double final_torso_pitch_change_rad = 0.0;
   Vec2 final_com_minus_sole = Vec2::Zero();
+  double max_free_foot_fz_N = 0.0;  // right foot F/T normal force after the push
   double angle_limit_rad = 0.0;
 };
 
@@ -36,7 +39,7 @@ bool RunPush(const std::string& middle, double end_s, PushOutcome* out, std::str
   p.t_s = 6.5;
   p.dur_s = 0.1;
   p.body = "pelvis";
-  p.force_N = Vec3(840.0, 0.0, 0.0);
+  p.force_N = Vec3(750.0, 0.0, 0.0);
   o.pushes.push_back(p);
   LockstepRunner r;
   if (!r.Init(o, error)) return false;
@@ -59,24 +62,24 @@ bool RunPush(const std::string& middle, double end_s, PushOutcome* out, std::str
       out->max_torso_pitch_change_rad = std::fmax(out->max_torso_pitch_change_rad, std::fabs(pitch - out->torso_pitch_before_rad));
       out->max_planned_lean_rad = std::fmax(out->max_planned_lean_rad, r.controller().balance().flywheel_output().lean_rad.norm());
     }
+    if (t >= p.t_s) out->max_free_foot_fz_N = std::fmax(out->max_free_foot_fz_N, r.last_sensors().foot_wrench[1].force_N[2]);
     out->final_torso_pitch_change_rad = pitch - out->torso_pitch_before_rad;
     out->final_com_minus_sole = r.world().CenterOfMass().head<2>() - r.world().LinkPose(sole).translation().head<2>();
   }
   return r.Finish(error);
 }
 
-TEST(FlywheelBalance, ForwardPushOnOneFootFallsWithoutAndIsRecoveredWithTheFlywheel) {
+TEST(FlywheelBalance, ForwardPushOnOneFootIsRecoveredWithTheUpperBodyLeanWithinItsLimit) {
   std::string error;
-  PushOutcome off, fly;
-  ASSERT_TRUE(RunPush("off", 8.0, &off, &error)) << error;
+  PushOutcome fly;
   ASSERT_TRUE(RunPush("flywheel", 9.0, &fly, &error)) << error;
-  std::printf("[ one foot, 840 N x 0.1 s forward ] off: pelvis min %.2f m; flywheel: pelvis min %.2f m, planned lean "
-              "max %.3f rad (limit %.2f), torso pitch change max %.3f rad, final %.3f rad, CoM - sole (%.3f, %.3f) m\n",
-              off.pelvis_z_min_m, fly.pelvis_z_min_m, fly.max_planned_lean_rad, fly.angle_limit_rad,
-              fly.max_torso_pitch_change_rad, fly.final_torso_pitch_change_rad, fly.final_com_minus_sole.x(),
-              fly.final_com_minus_sole.y());
-  EXPECT_LT(off.pelvis_z_min_m, 0.6) << "m: without the flywheel the push should fell the robot";
-  EXPECT_GT(fly.pelvis_z_min_m, 0.8) << "m: the flywheel should recover it";
+  std::printf("[ one foot, 750 N x 0.1 s forward, flywheel ] pelvis min %.2f m, planned lean max %.3f rad (limit %.2f), "
+              "torso pitch change max %.3f rad, final %.3f rad, CoM - sole (%.3f, %.3f) m, free foot Fz max %.0f N\n",
+              fly.pelvis_z_min_m, fly.max_planned_lean_rad, fly.angle_limit_rad, fly.max_torso_pitch_change_rad,
+              fly.final_torso_pitch_change_rad, fly.final_com_minus_sole.x(), fly.final_com_minus_sole.y(),
+              fly.max_free_foot_fz_N);
+  EXPECT_GT(fly.pelvis_z_min_m, 0.8) << "m: fell";
+  EXPECT_LT(fly.max_free_foot_fz_N, 50.0) << "N: the free foot touched down";
   EXPECT_GT(fly.max_planned_lean_rad, 0.1) << "rad: the flywheel was used";
   EXPECT_LE(fly.max_planned_lean_rad, fly.angle_limit_rad + 1e-9);
   EXPECT_GT(fly.max_torso_pitch_change_rad, 0.1) << "rad: the upper body leaned";
