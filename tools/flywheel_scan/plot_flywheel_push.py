@@ -31,7 +31,7 @@ def main():
     a = ap.parse_args()
     fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     for path, label, style in ((a.off, 'off', 'C3'), (a.flywheel, 'flywheel', 'C0')):
-        c = load(path)
+        _, c = load(path)
         if 'q_back_bky' not in c:
             sys.exit('%s: no q_back_bky column' % path)
         t = c['t']
