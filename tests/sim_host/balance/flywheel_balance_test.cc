@@ -8,8 +8,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "sim_host/lockstep_runner.h"
+#include "sim_host/sim_options.h"
 
 namespace fw::sim {
 namespace {
@@ -85,6 +88,28 @@ TEST(FlywheelBalance, ForwardPushOnOneFootIsRecoveredWithTheUpperBodyLeanWithinI
   EXPECT_GT(fly.max_torso_pitch_change_rad, 0.1) << "rad: the upper body leaned";
   EXPECT_LT(std::fabs(fly.final_torso_pitch_change_rad), 0.05) << "rad: back to the posture";
   EXPECT_LT(fly.final_com_minus_sole.norm(), 0.04) << "m: CoM back over the stance sole";
+}
+
+// --middle flywheel is built for stand and one_foot only; other scenarios are refused by name.
+TEST(FlywheelBalance, SimOptionIsRefusedWhereItIsNotBuilt) {
+  auto parse = [](std::vector<const char*> args, SimOptions* o, std::string* error) {
+    args.insert(args.begin(), "sim");
+    std::string help;
+    return ParseSimArgs(static_cast<int>(args.size()), args.data(), o, error, &help);
+  };
+  SimOptions o;
+  std::string error;
+  EXPECT_EQ(parse({"--scenario", "one_foot", "--middle", "flywheel"}, &o, &error), 0) << error;
+  EXPECT_EQ(o.walk.middle, "flywheel");
+  EXPECT_EQ(parse({"--scenario", "stand", "--middle", "flywheel"}, &o, &error), 0) << error;
+  EXPECT_EQ(parse({"--scenario", "stand"}, &o, &error), 0) << error;
+  EXPECT_EQ(o.walk.middle, "off");
+  for (const char* scenario : {"walk", "squat", "shift", "hold"}) {
+    error.clear();
+    EXPECT_EQ(parse({"--scenario", scenario, "--middle", "flywheel"}, &o, &error), -1) << scenario;
+    EXPECT_NE(error.find("--middle flywheel"), std::string::npos) << error;
+    EXPECT_NE(error.find(scenario), std::string::npos) << error;
+  }
 }
 
 }  // namespace
