@@ -9,7 +9,9 @@
  * DDP planner and its plan (583 KiB, firmware/planner/ddp_planner.h) under planner, and a factor
  * of two of margin on the buffers. */
 PROVIDE(__fw_state_budget = 8M);
-PROVIDE(__fw_state_budget_controller = 2M);
+/* controller 2M -> 4M: the standing balance holds the flywheel balance's two LIPFM QPs (0.94 MiB
+ * each, firmware/behaviour/flywheel_balance.h; the coronal one is off by default), 3.5 MiB in all. */
+PROVIDE(__fw_state_budget_controller = 4M);
 PROVIDE(__fw_state_budget_qp = 1M);
 PROVIDE(__fw_state_budget_planner = 3M);
 PROVIDE(__fw_state_budget_buffers = 1M);
