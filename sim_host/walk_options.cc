@@ -75,15 +75,15 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
           "", ""))
       ->group(group);
   app->add_option("--middle", w->middle,
-                  "middle level while walking (thesis 5.2, 6.1.1): off (default), placement (the swing's "
+                  "middle level (thesis Ch. 5, 6.1.1): off (default); while walking placement (the swing's "
                   "foothold re-optimised every tick from the estimated CoM with the plan's value function), "
                   "timing (its touchdown time, Eq. 6.1, on the planned foothold) or all (placement + timing); "
-                  "flywheel (5.3) is not built yet")
+                  "flywheel for stand and one_foot (the LIP+flywheel QPs of 5.3 set CoP, angular momentum rate "
+                  "and torso lean)")
       ->check(CLI::Validator(
           [](std::string& v) {
-            if (v == "off" || v == "placement" || v == "timing" || v == "all") return std::string();
-            if (v == "flywheel") return std::string("'flywheel' is not built yet (the walking loop re-optimises the foothold and its timing)");
-            return "needs off, placement, timing or all, got '" + v + "'";
+            if (v == "off" || v == "placement" || v == "timing" || v == "all" || v == "flywheel") return std::string();
+            return "needs off, placement, timing, all or flywheel, got '" + v + "'";
           },
           "", ""))
       ->group(group);

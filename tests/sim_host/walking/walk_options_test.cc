@@ -28,8 +28,8 @@ std::string Write(const char* text) {
   return path;
 }
 
-// --middle: off, placement, timing and all reach the options; flywheel is refused by name (not
-// built), anything else with the accepted values.
+// --middle: off, placement, timing and all reach the options; flywheel is refused for the walk by
+// name (built for standing), timing and all for standing, anything else with the accepted values.
 TEST(WalkOptions, MiddleStrategies) {
   for (const char* m : {"off", "placement", "timing", "all"}) {
     SimOptions o;
@@ -40,10 +40,15 @@ TEST(WalkOptions, MiddleStrategies) {
   SimOptions o;
   std::string e;
   EXPECT_NE(Parse({"--scenario", "walk", "--middle", "flywheel"}, &o, &e), 0);
-  EXPECT_NE(e.find("'flywheel' is not built yet"), std::string::npos) << e;
+  EXPECT_NE(e.find("--middle flywheel: built for --scenario stand and one_foot only, not walk"), std::string::npos) << e;
+  for (const char* m : {"timing", "all"}) {
+    e.clear();
+    EXPECT_NE(Parse({"--scenario", "stand", "--middle", m}, &o, &e), 0) << m;
+    EXPECT_NE(e.find("built for --scenario walk only, not stand"), std::string::npos) << e;
+  }
   e.clear();
   EXPECT_NE(Parse({"--scenario", "walk", "--middle", "fast"}, &o, &e), 0);
-  EXPECT_NE(e.find("needs off, placement, timing or all, got 'fast'"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs off, placement, timing, all or flywheel, got 'fast'"), std::string::npos) << e;
 }
 
 TEST(WalkOptions, ValuesAndTerrainReachTheOptions) {
