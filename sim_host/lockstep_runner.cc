@@ -147,6 +147,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   }
   controller_config_->model_error_compensation = options.model_error.compensation;
   controller_config_->model_error_start_s = options.model_error.compensation_start_s;
+  controller_config_->delay_compensation = options.delay_comp;
+  controller_config_->delay.delay_ticks = options.delay_comp_ticks;
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);

@@ -137,6 +137,14 @@ int main(int argc, char** argv) {
                 cs.max_consecutive_qp_failures, cs.fallbacks,
                 cs.fallbacks ? (" (first at t = " + std::to_string(cs.fallback_t_s) + " s)").c_str() : "",
                 options.force_compensation ? "on" : "off");
+    if (options.delay_comp) {
+      const fw::estimation::DelayPredictorStats& ds = c.delay_predictor().stats();
+      std::printf("  delay compensation: T = %d ticks (actuator latency %d), %llu predictions, %llu fallbacks to the "
+                  "uncompensated estimate (%llu before T commands were sent), %llu saturated predicted ticks, last %s\n",
+                  options.delay_comp_ticks, options.latency_ticks, static_cast<unsigned long long>(ds.predictions),
+                  static_cast<unsigned long long>(ds.fallbacks), static_cast<unsigned long long>(ds.not_ready),
+                  static_cast<unsigned long long>(ds.saturated_steps), fw::StatusName(ds.last_status));
+    }
   }
   if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
   if (const fw::app::OperatorStack* op = runner.operator_stack()) {

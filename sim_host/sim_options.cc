@@ -123,6 +123,8 @@ struct RawOptions {
   std::vector<std::string> pushes, mass_scales, faults;
   std::string force_comp = "on";
   std::string seed = "1";
+  std::string delay_comp = "off";
+  int delay_comp_ticks = -1;  // -1: not given
 };
 
 // The options of `sim`, bound to *o (and to *raw for the ones parsed after CLI11).
@@ -236,8 +238,15 @@ std::unique_ptr<CLI::App> MakeApp(SimOptions* o, RawOptions* raw) {
   app->add_option("--actuator-law", o->actuator_law, "implicit (default: the impedance law with the joint state at the end of each physics step) or explicit")
       ->check(OneOf({"implicit", "explicit"}, "actuator law"))
       ->group("devices");
-  app->add_option("--latency-ticks", o->latency_ticks, "0 (default) or 1: actuators apply a command one tick late")
-      ->check(IntIn(0, 1, "ticks"))
+  app->add_option("--latency-ticks", o->latency_ticks, "0..8 (default 0): actuators apply a command this many ticks late")
+      ->check(IntIn(0, 8, "ticks"))
+      ->group("devices");
+  app->add_option("--delay-comp", raw->delay_comp,
+                  "on|off: fixed-delay compensation, the ID on the state predicted T ticks ahead (thesis 6.2.4; default off)")
+      ->check(OneOf({"on", "off"}, "delay compensation"))
+      ->group("devices");
+  app->add_option("--delay-comp-ticks", raw->delay_comp_ticks, "T in 0..8: the delay compensated (default: --latency-ticks)")
+      ->check(IntIn(0, 8, "ticks"))
       ->group("devices");
   app->add_option("--coulomb", o->coulomb_Nm, "joint Coulomb friction for every joint, N m (default: URDF friction)")
       ->check(RealIn(0, big, "N m"))
@@ -374,6 +383,12 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
   }
   opt.seed = std::strtoull(raw.seed.c_str(), nullptr, 10);
   opt.force_compensation = raw.force_comp == "on";
+  opt.delay_comp = raw.delay_comp == "on";
+  if (raw.delay_comp_ticks >= 0 && !opt.delay_comp) {
+    *error = "--delay-comp-ticks " + std::to_string(raw.delay_comp_ticks) + " needs --delay-comp on";
+    return -1;
+  }
+  opt.delay_comp_ticks = raw.delay_comp_ticks >= 0 ? raw.delay_comp_ticks : opt.latency_ticks;
   for (const std::string& v : raw.pushes) {
     PushSpec p;
     if (!ParsePushSpec(v, &p, error)) {

@@ -85,7 +85,11 @@ struct SimOptions {
 
   // Devices.
   std::string actuator_law = "implicit";  // implicit | explicit
-  int latency_ticks = 0;          // 0 or 1: command applied in the tick it arrives, or the next
+  int latency_ticks = 0;          // 0..8: ticks between a command's arrival and the tick it acts in
+  // Fixed-delay compensation (thesis 6.2.4, firmware/estimation/delay_predictor.h): --delay-comp
+  // on|off (default off), --delay-comp-ticks T in [0, 8] (default: --latency-ticks).
+  bool delay_comp = false;
+  int delay_comp_ticks = 0;
   double coulomb_Nm = -1.0;       // joint Coulomb friction; < 0: the URDF value
   double viscous_Nms = -1.0;      // joint viscous friction; < 0: the URDF damping
   int encoder_bits = 18;          // counts per revolution = 2^bits

@@ -18,7 +18,9 @@ Status MakeDefaultControllerConfig(behaviour::BalanceTask task, ControllerConfig
   if (Ok(s)) s = manipulation::MakeDefaultManipulationConfig(&c.manipulation);
   if (Ok(s)) s = walking::MakeDefaultWalkingConfig(&c.walking);
   if (Ok(s)) s = estimation::MakeDefaultModelErrorForceConfig(&c.model_error);
+  if (Ok(s)) s = estimation::MakeDefaultDelayPredictorConfig(&c.delay);
   if (!Ok(s)) return s;
+  c.delay.dt_s = c.estimator.dt_s;
   c.model_error.dt_s = c.estimator.dt_s;
   for (std::size_t k = 0; k < c.model_error.sole_frames.size(); ++k) c.model_error.sole_frames[k] = c.id.contacts[k].frame;
   c.id.dt_s = c.estimator.dt_s;
@@ -84,6 +86,7 @@ Status Controller::Configure(const ControllerConfig& config) {
   }
   if (Ok(s)) s = fall_.Configure(config.fall, config.id);
   if (Ok(s)) s = model_error_.Configure(config.model_error);
+  if (Ok(s)) s = delay_.Configure(config.delay);
   if (!Ok(s)) return s;
   config_ = config;
   joint_stage_.Configure(config.joint);
@@ -119,6 +122,8 @@ void Controller::Reset() {
   model_error_.Reset();
   model_error_since_s_ = -1.0;
   applied_h_offset_.setZero();
+  delay_.Reset();
+  control_est_ = &est_;
 }
 
 Status Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
@@ -232,7 +237,13 @@ Status Controller::WholeBodyTick(const hal::SensorFrame& sensors, double t_s) {
   Status model = Status::kOk;
   {
     const probe::Scope mark(probe_, probe::Component::kModelTerms);
-    model = dyn_.Update(est_.q, est_.v);
+    // Thesis 6.2.4: control the state the command will meet; a failed prediction leaves the
+    // estimate in predicted_est_ (counted in the predictor's stats).
+    if (config_.delay_compensation) {
+      IgnoreStatus(delay_.Predict(est_, &predicted_est_), "counted in delay_predictor().stats()");
+      control_est_ = &predicted_est_;
+    }
+    model = dyn_.Update(control_est_->q, control_est_->v);
   }
   {
     const probe::Scope mark(probe_, probe::Component::kBehaviour);
@@ -244,7 +255,7 @@ Status Controller::WholeBodyTick(const hal::SensorFrame& sensors, double t_s) {
     ApplyCompensation(t_s);
     ApplyModelErrorCompensation(sensors, t_s);
     // Assemble's failure (non-finite targets or state) is returned again by SolveAssembled.
-    IgnoreStatus(id_.Assemble(dyn_, est_.q, est_.v, targets_), "SolveAssembled returns the assembly's failure");
+    IgnoreStatus(id_.Assemble(dyn_, control_est_->q, control_est_->v, targets_), "SolveAssembled returns the assembly's failure");
   }
   Status s;
   {
@@ -298,7 +309,7 @@ Status Controller::ModeTick(const hal::SensorFrame& sensors, double t_s, hal::Co
       status = WholeBodyTick(sensors, t_s);
       const probe::Scope mark(probe_, probe::Component::kJointLaw);
       const Status js = joint_stage_.Step(id_out_.qdd.tail<wbc::kNumJoints>(), id_out_.tau_Nm,
-                                          est_.q.tail<wbc::kNumJoints>(), est_.v.tail<wbc::kNumJoints>(),
+                                          control_est_->q.tail<wbc::kNumJoints>(), control_est_->v.tail<wbc::kNumJoints>(),
                                           est_.joint_tau_Nm, targets_.joint_q_ref_rad, &wbc_cmd_);
       if (Ok(status)) status = js;
       const bool support_planned = targets_.in_contact[0] || targets_.in_contact[1];
@@ -366,7 +377,9 @@ Status Controller::Step(const hal::SensorFrame& sensors, hal::TimeNs t_ns, hal::
     ++estimator_invalid_run_;
     ++stats_.estimator_invalid_ticks;
   }
-  return ModeTick(sensors, t_s, out);
+  const Status status = ModeTick(sensors, t_s, out);
+  if (config_.delay_compensation) delay_.Record(*out);  // the command in flight from now on
+  return status;
 }
 
 }  // namespace fw::controller

@@ -38,6 +38,7 @@
 #include "firmware/behaviour/standing_balance.h"
 #include "firmware/controller/fall_detector.h"
 #include "firmware/controller/joint_stage.h"
+#include "firmware/estimation/delay_predictor.h"
 #include "firmware/estimation/model_error_force.h"
 #include "firmware/estimation/state_estimator.h"
 #include "firmware/manipulation/manipulation.h"
@@ -91,6 +92,13 @@ struct ControllerConfig {
   bool model_error_compensation = false;
   double model_error_start_s = 0.0;
   estimation::ModelErrorForceConfig model_error;
+  // Fixed-delay compensation (thesis 6.2.4; estimation/delay_predictor.h): when enabled, the
+  // behaviour, the ID QP and the joint stage of every whole-body tick use the estimate
+  // forward-simulated delay.delay_ticks ticks with the commands sent in the ticks before (every
+  // command sent is recorded); a failed prediction uses the estimate as it is (counted in
+  // delay_predictor().stats().fallbacks). Off: the estimate as it is (what it was before).
+  bool delay_compensation = false;
+  estimation::DelayPredictorConfig delay;
 };
 
 // Defaults of every part for fw::RobotModel and the given balance task.
@@ -180,9 +188,13 @@ class Controller {
   // the generalised force the last whole-body tick added to h (after the ramp).
   const estimation::ModelErrorForceEstimator& model_error() const { return model_error_; }
   const wbc::TangentVec& applied_h_offset() const { return applied_h_offset_; }
+  // The fixed-delay predictor (its counters) and the estimate the last whole-body tick
+  // controlled with (the prediction with delay_compensation, else estimate()).
+  const estimation::DelayPredictor& delay_predictor() const { return delay_; }
+  const estimation::EstimatorOutput& control_estimate() const { return *control_est_; }
 
  private:
-  behaviour::BehaviourContext Context(double t_s) const { return {dyn_, est_, t_s, probe_}; }
+  behaviour::BehaviourContext Context(double t_s) const { return {dyn_, *control_est_, t_s, probe_}; }
   Status BeginHandover(const hal::SensorFrame& sensors, double t_s);
   void ApplyCompensation(double t_s);
   void ApplyModelErrorCompensation(const hal::SensorFrame& sensors, double t_s);
@@ -220,6 +232,9 @@ class Controller {
   Vec3 applied_offset_ = Vec3::Zero();
   estimation::ModelErrorForceEstimator model_error_;
   wbc::TangentVec applied_h_offset_ = wbc::TangentVec::Zero();
+  estimation::DelayPredictor delay_;
+  estimation::EstimatorOutput predicted_est_;
+  const estimation::EstimatorOutput* control_est_ = &est_;  // est_ or predicted_est_
   probe::Probe probe_;
 };
 

@@ -15,7 +15,7 @@ std::string CheckMitActuatorConfig(const MitActuatorConfig& c) {
   if (c.wiring.can_id == 0 || c.wiring.can_id > 255) return "actuator id must be 1..255";
   if (!(c.effort_limit_Nm > 0.0) || !std::isfinite(c.effort_limit_Nm))
     return "effort limit must be finite and > 0";
-  if (c.latency_ticks != 0 && c.latency_ticks != 1) return "latency must be 0 or 1 ticks";
+  if (c.latency_ticks < 0 || c.latency_ticks > kMaxLatencyTicks) return "latency must be 0..8 ticks";
   if (c.encoder_bits < 0 || c.encoder_bits > 52) return "encoder bits must be 0 (ideal) or 1..52";
   if (!std::isfinite(c.command_offset_Nm) || !std::isfinite(c.sensor_offset_Nm)) return "torque offsets must be finite";
   return "";
@@ -71,18 +71,23 @@ FrameUse MitActuator::Receive(const hal::CanFrame& f) {
 void MitActuator::BeginTick() {
   motor_on_ = pending_motor_on_;
   if (config_.latency_ticks > 0) {
-    if (pending_valid_) {
-      active_ = pending_;
+    const std::size_t slot = static_cast<std::size_t>(pending_head_);
+    if (pending_valid_[slot]) {
+      active_ = pending_[slot];
       active_valid_ = true;
     }
-    pending_ = received_;
-    pending_valid_ = received_command_;
+    pending_[slot] = received_;
+    pending_valid_[slot] = received_command_;
+    pending_head_ = (pending_head_ + 1) % config_.latency_ticks;
   } else if (received_command_) {
     active_ = received_;
     active_valid_ = true;
   }
   received_command_ = false;
-  if (!motor_on_) active_valid_ = pending_valid_ = false;
+  if (!motor_on_) {
+    active_valid_ = false;
+    pending_valid_.fill(false);
+  }
   if (!have_prev_) {
     q_enc_prev_step_ = Encoder();
     q_at_last_reply_ = q_enc_prev_step_;

@@ -1,8 +1,9 @@
 // mit_actuator.h: the device side of one MIT-protocol actuator: decodes its command and special
-// frames, motor mode, optional one-tick command latency, the impedance law on a JointPlant,
+// frames, motor mode, optional command latency (0..8 ticks), the impedance law on a JointPlant,
 // the quantised encoder, one reply per frame received, and the wire faults.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -16,13 +17,16 @@
 
 namespace fw::sim::devices {
 
+// Longest command latency an actuator models, ticks (sim --latency-ticks).
+inline constexpr int kMaxLatencyTicks = 8;
+
 struct MitActuatorConfig {
   drivers::DeviceWiring wiring;  // joint name, bus, CAN id, MIT ranges
   drivers::BusConfig bus;        // frame format of the replies (classic or FD)
   std::uint16_t reply_id = 0;    // arbitration id of the replies (drivers::Wiring::reply_id)
   double effort_limit_Nm = 0.0;  // the law saturates at +-this, > 0
   bool implicit_law = true;      // the law at the end of each step (JointPlant::DriveImplicit)
-  int latency_ticks = 0;         // 0 or 1: a command acts in the tick it arrives or the next
+  int latency_ticks = 0;         // 0..kMaxLatencyTicks: a command acts this many ticks after the tick it arrives
   int encoder_bits = 18;         // 2^bits counts per revolution, 1..52; 0: an ideal encoder
   std::uint64_t fault_seed = 1;  // the wire-fault generator's seed
   // Modelling errors (thesis 6.2.3, sim --torque-offset / --torque-sensor-offset), N m, finite:
@@ -38,7 +42,7 @@ enum class FrameUse : std::uint8_t { kNotAddressed, kAccepted, kMalformed };
 
 // Per tick: Receive(frame) for the frames on its bus, BeginTick(), per physics step
 // BeforeStep(h) / (the plant steps) / AfterStep(), then Reply(). Mode frames act at the next
-// BeginTick; commands at the next BeginTick, or one tick later with latency_ticks = 1. Out of
+// BeginTick; commands at the next BeginTick, or latency_ticks ticks later. Out of
 // motor mode it holds no command (entering motor mode starts limp until a command arrives).
 // The law tau = kp (q_d - q) + kd (qd_d - qd) + tau_ff, saturated at effort_limit_Nm, with q
 // the encoder position and tau_ff the command's plus command_offset_Nm. Implicit (default): as JointPlant::DriveImplicit with gain kd' = kd +
@@ -91,8 +95,11 @@ class MitActuator {
   double zero_offset_rad_ = 0.0;
   hal::JointCommand received_{};  // decoded this tick
   bool received_command_ = false;
-  hal::JointCommand pending_{};  // for one-tick latency
-  bool pending_valid_ = false;
+  // Commands in flight (latency_ticks > 0): a ring of latency_ticks slots, pending_head_ the
+  // oldest (the one that becomes active at the next BeginTick).
+  std::array<hal::JointCommand, kMaxLatencyTicks> pending_{};
+  std::array<bool, kMaxLatencyTicks> pending_valid_{};
+  int pending_head_ = 0;
   hal::JointCommand active_{};
   bool active_valid_ = false;
   int replies_due_ = 0;

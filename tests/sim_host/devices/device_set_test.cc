@@ -149,7 +149,7 @@ TEST(DeviceSet, SetUpRefusesTakenIdsMissingBusesAndBadConfigurations) {
   EXPECT_NE(set.AddActuator(c, &j).find("not one of the set's 2 buses"), std::string::npos);
   c.wiring.bus = 0;
   EXPECT_NE(set.AddActuator(c, nullptr).find("no joint plant"), std::string::npos);
-  c.latency_ticks = 3;
+  c.latency_ticks = 9;
   EXPECT_NE(set.AddActuator(c, &j).find("latency"), std::string::npos);
   StillImu imu;
   SensorConfig ic;

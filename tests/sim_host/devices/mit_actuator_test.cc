@@ -139,6 +139,26 @@ TEST(MitActuator, OneTickLatencyDelaysCommandsButNotModeFrames) {
   EXPECT_DOUBLE_EQ(a.active_command().q_rad, Decoded(second, Ranges()).q_rad);
 }
 
+TEST(MitActuator, ThreeTickLatencyActsThreeTicksLaterInOrder) {
+  ScriptedJoint j;
+  MitActuator a(Config(true, /*latency=*/3), &j);
+  Tick(a, {Enter()});
+  const hal::CanFrame c1 = Cmd(0.1, 100.0), c2 = Cmd(0.2, 100.0), c3 = Cmd(0.3, 100.0);
+  Tick(a, {c1});
+  Tick(a, {c2});
+  Tick(a, {c3});
+  EXPECT_EQ(j.drive, Drive::kTorque) << "nothing active three ticks after the first command";
+  Tick(a, {});
+  ASSERT_EQ(j.drive, Drive::kImplicit);
+  EXPECT_DOUBLE_EQ(a.active_command().q_rad, Decoded(c1, Ranges()).q_rad);
+  Tick(a, {});
+  EXPECT_DOUBLE_EQ(a.active_command().q_rad, Decoded(c2, Ranges()).q_rad);
+  Tick(a, {});
+  EXPECT_DOUBLE_EQ(a.active_command().q_rad, Decoded(c3, Ranges()).q_rad);
+  Tick(a, {});
+  EXPECT_DOUBLE_EQ(a.active_command().q_rad, Decoded(c3, Ranges()).q_rad) << "the last command stays active";
+}
+
 TEST(MitActuator, EncoderQuantisesAndSetZeroMakesThePresentPositionZero) {
   ScriptedJoint j;
   j.q_rad = 0.3;
@@ -289,7 +309,9 @@ TEST(MitActuator, RejectsRatesOutsideZeroToOneAndBadConfigurations) {
   c.effort_limit_Nm = std::numeric_limits<double>::infinity();
   EXPECT_NE(CheckMitActuatorConfig(c), "");
   c = Config();
-  c.latency_ticks = 2;
+  c.latency_ticks = 9;  // above kMaxLatencyTicks
+  EXPECT_NE(CheckMitActuatorConfig(c), "");
+  c.latency_ticks = -1;
   EXPECT_NE(CheckMitActuatorConfig(c), "");
   c = Config();
   c.encoder_bits = 53;
