@@ -28,7 +28,7 @@ Status DelayPredictor::Configure(const DelayPredictorConfig& config) {
   configured_ = false;
   Reset();
   if (config.delay_ticks < 0 || config.delay_ticks > kMaxDelayTicks || !std::isfinite(config.dt_s) ||
-      !(config.dt_s > 0.0)) {
+      !(config.dt_s > 0.0) || !std::isfinite(config.armature_kgm2) || config.armature_kgm2 < 0.0) {
     return Status::kInvalidInput;
   }
   for (int f : config.sole_frames) {
@@ -66,14 +66,14 @@ Status DelayPredictor::StepOnce(const hal::CommandFrame& cmd, ContactState conta
   // implicit part (explicit law: D = 0 and tau0 the law now). Motors off or a joint beyond the
   // frame: no torque.
   Vec<kNumJoints> tau0 = Vec<kNumJoints>::Zero();
-  Vec<kNumJoints> added = Vec<kNumJoints>::Zero();
+  Vec<kNumJoints> added = Vec<kNumJoints>::Constant(config_.armature_kgm2);
   const int n = cmd.motors_enabled ? static_cast<int>(cmd.num_joints) : 0;
   for (int j = 0; j < kNumJoints && j < n; ++j) {
     const hal::JointCommand& c = cmd.joints[static_cast<std::size_t>(j)];
     const double q = q_(7 + j), qd = v_(6 + j);
     if (config_.implicit_law) {
       tau0[j] = c.kp_Nm_per_rad * (c.q_rad - q - dt * qd) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm;
-      added[j] = (c.kd_Nms_per_rad + dt * c.kp_Nm_per_rad) * dt;
+      added[j] += (c.kd_Nms_per_rad + dt * c.kp_Nm_per_rad) * dt;
     } else {
       tau0[j] = Clamp(c.kp_Nm_per_rad * (c.q_rad - q) + c.kd_Nms_per_rad * (c.qd_radps - qd) + c.tau_ff_Nm,
                       effort_limit_Nm_[j]);
@@ -87,10 +87,10 @@ Status DelayPredictor::StepOnce(const hal::CommandFrame& cmd, ContactState conta
     // Saturation: joints whose implicit torque exceeds the limit get the limit, re-solved once.
     bool saturated = false;
     for (int j = 0; j < kNumJoints; ++j) {
-      const double tau = tau0[j] - added[j] * qdd(6 + j);
+      const double tau = tau0[j] - (added[j] - config_.armature_kgm2) * qdd(6 + j);
       if (std::fabs(tau) > effort_limit_Nm_[j]) {
         tau0[j] = Clamp(tau, effort_limit_Nm_[j]);
-        added[j] = 0.0;
+        added[j] = config_.armature_kgm2;
         saturated = true;
       }
     }
@@ -150,8 +150,8 @@ Status DelayPredictor::Predict(const EstimatorOutput& est, EstimatorOutput* out)
   Vec<kNv> v;
   const Status s = PredictState(est.q, est.v, est.contact, &q, &v);
   if (!Ok(s)) return s;
-  // dyn_ holds the last predicted tick's start; place the result.
-  const Status ds = dyn_.Update(q, v);
+  // dyn_ holds the last predicted tick's start; the placements need only the kinematics of q.
+  const Status ds = dyn_.ComputeKinematics(q);
   if (!Ok(ds)) {
     --stats_.predictions;
     ++stats_.fallbacks;

@@ -45,6 +45,9 @@ struct DelayPredictorConfig {
   double dt_s = 1e-3;       // the tick, s (> 0)
   std::array<int, hal::kNumFeet> sole_frames{{-1, -1}};  // model frames of the 6-D contacts
   bool implicit_law = true;  // the actuators' law at the end of each step (the simulation's default)
+  // Inertia added on every joint's diagonal of M, kg m^2 (>= 0): rotor / armature inertia the
+  // rigid-body model lacks.
+  double armature_kgm2 = 0.0;
 };
 
 // Defaults for fw::RobotModel: T = 0, dt 1 ms, soles l_sole / r_sole. kInvalidInput when the

@@ -4,6 +4,7 @@
 // motion, the sole acceleration by finite differences of the sole velocity along the motion,
 // bad inputs and zero allocations.
 #include <array>
+#include <cstdio>
 #include <memory>
 
 #include <Eigen/LU>
@@ -113,6 +114,9 @@ TEST(ContactForwardDynamics, AgreesWithADirectKktSolveAndSatisfiesTheConstraintA
       worst_residual = std::fmax(worst_residual, res.cwiseAbs().maxCoeff() / scale);
     }
   }
+  std::printf("worst of %d states x 4 contact sets: qdd vs KKT %.1e, lambda vs KKT %.1e (relative), |J qdd + Jdot v| "
+              "%.1e m/s^2, EoM residual %.1e (relative)\n",
+              kSamples, worst_qdd, worst_lambda, worst_constraint, worst_residual);
   EXPECT_LT(worst_qdd, 1e-9) << "qdd vs KKT, relative";
   EXPECT_LT(worst_lambda, 1e-9) << "lambda vs KKT, relative";
   EXPECT_LT(worst_constraint, 1e-8) << "|J qdd + Jdot v|, m/s^2";
@@ -151,6 +155,8 @@ TEST(ContactForwardDynamics, HeldSoleAccelerationIsZeroByFiniteDifferences) {
       if (c == 1) smallest_free = std::fmin(smallest_free, acc);
     }
   }
+  std::printf("held sole acceleration by finite differences: worst %.1e m/s^2; free sole: smallest %.2f m/s^2\n",
+              worst_held, smallest_free);
   EXPECT_LT(worst_held, 1e-4) << "held sole acceleration by finite differences, m/s^2";
   EXPECT_GT(smallest_free, 1e-2) << "the free sole accelerates";
 }
