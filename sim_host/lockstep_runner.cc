@@ -350,6 +350,10 @@ bool LockstepRunner::OpenRecording(std::string* error) {
     *error = options_.record_path + ": --model-error-comp is not in the recording header (a replay would run without it)";
     return false;
   }
+  if (options_.delay_comp) {
+    *error = options_.record_path + ": --delay-comp is not in the recording header (a replay would run without it)";
+    return false;
+  }
   if (!controller::FormatControllerVariant(variant_, h.controller.data(), h.controller.size())) {
     *error = options_.record_path + ": the controller variant does not fit the recording header (--gravity with fewer digits)";
     return false;

@@ -60,3 +60,4 @@ BENCHMARK(BM_DelayPredict)->Arg(1)->Arg(2)->Arg(4)->Arg(8);
 BENCHMARK(BM_BaselineCholesky48);
 
 }  // namespace
+BENCHMARK_MAIN();
