@@ -14,16 +14,17 @@
 // estimation/delay_predictor.h); D = 0 gives the plain equations of motion.
 //
 // Method (Eq. 6.5-6.7): J^T = Q [R; 0] (Householder QR, nv x 6 Nc); the last nv - 6 Nc rows of
-// Q^T (EoM) do not contain lambda, so qdd solves the square system
-//     [S_u Q^T M; J] qdd = [S_u Q^T (S tau - h); -Jdot v]               (LU, nv x nv),
-// and lambda follows from the first rows: R lambda = S_c Q^T (M qdd + h - S tau). No contact:
-// M qdd = S tau - h (Cholesky). Contact force limits (friction cone, unilateral) are not
-// modelled, as in the thesis ("assuming no contact force constraints").
+// Q^T (EoM) do not contain lambda, so qdd solves the square system of Eq. 6.7
+//     M_QR qdd = [S_u Q^T M; J] qdd = [S_u Q^T (S tau - h); -Jdot v].
+// It is solved by its block structure: with qdd = Q [a; u], M_QR Q = [W21 W22; R^T 0] where
+// W = Q^T M Q, so R^T a = -Jdot v (triangular), W22 u = S_u Q^T (S tau - h) - W21 a (Cholesky:
+// W22 is M on the null space of J, positive definite), and lambda from the first rows:
+// R lambda = W11 a + W12 u - S_c Q^T (S tau - h). No contact: M qdd = S tau - h (Cholesky).
+// Contact force limits (friction cone, unilateral) are not modelled, as in the thesis
+// ("assuming no contact force constraints"). The factorisations are written out here (Eigen's
+// LLT / LU / QR keep blocked dynamic-size paths that reference the heap).
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <Eigen/QR>
 #include <array>
 #include <cmath>
 
@@ -70,62 +71,108 @@ class ContactForwardDynamics {
   const WrenchVector& jdot_v() const { return jdot_v_; }
 
  private:
-  template <int kRows>
-  Status SolveConstrained(const Mat<kNv, kNv>& m, const TangentVector& rhs_tau_minus_h, TangentVector* qdd,
-                          WrenchVector* lambda_rows);
+  using Square = Mat<kNv, kNv>;
+  bool Factor(int rows);                       // Householder QR of J^T (rows columns)
+  template <class V>
+  void ApplyQt(int rows, V* x) const;          // x <- Q^T x
+  template <class V>
+  void ApplyQ(int rows, V* x) const;           // x <- Q x
+  static bool CholeskySolve(const Square& a, int off, Square* l, TangentVector* x);
 
   int rows_ = 0;
   Mat<kMaxRows, kNv> jac_ = Mat<kMaxRows, kNv>::Zero();
   WrenchVector jdot_v_ = WrenchVector::Zero();
-  Mat<kNv, kNv> mass_ = Mat<kNv, kNv>::Zero();    // M + S^T D S
-  Mat<kNv, kNv> qt_m_ = Mat<kNv, kNv>::Zero();    // Q^T (M + S^T D S)
-  Mat<kNv, kNv> m_qr_ = Mat<kNv, kNv>::Zero();    // M_QR of Eq. 6.7
-  Eigen::HouseholderQR<Mat<kNv, kContactRows>> qr1_;
-  Eigen::HouseholderQR<Mat<kNv, kMaxRows>> qr2_;
-  Eigen::PartialPivLU<Mat<kNv, kNv>> lu_;
-  Eigen::LLT<Mat<kNv, kNv>> llt_;
+  // QR: column i holds R's column i above and on the diagonal, reflector i's tail below it.
+  Mat<kNv, kMaxRows> qr_ = Mat<kNv, kMaxRows>::Zero();
+  std::array<double, kMaxRows> tau_qr_{};
+  Square mass_ = Square::Zero();   // M + S^T D S
+  Square w_ = Square::Zero();      // Q^T (M + S^T D S) Q
+  Square chol_ = Square::Zero();   // Cholesky factor of W22 (or of M without contact)
 };
 
 // ---- implementation --------------------------------------------------------------------------
 
 template <class ModelT>
-template <int kRows>
-Status ContactForwardDynamics<ModelT>::SolveConstrained(const Mat<kNv, kNv>& m, const TangentVector& tau_minus_h,
-                                                        TangentVector* qdd, WrenchVector* lambda_rows) {
-  static_assert(kRows == kContactRows || kRows == kMaxRows, "one or two 6-D contacts");
-  auto& qr = [this]() -> auto& {
-    if constexpr (kRows == kContactRows) {
-      return qr1_;
-    } else {
-      return qr2_;
-    }
-  }();
-  // Eq. 6.5: J^T = Q [R; 0].
-  qr.compute(jac_.template topRows<kRows>().transpose());
-  const auto& r = qr.matrixQR();
+bool ContactForwardDynamics<ModelT>::Factor(int rows) {
+  for (int c = 0; c < rows; ++c) qr_.col(c) = jac_.row(c).transpose();
   double r_max = 0.0, r_min = INFINITY;
-  for (int i = 0; i < kRows; ++i) {
-    r_max = std::fmax(r_max, std::fabs(r(i, i)));
-    r_min = std::fmin(r_min, std::fabs(r(i, i)));
+  for (int i = 0; i < rows; ++i) {
+    // Reflector H_i = I - tau v v^T (v_i = 1) with H_i x = [s; 0] on rows i.. of column i.
+    double norm2 = 0.0;
+    for (int r = i; r < kNv; ++r) norm2 += qr_(r, i) * qr_(r, i);
+    const double alpha = qr_(i, i);
+    const double norm = std::sqrt(norm2);
+    if (!(norm > 0.0)) return false;
+    const double s = alpha >= 0.0 ? -norm : norm;
+    const double scale = 1.0 / (alpha - s);
+    for (int r = i + 1; r < kNv; ++r) qr_(r, i) *= scale;
+    const double t = (s - alpha) / s;
+    tau_qr_[static_cast<std::size_t>(i)] = t;
+    qr_(i, i) = s;
+    for (int j = i + 1; j < rows; ++j) {
+      double w = qr_(i, j);
+      for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * qr_(r, j);
+      w *= t;
+      qr_(i, j) -= w;
+      for (int r = i + 1; r < kNv; ++r) qr_(r, j) -= w * qr_(r, i);
+    }
+    r_max = std::fmax(r_max, std::fabs(s));
+    r_min = std::fmin(r_min, std::fabs(s));
   }
-  if (!(r_min > kRankTolerance * r_max)) return Status::kNumericalFailure;
-  // Eq. 6.6-6.7: the lambda-free rows S_u Q^T of the EoM, stacked on the contact rows.
-  qt_m_ = m;
-  qt_m_.applyOnTheLeft(qr.householderQ().adjoint());
-  TangentVector qt_b = tau_minus_h;
-  qt_b.applyOnTheLeft(qr.householderQ().adjoint());
-  m_qr_.template topRows<kNv - kRows>() = qt_m_.template bottomRows<kNv - kRows>();
-  m_qr_.template bottomRows<kRows>() = jac_.template topRows<kRows>();
-  TangentVector beta;
-  beta.template head<kNv - kRows>() = qt_b.template tail<kNv - kRows>();
-  beta.template tail<kRows>() = -jdot_v_.template head<kRows>();
-  lu_.compute(m_qr_);
-  *qdd = lu_.solve(beta);
-  // R lambda = S_c Q^T ((M + D) qdd + h - S tau) = S_c (Q^T M qdd - Q^T (S tau - h)).
-  Vec<kRows> c = qt_m_.template topRows<kRows>() * (*qdd) - qt_b.template head<kRows>();
-  r.template topLeftCorner<kRows, kRows>().template triangularView<Eigen::Upper>().solveInPlace(c);
-  lambda_rows->template head<kRows>() = c;
-  return Status::kOk;
+  return r_min > kRankTolerance * r_max;
+}
+
+template <class ModelT>
+template <class V>
+void ContactForwardDynamics<ModelT>::ApplyQt(int rows, V* x) const {
+  for (int i = 0; i < rows; ++i) {  // Q^T = H_{k-1} ... H_0
+    double w = (*x)(i);
+    for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * (*x)(r);
+    w *= tau_qr_[static_cast<std::size_t>(i)];
+    (*x)(i) -= w;
+    for (int r = i + 1; r < kNv; ++r) (*x)(r) -= w * qr_(r, i);
+  }
+}
+
+template <class ModelT>
+template <class V>
+void ContactForwardDynamics<ModelT>::ApplyQ(int rows, V* x) const {
+  for (int i = rows - 1; i >= 0; --i) {  // Q = H_0 ... H_{k-1}
+    double w = (*x)(i);
+    for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * (*x)(r);
+    w *= tau_qr_[static_cast<std::size_t>(i)];
+    (*x)(i) -= w;
+    for (int r = i + 1; r < kNv; ++r) (*x)(r) -= w * qr_(r, i);
+  }
+}
+
+// Solves a[off.., off..] y = x[off..] in place (x[off..] <- y); l receives the factor. false when
+// the block is not positive definite.
+template <class ModelT>
+bool ContactForwardDynamics<ModelT>::CholeskySolve(const Square& a, int off, Square* l, TangentVector* x) {
+  for (int j = off; j < kNv; ++j) {
+    double d = a(j, j);
+    for (int k = off; k < j; ++k) d -= (*l)(j, k) * (*l)(j, k);
+    if (!(d > 0.0)) return false;
+    const double ljj = std::sqrt(d);
+    (*l)(j, j) = ljj;
+    for (int i = j + 1; i < kNv; ++i) {
+      double e = a(i, j);
+      for (int k = off; k < j; ++k) e -= (*l)(i, k) * (*l)(j, k);
+      (*l)(i, j) = e / ljj;
+    }
+  }
+  for (int i = off; i < kNv; ++i) {  // L z = x
+    double e = (*x)(i);
+    for (int k = off; k < i; ++k) e -= (*l)(i, k) * (*x)(k);
+    (*x)(i) = e / (*l)(i, i);
+  }
+  for (int i = kNv - 1; i >= off; --i) {  // L^T y = z
+    double e = (*x)(i);
+    for (int k = i + 1; k < kNv; ++k) e -= (*l)(k, i) * (*x)(k);
+    (*x)(i) = e / (*l)(i, i);
+  }
+  return true;
 }
 
 template <class ModelT>
@@ -158,18 +205,50 @@ Status ContactForwardDynamics<ModelT>::Solve(const Dynamics<Model>& dyn, const C
   TangentVector tau_minus_h = -dyn.h();
   tau_minus_h.template tail<kNumJoints>() += tau_Nm;
   WrenchVector lambda_rows = WrenchVector::Zero();
+  const int k = rows_;
   Status s = Status::kOk;
-  if (rows_ == 0) {
-    llt_.compute(mass_);
-    if (llt_.info() != Eigen::Success) {
+  if (k == 0) {
+    *qdd = tau_minus_h;
+    if (!CholeskySolve(mass_, 0, &chol_, qdd)) s = Status::kNumericalFailure;
+  } else if (!Factor(k)) {
+    s = Status::kNumericalFailure;  // Eq. 6.5 needs linearly independent contact rows
+  } else {
+    // W = Q^T M Q: Q^T on M's columns, then (M symmetric) on the columns of the transpose.
+    w_ = mass_;
+    for (int c = 0; c < kNv; ++c) {
+      auto col = w_.col(c);
+      ApplyQt(k, &col);
+    }
+    w_.transposeInPlace();
+    for (int c = 0; c < kNv; ++c) {
+      auto col = w_.col(c);
+      ApplyQt(k, &col);
+    }
+    TangentVector c_vec = tau_minus_h;
+    ApplyQt(k, &c_vec);  // Q^T (S tau - h)
+    TangentVector y = TangentVector::Zero();
+    for (int i = 0; i < k; ++i) {  // R^T a = -Jdot v
+      double e = -jdot_v_(i);
+      for (int j = 0; j < i; ++j) e -= qr_(j, i) * y(j);
+      y(i) = e / qr_(i, i);
+    }
+    for (int i = k; i < kNv; ++i) {  // W22 u = S_u Q^T (S tau - h) - W21 a
+      double e = c_vec(i);
+      for (int j = 0; j < k; ++j) e -= w_(i, j) * y(j);
+      y(i) = e;
+    }
+    if (!CholeskySolve(w_, k, &chol_, &y)) {
       s = Status::kNumericalFailure;
     } else {
-      *qdd = llt_.solve(tau_minus_h);
+      for (int i = k - 1; i >= 0; --i) {  // R lambda = W11 a + W12 u - S_c Q^T (S tau - h)
+        double e = -c_vec(i);
+        for (int j = 0; j < kNv; ++j) e += w_(i, j) * y(j);
+        for (int j = i + 1; j < k; ++j) e -= qr_(i, j) * lambda_rows(j);
+        lambda_rows(i) = e / qr_(i, i);
+      }
+      ApplyQ(k, &y);
+      *qdd = y;
     }
-  } else if (rows_ == kContactRows) {
-    s = SolveConstrained<kContactRows>(mass_, tau_minus_h, qdd, &lambda_rows);
-  } else {
-    s = SolveConstrained<kMaxRows>(mass_, tau_minus_h, qdd, &lambda_rows);
   }
   if (Ok(s) && (!qdd->allFinite() || !lambda_rows.allFinite())) s = Status::kNumericalFailure;
   if (!Ok(s)) {
