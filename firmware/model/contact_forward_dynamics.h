@@ -213,16 +213,20 @@ Status ContactForwardDynamics<ModelT>::Solve(const Dynamics<Model>& dyn, const C
   } else if (!Factor(k)) {
     s = Status::kNumericalFailure;  // Eq. 6.5 needs linearly independent contact rows
   } else {
-    // W = Q^T M Q: Q^T on M's columns, then (M symmetric) on the columns of the transpose.
+    // W = Q^T M Q = H_{k-1} .. H_0 M H_0 .. H_{k-1}: each reflector from both sides, as whole-row
+    // and whole-column rank-1 updates with the reflector padded to full length (fixed sizes).
     w_ = mass_;
-    for (int c = 0; c < kNv; ++c) {
-      auto col = w_.col(c);
-      ApplyQt(k, &col);
-    }
-    w_.transposeInPlace();
-    for (int c = 0; c < kNv; ++c) {
-      auto col = w_.col(c);
-      ApplyQt(k, &col);
+    for (int i = 0; i < k; ++i) {
+      Vec<kNv> v = Vec<kNv>::Zero();
+      v(i) = 1.0;
+      for (int r = i + 1; r < kNv; ++r) v(r) = qr_(r, i);
+      const double t = tau_qr_[static_cast<std::size_t>(i)];
+      Eigen::Matrix<double, 1, kNv> row;
+      row.noalias() = v.transpose() * w_;
+      w_.noalias() -= (t * v) * row;
+      Vec<kNv> col;
+      col.noalias() = w_ * v;
+      w_.noalias() -= (t * col) * v.transpose();
     }
     TangentVector c_vec = tau_minus_h;
     ApplyQt(k, &c_vec);  // Q^T (S tau - h)
