@@ -263,3 +263,30 @@ TEST(Controller, NoAllocationsOverTenThousandTicks) {
 
 }  // namespace
 }  // namespace fw::controller
+
+namespace fw::controller {
+namespace {
+
+// The same with fixed-delay compensation on (T = 2): the prediction allocates nothing either,
+// and it ran in every whole-body tick.
+TEST(Controller, NoAllocationsWithDelayCompensation) {
+  static Controller c;
+  ControllerConfig config = StandConfig();
+  config.delay_compensation = true;
+  config.delay.delay_ticks = 2;
+  ASSERT_EQ(c.Configure(config), Status::kOk);
+  hal::CommandFrame out;
+  static hal::SensorFrame frame;
+  test_support::AllocationCounter counter;
+  for (int k = 0; k < 3000; ++k) {
+    frame = StandingFrame(k * kTick_ns);
+    (void)c.Step(frame, k * kTick_ns, &out);
+  }
+  EXPECT_EQ(counter.allocations(), 0);
+  EXPECT_EQ(c.mode(), ControllerMode::kBalance);
+  EXPECT_EQ(c.delay_predictor().stats().predictions, c.stats().wbc_ticks);
+  EXPECT_EQ(c.delay_predictor().stats().fallbacks, 0u);
+}
+
+}  // namespace
+}  // namespace fw::controller
