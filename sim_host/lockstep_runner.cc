@@ -149,6 +149,8 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   controller_config_->balance.flywheel.enabled = options.scenario != "walk" && options.walk.middle == "flywheel";
   controller_config_->model_error_compensation = options.model_error.compensation;
   controller_config_->model_error_start_s = options.model_error.compensation_start_s;
+  controller_config_->delay_compensation = options.delay_comp;
+  controller_config_->delay.delay_ticks = options.delay_comp_ticks;
   if (cs == Status::kOk) cs = controller_->Configure(*controller_config_);
   if (cs != Status::kOk) {
     *error = std::string("controller configuration: ") + StatusName(cs);
@@ -348,6 +350,10 @@ bool LockstepRunner::OpenRecording(std::string* error) {
   }
   if (options_.model_error.compensation) {
     *error = options_.record_path + ": --model-error-comp is not in the recording header (a replay would run without it)";
+    return false;
+  }
+  if (options_.delay_comp) {
+    *error = options_.record_path + ": --delay-comp is not in the recording header (a replay would run without it)";
     return false;
   }
   if (!controller::FormatControllerVariant(variant_, h.controller.data(), h.controller.size())) {
