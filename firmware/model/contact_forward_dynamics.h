@@ -77,6 +77,8 @@ class ContactForwardDynamics {
   void ApplyQt(int rows, V* x) const;          // x <- Q^T x
   template <class V>
   void ApplyQ(int rows, V* x) const;           // x <- Q x
+  template <class V>
+  void Reflect(int i, V* x) const;             // x <- H_i x (H_i symmetric, its own inverse)
   static bool CholeskySolve(const Square& a, int off, Square* l, TangentVector* x);
 
   int rows_ = 0;
@@ -124,26 +126,24 @@ bool ContactForwardDynamics<ModelT>::Factor(int rows) {
 
 template <class ModelT>
 template <class V>
+void ContactForwardDynamics<ModelT>::Reflect(int i, V* x) const {
+  double w = (*x)(i);
+  for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * (*x)(r);
+  w *= tau_qr_[static_cast<std::size_t>(i)];
+  (*x)(i) -= w;
+  for (int r = i + 1; r < kNv; ++r) (*x)(r) -= w * qr_(r, i);
+}
+
+template <class ModelT>
+template <class V>
 void ContactForwardDynamics<ModelT>::ApplyQt(int rows, V* x) const {
-  for (int i = 0; i < rows; ++i) {  // Q^T = H_{k-1} ... H_0
-    double w = (*x)(i);
-    for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * (*x)(r);
-    w *= tau_qr_[static_cast<std::size_t>(i)];
-    (*x)(i) -= w;
-    for (int r = i + 1; r < kNv; ++r) (*x)(r) -= w * qr_(r, i);
-  }
+  for (int i = 0; i < rows; ++i) Reflect(i, x);  // Q^T = H_{k-1} ... H_0
 }
 
 template <class ModelT>
 template <class V>
 void ContactForwardDynamics<ModelT>::ApplyQ(int rows, V* x) const {
-  for (int i = rows - 1; i >= 0; --i) {  // Q = H_0 ... H_{k-1}
-    double w = (*x)(i);
-    for (int r = i + 1; r < kNv; ++r) w += qr_(r, i) * (*x)(r);
-    w *= tau_qr_[static_cast<std::size_t>(i)];
-    (*x)(i) -= w;
-    for (int r = i + 1; r < kNv; ++r) (*x)(r) -= w * qr_(r, i);
-  }
+  for (int i = rows - 1; i >= 0; --i) Reflect(i, x);  // Q = H_0 ... H_{k-1}
 }
 
 // Solves a[off.., off..] y = x[off..] in place (x[off..] <- y); l receives the factor. false when

@@ -39,27 +39,20 @@ void RunPair(const char* push, Pair* out) {
               out->placement.figures.distance_m);
 }
 
-// The pushed walk with the middle level: no fall, a healthy controller, stepping on to the end.
-void ExpectRecovered(const WalkRecord& rec) {
-  ExpectHealthyWalk(rec);
-  EXPECT_EQ(rec.final_walk_mode, walking::WalkMode::kWalking) << "walks on after the push";
-  EXPECT_GE(rec.figures.steps, 7u) << "steps by 9 s (7 without a push)";
-  EXPECT_EQ(rec.figures.pauses, 0u);
-}
 
 // Magnitudes: README "Push recovery while walking" (the scan over 300-700 N at t = 5.0 / 5.3 s).
 TEST(WalkPush, LateralPushTowardsTheStanceFootIsRecoveredByFootPlacement) {
   Pair r;
   RunPair("t=5.0,body=pelvis,fy=-500,dur=0.1", &r);
   EXPECT_TRUE(r.off.figures.fell) << "50 N s to the right during the right stance: falls without the middle level";
-  ExpectRecovered(r.placement);
+  ExpectWalksOnAfterPush(r.placement);
 }
 
 TEST(WalkPush, SagittalPushIsRecoveredByFootPlacement) {
   Pair r;
   RunPair("t=5.0,body=pelvis,fx=800,dur=0.1", &r);
   EXPECT_TRUE(r.off.figures.fell) << "80 N s forward: falls without the middle level";
-  ExpectRecovered(r.placement);
+  ExpectWalksOnAfterPush(r.placement);
 }
 
 }  // namespace

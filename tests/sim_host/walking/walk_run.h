@@ -95,6 +95,15 @@ inline void ExpectHealthyWalk(const WalkRecord& rec) {
   EXPECT_EQ(rec.firmware_allocations, 0) << "over " << rec.firmware_ticks << " ticks";
 }
 
+// A pushed walk that recovered: healthy, still walking at 9 s, with the 7 steps of the unpushed
+// walk by then and no safety pause.
+inline void ExpectWalksOnAfterPush(const WalkRecord& rec) {
+  ExpectHealthyWalk(rec);
+  EXPECT_EQ(rec.final_walk_mode, walking::WalkMode::kWalking) << "walks on after the push";
+  EXPECT_GE(rec.figures.steps, 7u) << "steps by 9 s (7 without a push)";
+  EXPECT_EQ(rec.figures.pauses, 0u);
+}
+
 inline void PrintFigures(const char* name, const WalkRecord& rec) {
   const WalkFigures& f = rec.figures;
   std::printf("[ %s ] %.2f m at %.3f m/s, %u steps, placement max %.1f mm, CoM RMS %.1f mm, drift %.1f mm (%.2f %%), "

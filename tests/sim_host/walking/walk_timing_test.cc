@@ -47,12 +47,6 @@ void RunTimed(const char* middle, const char* push, double after_s, TimedRecord*
               w.retimed_swings, w.swing_retimes, w.retime_replans, w.max_retime_s);
 }
 
-void ExpectWalksOn(const WalkRecord& rec) {
-  ExpectHealthyWalk(rec);
-  EXPECT_EQ(rec.final_walk_mode, walking::WalkMode::kWalking) << "walks on after the push";
-  EXPECT_GE(rec.figures.steps, 7u) << "steps by 9 s (7 without a push)";
-  EXPECT_EQ(rec.figures.pauses, 0u);
-}
 
 // 80 N s forward early in the left swing (t = 5.0 s, liftoff about 4.9 s): --middle off falls
 // (README scan); timing alone brings the touchdown forward and walks on.
@@ -62,7 +56,7 @@ TEST(WalkTiming, AForwardPushMakesTheSwingLandEarlier) {
   RunTimed("off", push, 5.0, &off);
   RunTimed("timing", push, 5.0, &timing);
   EXPECT_TRUE(off.rec.figures.fell);
-  ExpectWalksOn(timing.rec);
+  ExpectWalksOnAfterPush(timing.rec);
   ASSERT_GT(off.first_touchdown_after_s, 5.0);
   ASSERT_GT(timing.first_touchdown_after_s, 5.0);
   EXPECT_LT(timing.first_touchdown_after_s, off.first_touchdown_after_s - 0.05)
@@ -78,7 +72,7 @@ TEST(WalkTiming, PlacementAndTimingRecoverAPushThatPlacementAloneDoesNot) {
   RunTimed("placement", push, 5.0, &placement);
   RunTimed("all", push, 5.0, &both);
   EXPECT_TRUE(placement.rec.figures.fell);
-  ExpectWalksOn(both.rec);
+  ExpectWalksOnAfterPush(both.rec);
 }
 
 // No push: the walk with placement + timing keeps walking with healthy figures; the chosen
@@ -87,7 +81,7 @@ TEST(WalkTiming, PlacementAndTimingRecoverAPushThatPlacementAloneDoesNot) {
 TEST(WalkTiming, TheUnpushedWalkWithTimingStaysAWalk) {
   TimedRecord both;
   RunTimed("all", nullptr, 5.0, &both);
-  ExpectWalksOn(both.rec);
+  ExpectWalksOnAfterPush(both.rec);
   EXPECT_GT(both.rec.figures.distance_m, 1.9) << "m by 9 s (off: 2.13 m)";
   EXPECT_LT(both.rec.figures.com_tracking_rms_m, 0.02) << "m";
   EXPECT_LT(both.rec.walking.max_retime_s, 0.12) << "s";
