@@ -45,6 +45,8 @@ controller::ControllerVariant VariantOf(const SimOptions& o) {
   // Walking: the variant of a forward walk at --walk-speed (what a recording stores); the other
   // walking options refine the configuration in WalkScenario::Configure.
   if (o.scenario == "walk") v.walk_speed_mps = std::fmax(0.0, o.walk.speed_mps);
+  // Standing: --middle placement steps to recover from pushes the balance cannot absorb in place.
+  v.recovery = o.scenario == "stand" && o.walk.middle == "placement";
   return v;
 }
 
@@ -132,6 +134,11 @@ bool LockstepRunner::Init(const SimOptions& options, std::string* error) {
   behaviour::HoldPostureConfig hold;
   if (behaviour::MakeStandingHoldConfig(&hold) != Status::kOk) {
     *error = "the standing hold configuration is invalid";
+    return false;
+  }
+  if (options.walk.middle != "off" && options.scenario != "walk" && options.scenario != "stand") {
+    *error = "--middle " + options.walk.middle + ": for the walk and stand scenarios only, not '" + options.scenario + "'";
+    usage_error_ = true;
     return false;
   }
   variant_ = VariantOf(options);

@@ -138,6 +138,14 @@ int main(int argc, char** argv) {
                 cs.fallbacks ? (" (first at t = " + std::to_string(cs.fallback_t_s) + " s)").c_str() : "",
                 options.force_compensation ? "on" : "off");
   }
+  if (runner.controller().config().recovery.enabled) {
+    const fw::controller::RecoveryStats& r = runner.controller().recovery_stats();
+    std::printf("  recovery steps: %u triggers, %u started (%u footsteps planned, %u taken), %u back to standing, "
+                "%u failures (last %s), largest capture-point excursion %.3f m, now %s\n",
+                r.triggers, r.started, r.steps_planned, runner.controller().walking().gait().counters().steps, r.completed,
+                r.failures, fw::StatusName(r.last_status), r.max_excursion_m,
+                runner.controller().active_behaviour().name());
+  }
   if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
   if (const fw::app::OperatorStack* op = runner.operator_stack()) {
     fw::app::WriteOperatorReport(stdout, op->channel, op->link.Counters());

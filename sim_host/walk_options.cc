@@ -77,7 +77,8 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
   app->add_option("--middle", w->middle,
                   "middle level while walking (thesis 5.2): off (default) or placement (the swing's foothold "
                   "re-optimised every tick from the estimated CoM with the plan's value function); timing, "
-                  "flywheel and all are not built yet")
+                  "flywheel and all are not built yet. --scenario stand: placement takes recovery steps when "
+                  "a push moves the capture point out of the support (firmware/walking/recovery_step.h)")
       ->check(CLI::Validator(
           [](std::string& v) {
             if (v == "off" || v == "placement") return std::string();

@@ -78,7 +78,10 @@ Status Controller::Configure(const ControllerConfig& config) {
   if (Ok(s)) s = hold_.Configure(config.hold);
   if (Ok(s)) s = balance_.Configure(config.balance, config.id);
   if (Ok(s) && manipulate) s = manipulate_.Configure(config.manipulation);
-  if (Ok(s) && config.behaviour == BehaviourKind::kWalk) s = walking_.Configure(config.walking, config.id);
+  const bool recovery = config.recovery.enabled && config.behaviour == BehaviourKind::kStand;
+  if (config.recovery.enabled && !recovery) return Status::kInvalidInput;  // recovery steps start from standing
+  if (Ok(s) && recovery) s = walking::ValidateRecoveryConfig(config.recovery);
+  if (Ok(s) && (config.behaviour == BehaviourKind::kWalk || recovery)) s = walking_.Configure(config.walking, config.id);
   if (Ok(s) && config.behaviour == BehaviourKind::kWalk && config.walk_command.kind != walking::MotionKind::kNone) {
     s = std::isfinite(config.walk_command_t_s) ? Status::kOk : Status::kInvalidInput;
   }
@@ -110,10 +113,13 @@ void Controller::Reset() {
   if (config_.behaviour == BehaviourKind::kManipulate) {
     IgnoreStatus(manipulate_.Configure(config_.manipulation), "the same configuration was accepted in Configure");
   }
-  if (config_.behaviour == BehaviourKind::kWalk) {
+  if (walking_configured()) {
     IgnoreStatus(walking_.Configure(config_.walking, config_.id), "the same configuration was accepted in Configure");
   }
+  if (config_.behaviour == BehaviourKind::kStand) active_ = &balance_;  // a recovery in progress ends
   walk_command_result_ = WalkCommandResult{};
+  recovery_stats_ = RecoveryStats{};
+  recovery_armed_s_ = 0.0;
   applied_force_.setZero();
   applied_offset_.setZero();
   model_error_.Reset();
@@ -146,6 +152,7 @@ Status Controller::BeginHandover(const hal::SensorFrame& sensors, double t_s) {
   const Status bs = active_->Start(Context(t_s));
   if (Ok(s)) s = bs;
   stats_.handover_t_s = t_s;
+  recovery_armed_s_ = t_s + config_.handover_s + config_.recovery.arm_delay_s;
   mode_ = ControllerMode::kHandover;
   return s;
 }
@@ -218,7 +225,7 @@ Status Controller::SetMotionCommand(const walking::MotionCommand& command, walki
 }
 
 bool Controller::PlannerWorkPending() const {
-  return configured_ && config_.behaviour == BehaviourKind::kWalk && walking_.PlannerWorkPending();
+  return configured_ && walking_configured() && walking_.PlannerWorkPending();
 }
 
 bool Controller::RunPlannerWork() {
@@ -236,6 +243,7 @@ Status Controller::WholeBodyTick(const hal::SensorFrame& sensors, double t_s) {
   }
   {
     const probe::Scope mark(probe_, probe::Component::kBehaviour);
+    if (config_.recovery.enabled) SelectBehaviour(t_s);
     IgnoreStatus(active_->Step(Context(t_s), &targets_),
                  "the targets are complete whatever the status; the QP status below decides the fallback");
   }

@@ -43,6 +43,7 @@
 #include "firmware/manipulation/manipulation.h"
 #include "firmware/model/robot.h"
 #include "firmware/probe/tick_probe.h"
+#include "firmware/walking/recovery_step.h"
 #include "firmware/walking/walking_behaviour.h"
 #include "firmware/wbc/inverse_dynamics.h"
 #include "hal/command_frame.h"
@@ -91,6 +92,27 @@ struct ControllerConfig {
   bool model_error_compensation = false;
   double model_error_start_s = 0.0;
   estimation::ModelErrorForceConfig model_error;
+  // Recovery steps while standing (issue 15 item 4; recovery_handover.cc): with
+  // behaviour kStand and recovery.enabled, the standing balance hands over to the walking
+  // behaviour (configured from `walking`) when the capture point trigger fires, and takes the
+  // robot back once the steps are done. Off by default.
+  walking::RecoveryConfig recovery;
+};
+
+// Turns recovery steps on: recovery.enabled, and the walking configuration they run with
+// (foot placement QP on, a short first transfer, the planner as the slower task).
+void ApplyRecoveryConfig(ControllerConfig* config);
+
+// What the recovery hand-over did (ControllerConfig::recovery).
+struct RecoveryStats {
+  std::uint32_t triggers = 0;       // the trigger fired while standing
+  std::uint32_t started = 0;        // recovery step sequences handed to the walking behaviour
+  std::uint32_t failures = 0;       // triggers that could not start (last_status says why)
+  std::uint32_t completed = 0;      // hand-backs to the standing balance
+  std::uint32_t steps_planned = 0;  // footsteps of all started sequences
+  Status last_status = Status::kOk;
+  double last_trigger_t_s = -1.0;
+  double max_excursion_m = -1.0;    // largest trigger excursion seen while armed (m)
 };
 
 // Defaults of every part for fw::RobotModel and the given balance task.
@@ -168,6 +190,9 @@ class Controller {
   manipulation::ManipulationBehaviour& manipulation() { return manipulate_; }
   const manipulation::ManipulationBehaviour& manipulation() const { return manipulate_; }
   const walking::WalkingBehaviour& walking() const { return walking_; }
+  const RecoveryStats& recovery_stats() const { return recovery_stats_; }
+  // True while recovery steps run (the walking behaviour holds the slot of a standing config).
+  bool recovering() const { return config_.behaviour == BehaviourKind::kStand && active_ == &walking_; }
   // The whole-body behaviour that runs after the hand-over.
   const behaviour::WholeBodyBehaviour& active_behaviour() const { return *active_; }
   const behaviour::HoldPosture& hold() const { return hold_; }
@@ -187,6 +212,8 @@ class Controller {
   void ApplyCompensation(double t_s);
   void ApplyModelErrorCompensation(const hal::SensorFrame& sensors, double t_s);
   Status WholeBodyTick(const hal::SensorFrame& sensors, double t_s);
+  void SelectBehaviour(double t_s);  // the behaviour hand-overs of whole-body control (recovery)
+  bool walking_configured() const { return config_.behaviour == BehaviourKind::kWalk || config_.recovery.enabled; }
   Status ModeTick(const hal::SensorFrame& sensors, double t_s, hal::CommandFrame* out);
   void EnterFallback(FallbackReason reason, double t_s);
   void StopCommand(hal::CommandFrame* out) const;
@@ -209,6 +236,8 @@ class Controller {
   walking::WalkingBehaviour walking_;
   behaviour::WholeBodyBehaviour* active_ = &balance_;
   WalkCommandResult walk_command_result_;
+  RecoveryStats recovery_stats_;
+  double recovery_armed_s_ = 0.0;  // no trigger before this controller time
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;

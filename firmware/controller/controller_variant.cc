@@ -71,6 +71,8 @@ Status ParseControllerVariant(const char* text, ControllerVariant* variant) {
         }
       }
       if (!found) return Status::kParseError;
+    } else if (Is(key, key_n, "recovery")) {
+      if (!ParseOnOff(val, val_n, &v.recovery)) return Status::kParseError;
     } else if (Is(key, key_n, "walk")) {
       double w = 0.0;
       const std::from_chars_result r = std::from_chars(val, val + val_n, w);
@@ -101,7 +103,7 @@ bool FormatControllerVariant(const ControllerVariant& v, char* out, std::size_t 
   const char* parts[] = {"task=",   behaviour::BalanceTaskName(v.task), " balance=", v.balance_enabled ? "on" : "off",
                          " fcomp=", v.force_compensation ? "on" : "off", " gravity=", g,
                          stand ? "" : " behaviour=", stand ? "" : BehaviourKindName(v.behaviour),
-                         walking ? " walk=" : "", w};
+                         walking ? " walk=" : "", w, v.recovery ? " recovery=on" : ""};
   std::size_t len = 0;
   bool fits = true;
   for (const char* part : parts) {
@@ -141,6 +143,7 @@ Status MakeControllerConfig(const ControllerVariant& variant, ControllerConfig* 
     c.walk_command.kind = walking::MotionKind::kWalkVelocity;
     c.walk_command.velocity.vx_mps = variant.walk_speed_mps;
   }
+  if (variant.recovery) ApplyRecoveryConfig(&c);
   *config = c;
   return Status::kOk;
 }

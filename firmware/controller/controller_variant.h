@@ -9,7 +9,8 @@
 // gravity (m/s^2, >= 0, written with as many digits as it takes to read back the same double),
 // behaviour (stand | manipulate: the whole-body behaviour after the hand-over; written only when
 // it is not stand, so stand recordings keep their header), walk (m/s, >= 0, the same digits
-// rule; written only for a walking variant, which it makes BehaviourKind::kWalk).
+// rule; written only for a walking variant, which it makes BehaviourKind::kWalk), recovery
+// (on | off: recovery steps while standing, firmware/walking/recovery_step.h; written only when on).
 // "" gives the defaults.
 #pragma once
 
@@ -33,6 +34,9 @@ struct ControllerVariant {
   // this speed (m/s, default step time) in the first tick of whole-body control, as `sim
   // --scenario walk --walk-speed V` does. < 0: the standing balance (task).
   double walk_speed_mps = -1.0;
+  // Standing (BehaviourKind::kStand): a push the standing balance cannot absorb in place hands
+  // over to the walking behaviour for recovery steps (ControllerConfig::recovery).
+  bool recovery = false;
 };
 
 // kOk; kParseError for an unknown key, a malformed value or more than 64 fields (then *variant

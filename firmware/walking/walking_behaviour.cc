@@ -349,25 +349,33 @@ void WalkingBehaviour::TryStart(double t_s, const RobotDynamics& dyn) {
   (void)dyn;
   const bool walk = command_.kind == MotionKind::kWalkVelocity || command_.kind == MotionKind::kWalkFootsteps;
   if (!walk || stop_requested_ || t_s < stand_t0_s_ + config_.stand_blend_s || planner_.in_flight()) return;
-  const double t0 = t_s + static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
+  Vec6 x_now;
+  x_now << com_target_, Vec3::Zero();
+  IgnoreStatus(RequestStart(t_s, x_now), "a refused start leaves the robot standing (retried next tick)");
+}
+
+Status WalkingBehaviour::RequestStart(double t_s, const Vec6& x_now) {
+  const double latency_s = static_cast<double>(config_.handoff.latency_ticks) * dt_s_;
+  const double t0 = t_s + latency_s;
   pending_steps_.Clear();
-  if (!Ok(BuildSteps(t0, &pending_steps_))) {
-    command_.kind = MotionKind::kStand;
-    return;
-  }
   planner::PlanRequest req;
-  if (!Ok(BuildRequest(t0, true, pending_steps_, &req))) {
+  Status s = BuildSteps(t0, &pending_steps_);
+  if (Ok(s)) s = BuildRequest(t0, true, pending_steps_, &req);
+  if (!Ok(s)) {
     command_.kind = MotionKind::kStand;
-    return;
+    return s;
   }
-  Vec6 x0;
-  x0 << com_target_, Vec3::Zero();
-  if (Ok(planner_.Request(*probe_, tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z())))) {
+  // The state where the plan takes over (L ticks on, at constant velocity).
+  Vec6 x0 = x_now;
+  x0.head<3>() += latency_s * x_now.tail<3>();
+  s = planner_.Request(*probe_, tick_, req, x0, 0.5 * (feet_[0].pos_m.z() + feet_[1].pos_m.z()));
+  if (Ok(s)) {
     ++stats_.plan_requests;
     awaiting_plan_ = true;
     mode_ = WalkMode::kStarting;
     if (command_.kind == MotionKind::kWalkFootsteps) command_.kind = MotionKind::kStand;  // a list is walked once
   }
+  return s;
 }
 
 void WalkingBehaviour::Replan(double t_s, const RobotDynamics& dyn, const WalkingInput& in) {

@@ -92,6 +92,12 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   // cannot go on comes to a stand and says so in its counters).
   Status Step(const behaviour::BehaviourContext& ctx, wbc::IdTargets* targets) override;
   bool started() const { return started_; }
+  // Recovery steps while standing (recovery_step.h; walking_recovery.cc): Start(ctx), then the
+  // footstep list is checked as a command and its plan requested at once from the estimated CoM
+  // state (position and velocity, the CoM offset included), without the standing blend.
+  // kOk (mode() is kStarting); kNotReady (not configured, planner busy); kInvalidInput (the
+  // list, *check says why); the plan request's status.
+  Status StartRecovery(const behaviour::BehaviourContext& ctx, const FootstepList& steps, CommandCheck* check);
 
   // Validates and applies a command (motion_command.h): kOk (check says what was saturated);
   // kInvalidInput (malformed: nothing changes); kNotReady (not started, or a footstep list while
@@ -139,6 +145,7 @@ class WalkingBehaviour final : public behaviour::WholeBodyBehaviour {
   Status BuildSteps(double t0_s, StepQueue* out);
   Status BuildRequest(double t0_s, bool start, const StepQueue& steps, planner::PlanRequest* request) const;
   void TryStart(double t_s, const RobotDynamics& dyn);
+  Status RequestStart(double t_s, const Vec6& x_now);  // the first plan from CoM state x_now at t_s
   void Replan(double t_s, const RobotDynamics& dyn, const WalkingInput& in);
   void OnLiftoff(double t_s, const RobotDynamics& dyn);
   void OnTouchdown(double t_s, const RobotDynamics& dyn, bool missed);
