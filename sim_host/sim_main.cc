@@ -141,10 +141,12 @@ int main(int argc, char** argv) {
   if (runner.controller().config().recovery.enabled) {
     const fw::controller::RecoveryStats& r = runner.controller().recovery_stats();
     std::printf("  recovery steps: %u triggers, %u started (%u footsteps planned, %u taken), %u back to standing, "
-                "%u failures (last %s), largest capture-point excursion %.3f m, now %s\n",
+                "%u failures (last %s), largest capture-point excursion %.3f m, now %s; last trigger at t = %.3f s, capture point (%.3f, %.3f) m, "
+                "first footstep (%.3f, %.3f) m\n",
                 r.triggers, r.started, r.steps_planned, runner.controller().walking().gait().counters().steps, r.completed,
                 r.failures, fw::StatusName(r.last_status), r.max_excursion_m,
-                runner.controller().active_behaviour().name());
+                runner.controller().active_behaviour().name(), r.last_trigger_t_s, r.last_capture_xy_m.x(),
+                r.last_capture_xy_m.y(), r.last_first_step_xy_m.x(), r.last_first_step_xy_m.y());
   }
   if (runner.manipulation_scenario() != nullptr) std::fputs(runner.manipulation_scenario()->Summary().c_str(), stdout);
   if (const fw::app::OperatorStack* op = runner.operator_stack()) {

@@ -109,6 +109,21 @@ std::string SummaryKvLine(const SimOptions& o, const LockstepRunner& runner, con
     kv.Int("push_stepped", push->stepped() ? 1 : 0);
     kv.Int("push_fallback", fallback ? 1 : 0);
     kv.Int("push_recovered", recovered ? 1 : 0);
+    if (walk == nullptr) {
+      // Steps allowed (recovery steps, issue 15): no fall, still in whole-body control and back
+      // with the standing balance at the end.
+      const bool stood = !push->fell() && !fallback && verdict.exit_status == 0 &&
+                         !runner.controller().recovering();
+      kv.Int("push_stood", stood ? 1 : 0);
+    }
+  }
+  if (runner.controller().config().recovery.enabled) {
+    const controller::RecoveryStats& r = runner.controller().recovery_stats();
+    kv.Int("recovery_triggers", r.triggers);
+    kv.Int("recovery_started", r.started);
+    kv.Int("recovery_completed", r.completed);
+    kv.Int("recovery_steps", runner.controller().walking().gait().counters().steps);
+    kv.Real("recovery_max_excursion_m", r.max_excursion_m);
   }
   if (walk != nullptr) {
     const WalkFigures& f = walk->figures();

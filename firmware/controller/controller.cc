@@ -120,6 +120,7 @@ void Controller::Reset() {
   walk_command_result_ = WalkCommandResult{};
   recovery_stats_ = RecoveryStats{};
   recovery_armed_s_ = 0.0;
+  recovery_fire_since_s_ = -1.0;
   applied_force_.setZero();
   applied_offset_.setZero();
   model_error_.Reset();

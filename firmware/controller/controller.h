@@ -113,6 +113,8 @@ struct RecoveryStats {
   Status last_status = Status::kOk;
   double last_trigger_t_s = -1.0;
   double max_excursion_m = -1.0;    // largest trigger excursion seen while armed (m)
+  Vec2 last_capture_xy_m = Vec2::Zero();     // capture point at the last trigger (world)
+  Vec2 last_first_step_xy_m = Vec2::Zero();  // first footstep of the last started sequence
 };
 
 // Defaults of every part for fw::RobotModel and the given balance task.
@@ -238,6 +240,7 @@ class Controller {
   WalkCommandResult walk_command_result_;
   RecoveryStats recovery_stats_;
   double recovery_armed_s_ = 0.0;  // no trigger before this controller time
+  double recovery_fire_since_s_ = -1.0;  // the trigger has fired in every tick since (-1: not firing)
   wbc::InverseDynamicsQp id_;
   wbc::IdTargets targets_;
   wbc::IdOutput id_out_;

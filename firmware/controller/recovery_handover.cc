@@ -13,6 +13,9 @@ void ApplyRecoveryConfig(ControllerConfig* config) {
   // From the trigger to the first liftoff: the plan's weight transfer onto the stance foot.
   // 0.15 s: the walking default 0.8 s lets the capture point of a 100 N s push run 0.5 m out.
   w.first_transfer_s = 0.15;
+  // Thesis 5.2.3: replans start from the estimated CoM state (the first plan starts from the
+  // state at the trigger, which is still in the push: from the last plan's state the plan lagged
+  // the CoM by 0.2 m at the first touchdown of a 130 N s forward push, measured).
   // The planner as the slower task, as for walking (RunPlannerWork after each tick).
   w.handoff.synchronous = false;
 }
@@ -72,9 +75,18 @@ void Controller::SelectBehaviour(double t_s) {
     return;
   }
   if (trig.excursion_m > rs.max_excursion_m || rs.max_excursion_m < -0.999) rs.max_excursion_m = trig.excursion_m;
-  if (!trig.fire) return;
-  ++rs.triggers;
+  if (!trig.fire) {
+    recovery_fire_since_s_ = -1.0;
+    return;
+  }
+  if (recovery_fire_since_s_ < 0.0) {
+    recovery_fire_since_s_ = t_s;
+    ++rs.triggers;
+  }
+  if (t_s - recovery_fire_since_s_ < config_.recovery.confirm_s) return;
+  recovery_fire_since_s_ = -1.0;
   rs.last_trigger_t_s = t_s;
+  rs.last_capture_xy_m = trig.capture_xy_m;
   walking::FootstepList steps;
   walking::CommandCheck check;
   Status s = walking::PlanRecoverySteps(config_.recovery, in, config_.walking.limits, &steps);
@@ -86,6 +98,7 @@ void Controller::SelectBehaviour(double t_s) {
     return;
   }
   ++rs.started;
+  rs.last_first_step_xy_m = steps[0].pose.pos_m.head<2>();
   rs.steps_planned += static_cast<std::uint32_t>(steps.size());
   active_ = &walking_;
 }

@@ -33,12 +33,13 @@ double Omega(const RecoveryInput& in) {
 }  // namespace
 
 Status ValidateRecoveryConfig(const RecoveryConfig& c) {
-  const double v[] = {c.trigger_excursion_m, c.step_time_s, c.predict_s, c.reach_tolerance_m, c.arm_delay_s};
+  const double v[] = {c.trigger_excursion_m, c.lateral_trigger_excursion_m, c.step_time_s, c.predict_s, c.reach_tolerance_m, c.arm_delay_s, c.confirm_s};
   for (double x : v) {
     if (!std::isfinite(x)) return Status::kInvalidInput;
   }
-  if (c.step_time_s < 0.5 || c.predict_s < 0.0 || c.reach_tolerance_m <= 0.0 || c.arm_delay_s < 0.0 ||
-      c.max_steps < 2 || c.max_steps > kMaxRecoverySteps || std::fabs(c.trigger_excursion_m) > 0.5) {
+  if (c.step_time_s < 0.5 || c.predict_s < 0.0 || c.reach_tolerance_m <= 0.0 || c.arm_delay_s < 0.0 || c.confirm_s < 0.0 ||
+      c.max_steps < 2 || c.max_steps > kMaxRecoverySteps || std::fabs(c.trigger_excursion_m) > 0.5 ||
+      std::fabs(c.lateral_trigger_excursion_m) > 0.5) {
     return Status::kInvalidInput;
   }
   return Status::kOk;
@@ -46,7 +47,7 @@ Status ValidateRecoveryConfig(const RecoveryConfig& c) {
 
 Status EvaluateRecoveryTrigger(const RecoveryConfig& c, const RecoveryInput& in, RecoveryTriggerOutput* out) {
   *out = RecoveryTriggerOutput{};
-  if (!FiniteInput(in) || !std::isfinite(c.trigger_excursion_m)) return Status::kInvalidInput;
+  if (!FiniteInput(in) || !Ok(ValidateRecoveryConfig(c))) return Status::kInvalidInput;
   const double omega = Omega(in);
   if (!(omega > 0.0)) return Status::kInvalidInput;
   const FootPose frame = SupportFrame(in);
@@ -69,11 +70,13 @@ Status EvaluateRecoveryTrigger(const RecoveryConfig& c, const RecoveryInput& in,
   }
   const Vec2 d = xi - frame.pos_m.head<2>();
   const Vec2 local = Rot2(frame.yaw_rad).transpose() * d;
-  out->excursion_m = std::fmax(std::fmax(local.x() - x_hi, x_lo - local.x()), std::fmax(local.y() - y_hi, y_lo - local.y()));
+  out->excursion_x_m = std::fmax(local.x() - x_hi, x_lo - local.x());
+  out->excursion_y_m = std::fmax(local.y() - y_hi, y_lo - local.y());
+  out->excursion_m = std::fmax(out->excursion_x_m, out->excursion_y_m);
   out->capture_xy_m = xi;
   out->direction = d.norm() > 1e-9 ? Vec2(d / d.norm()) : Vec2::Zero();
   out->omega_radps = omega;
-  out->fire = out->excursion_m > c.trigger_excursion_m;
+  out->fire = out->excursion_x_m > c.trigger_excursion_m || out->excursion_y_m > c.lateral_trigger_excursion_m;
   return Status::kOk;
 }
 

@@ -28,12 +28,18 @@ inline constexpr int kMaxRecoverySteps = 4;
 struct RecoveryConfig {
   bool enabled = false;  // sim --scenario stand --middle placement; off: in-place balance only
   // The trigger fires when the capture point xi = c + c_dot / omega is beyond the support
-  // rectangle shrunk by -trigger_excursion_m (negative: a region inside the support polygon).
+  // rectangle shrunk by -trigger_excursion_m front or back (negative: a region inside the
+  // support polygon).
   // -0.03 m: measured in the ODE plant (firmware/walking/README.md, "Recovery steps"): the
   // largest pushes the in-place controller absorbs (60-80 N s) bring xi to -0.05..-0.003 m
   // (backward 70 N s: -0.003, falls at 80); 50 N s pushes stay below -0.041 m in every
   // direction, so they never step.
   double trigger_excursion_m = -0.03;
+  // Sideways the threshold is beyond the support (m): a side step needs the weight on the far
+  // foot first, which accelerates the CoM towards the push; measured, 80 N s to the left or
+  // right fell with a side step at -0.03 m and are absorbed in place (excursion 0.018-0.025 m),
+  // 90-100 N s fall in place.
+  double lateral_trigger_excursion_m = 0.03;
   // Recovery step timing: touchdown to touchdown of each step (WalkLimits::min_step_time_s 0.5
   // is the floor); the first liftoff comes WalkingConfig::first_transfer_s after the plan.
   double step_time_s = 0.6;
@@ -43,6 +49,11 @@ struct RecoveryConfig {
   // A step chain ends when each foot is within this of its goal (m).
   double reach_tolerance_m = 0.02;
   int max_steps = kMaxRecoverySteps;  // 2 .. kMaxRecoverySteps
+  // The trigger must hold this long before the steps are planned (s): a capture point that
+  // comes back inside within it does not step, and the footholds are planned from a state
+  // that shows more of the push (the trigger fires 15-20 ms into a 0.1 s push of 100 N s).
+  // 0: measured, 0.05 s recovered fewer pushes (forward 100 N s fell, 80 N s stepped 5 times).
+  double confirm_s = 0.0;
   // After the hand-over to whole-body control (and after each recovery), no trigger for this
   // long (s): the start-up blend is not a push.
   double arm_delay_s = 0.5;
@@ -68,6 +79,8 @@ struct RecoveryInput {
 struct RecoveryTriggerOutput {
   bool fire = false;
   double excursion_m = 0.0;      // signed distance of xi outside the support rectangle (m)
+  double excursion_x_m = 0.0;    // ... along the support frame's heading (front or back)
+  double excursion_y_m = 0.0;    // ... sideways
   Vec2 capture_xy_m = Vec2::Zero();  // xi (world)
   Vec2 direction = Vec2::Zero();     // unit (xi - support centre), world; zero at the centre
   double omega_radps = 0.0;
