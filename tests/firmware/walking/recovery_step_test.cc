@@ -22,7 +22,7 @@ RecoveryInput Standing() {
   return in;
 }
 
-constexpr double kOmega = 3.3015;  // sqrt(9.81 / 0.9)
+const double kOmega = std::sqrt(9.81 / 0.9);
 
 TEST(RecoveryTrigger, CapturePointAgainstTheSupportRectangle) {
   RecoveryConfig c;
@@ -96,10 +96,10 @@ TEST(RecoverySteps, StepTowardsThePredictedCapturePointThenCloseTheStance) {
   FootstepList steps;
   // Backward and a little to the right: the right foot steps first, back; the left closes beside.
   RecoveryInput in = Standing();
-  in.com_vel_mps = Vec3(-0.4, -0.02, 0.0);
+  in.com_vel_mps = Vec3(-0.3, -0.02, 0.0);  // xi -0.29 m: within the 0.35 m backward reach
   ASSERT_EQ(PlanRecoverySteps(c, in, limits, &steps), Status::kOk);
   ASSERT_EQ(steps.size(), 2u);
-  const double xi = std::exp(kOmega * c.predict_s) * (-0.4 / kOmega);  // predicted capture point x
+  const double xi = std::exp(kOmega * c.predict_s) * (-0.3 / kOmega);  // predicted capture point x
   EXPECT_EQ(steps[0].side, FootSide::kRight);
   EXPECT_NEAR(steps[0].pose.pos_m.x(), xi, 1e-3);
   EXPECT_NEAR(steps[0].pose.pos_m.y(), std::exp(kOmega * c.predict_s) * (-0.02 / kOmega) - 0.11, 1e-3);
@@ -118,9 +118,10 @@ TEST(RecoverySteps, StepTowardsThePredictedCapturePointThenCloseTheStance) {
   for (std::size_t k = 0; k < steps.size(); ++k) {
     EXPECT_EQ(steps[k].side, k % 2 == 0 ? FootSide::kLeft : FootSide::kRight);
     EXPECT_LE(steps[k].pose.pos_m.x() - prev_x, limits.max_step_forward_m + 1e-9);
-    EXPECT_GT(steps[k].pose.pos_m.x(), prev_x);
+    EXPECT_GE(steps[k].pose.pos_m.x(), prev_x);
     prev_x = steps[k].pose.pos_m.x();
   }
+  EXPECT_NEAR(steps[2].pose.pos_m.x(), steps[1].pose.pos_m.x(), 1e-9);  // the last closes beside
 }
 
 }  // namespace
