@@ -45,6 +45,8 @@ controller::ControllerVariant VariantOf(const SimOptions& o) {
   // Walking: the variant of a forward walk at --walk-speed (what a recording stores); the other
   // walking options refine the configuration in WalkScenario::Configure.
   if (o.scenario == "walk") v.walk_speed_mps = std::fmax(0.0, o.walk.speed_mps);
+  // Standing: --middle placement steps to recover from pushes the balance cannot absorb in place.
+  v.recovery = o.scenario == "stand" && o.walk.middle == "placement";
   return v;
 }
 

@@ -441,6 +441,10 @@ int ParseSimArgs(int argc, const char* const* argv, SimOptions* o, std::string* 
     *error = "--middle " + opt.walk.middle + ": built for --scenario walk only, not " + opt.scenario;
     return -1;
   }
+  if (opt.walk.middle == "placement" && opt.scenario != "walk" && opt.scenario != "stand") {
+    *error = "--middle placement: built for --scenario walk and stand only, not " + opt.scenario;
+    return -1;
+  }
   if (opt.terrain == "space" && app->count("--gravity") == 0) opt.gravity_mps2 = 0.0;
   if (opt.log_rate_Hz > opt.rate_Hz) opt.log_rate_Hz = opt.rate_Hz;
   *o = opt;

@@ -78,8 +78,9 @@ void AddWalkOptions(CLI::App* app, WalkOptions* w) {
                   "middle level (thesis Ch. 5, 6.1.1): off (default); while walking placement (the swing's "
                   "foothold re-optimised every tick from the estimated CoM with the plan's value function), "
                   "timing (its touchdown time, Eq. 6.1, on the planned foothold) or all (placement + timing); "
-                  "flywheel for stand and one_foot (the LIP+flywheel QPs of 5.3 set CoP, angular momentum rate "
-                  "and torso lean)")
+                  "--scenario stand: placement takes recovery steps when a push moves the capture point out of "
+                  "the support (firmware/walking/recovery_step.h); stand and one_foot: flywheel (the LIP+flywheel "
+                  "QPs of 5.3 set CoP, angular momentum rate and torso lean)")
       ->check(CLI::Validator(
           [](std::string& v) {
             if (v == "off" || v == "placement" || v == "timing" || v == "all" || v == "flywheel") return std::string();
