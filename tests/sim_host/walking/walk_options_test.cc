@@ -47,6 +47,9 @@ TEST(WalkOptions, MiddleStrategies) {
     EXPECT_NE(e.find("built for --scenario walk only, not stand"), std::string::npos) << e;
   }
   e.clear();
+  EXPECT_NE(Parse({"--scenario", "one_foot", "--middle", "placement"}, &o, &e), 0);
+  EXPECT_NE(e.find("--middle placement: built for --scenario walk and stand only, not one_foot"), std::string::npos) << e;
+  e.clear();
   EXPECT_NE(Parse({"--scenario", "walk", "--middle", "fast"}, &o, &e), 0);
   EXPECT_NE(e.find("needs off, placement, timing, all or flywheel, got 'fast'"), std::string::npos) << e;
 }
