@@ -12,6 +12,11 @@ namespace {
 bool Finite3(const std::array<double, 3>& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
+
+// A foot wrench the estimator may use: valid (not frozen, not too old) and finite.
+bool UsableWrench(const hal::WrenchMeasurement& w) {
+  return w.freshness.valid && Finite3(w.force_N) && Finite3(w.torque_Nm);
+}
 Vec3 ToVec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
 // A tick counts as plausible between 0 and this many nominal ticks (longer gaps: nominal dt).
@@ -269,7 +274,7 @@ void StateEstimator::UpdateComOffset(double dt_s) {
   for (std::size_t f = 0; f < hal::kNumFeet; ++f) {
     const hal::WrenchMeasurement& w = feet_[f];
     if (!InContact(contact_, f)) continue;
-    if (!w.freshness.valid || !Finite3(w.force_N) || !Finite3(w.torque_Nm)) {
+    if (!UsableWrench(w)) {
       blind_stance = true;
       continue;
     }
@@ -327,7 +332,7 @@ void StateEstimator::WriteOutput(const hal::SensorFrame& s, std::uint32_t flags)
     const double fz = feet_[f].force_N[2];
     const bool rejected = s.foot_wrench[f].freshness.valid && !feet_[f].freshness.valid;
     out_.foot_fz_N[f] = std::isfinite(fz) && !rejected ? fz : 0.0;
-    out_.foot_ft_usable[f] = feet_[f].freshness.valid && Finite3(feet_[f].force_N) && Finite3(feet_[f].torque_Nm);
+    out_.foot_ft_usable[f] = UsableWrench(feet_[f]);
     out_.sole_pos_world_m[f] = p + sole_rel_pos_[f];
     out_.sole_rot_world[f] = sole_rot_[f];
     out_.sole_anchor_world_m[f] = anchor_[f];
@@ -369,7 +374,7 @@ Status StateEstimator::Step(const hal::SensorFrame& s, EstimatorOutput* out) {
       ++frozen_foot_samples_;
     }
     if (w.freshness.missed_cycles > config_.foot_max_missed_cycles) w.freshness.valid = false;  // too old
-    if (!w.freshness.valid || !Finite3(w.force_N) || !Finite3(w.torque_Nm)) flags |= kFlagFootInvalid;
+    if (!UsableWrench(w)) flags |= kFlagFootInvalid;
   }
 
   bool just_initialised = false;
